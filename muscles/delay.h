@@ -1,0 +1,46 @@
+/* Fixed-capacity transport delay (ring buffer) for the reflex layer.
+ *
+ * A pure transport delay of n control steps: nmn_delay_push(d, x) stores x
+ * and returns the value pushed n calls earlier, so an impulse pushed at call
+ * k comes out at call k + n. n = 0 is no delay (the input is returned).
+ *
+ * Initial output: for the first n pushes the line returns the `initial`
+ * value given to nmn_delay_init. Geyer's Simulink model [SL] uses
+ * TransportDelay blocks with initial output 0 (shared/model/geyer2010.md
+ * §7.1); the reflex layer passes 0 by default and the first sensor sample
+ * when asked to prefill (nmn_gains.delay_prefill).
+ *
+ * The struct is plain old data (no pointers, no allocation) so a state that
+ * holds it can be copied, hashed and restored with memcpy. */
+#ifndef NMN_DELAY_H
+#define NMN_DELAY_H
+
+/* Capacity in samples: 1024 covers the longest reflex delay in the gain
+ * table (t_l <= 40 ms) at the finest step used (dt = 0.05 ms -> 800
+ * samples), and 20 ms at dt = 0.02 ms. */
+#define NMN_DELAY_MAX 1024
+
+typedef struct nmn_delay {
+  double buf[NMN_DELAY_MAX]; /* only the first n entries are used */
+  int n;                     /* delay in samples, 0 ... NMN_DELAY_MAX */
+  int head;                  /* index of the oldest sample, 0 ... n-1 */
+} nmn_delay;
+
+/* Number of samples for a delay of `delay` seconds at step `dt` seconds:
+ * round(delay/dt). Returns -1 if dt <= 0, delay < 0, either is not finite,
+ * or the result exceeds NMN_DELAY_MAX. */
+int nmn_delay_samples(double delay, double dt);
+
+/* Sets the line to n_samples of delay, every slot holding `initial`.
+ * Returns 0, or -1 if n_samples is outside 0 ... NMN_DELAY_MAX (the line is
+ * then clamped to that range, so it is still safe to use). */
+int nmn_delay_init(nmn_delay *d, int n_samples, double initial);
+
+/* Fills every slot with x (keeps n). Used to prefill with a first sample. */
+void nmn_delay_fill(nmn_delay *d, double x);
+
+/* Pushes x and returns the value pushed n calls ago (or the initial value
+ * during the first n calls). */
+double nmn_delay_push(nmn_delay *d, double x);
+
+#endif
