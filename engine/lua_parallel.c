@@ -1,0 +1,662 @@
+/* nms.parallel: fork-per-evaluation map with a time limit (see lua_parallel.h).
+ *
+ * Why fork per evaluation instead of a pool of long-lived workers: fork()
+ * copies the Lua state, so fn and its upvalues need no marshalling, and a
+ * fresh child per item means one evaluation can never leak state (globals,
+ * ODE memory, a half-finished world) into the next. Forking a process of a
+ * few tens of MB costs well under a millisecond with copy-on-write, small
+ * next to a walking simulation.
+ *
+ * Wire format, child -> parent, one message per child:
+ *   'R' value   fn returned; value is encoded as below
+ *   'E' string  fn raised (message with traceback) or its value could not be
+ *               encoded
+ * value: 'z' nil | 't' true | 'f' false | 'i' int64 | 'd' double (the exact
+ * 8 bytes: both ends are the same binary on the same machine, so this is
+ * bit-exact and cheaper than text) | 's' u64 length, bytes | 'T' u64 npairs,
+ * then key, value pairs (the array part 1..#t first in order, then the other
+ * keys sorted: numbers < strings < booleans). */
+#define _GNU_SOURCE /* sched_getaffinity, CPU_COUNT */
+#include "lua_parallel.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <sched.h>
+#include <signal.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
+
+#include <lauxlib.h>
+#include <lualib.h>
+
+#define PAR_MAX_DEPTH 64
+#define PAR_JOB_META "nms.parallel.job"
+/* how often the parent checks for children that exited while something else
+ * (a grandchild) still holds their pipe open */
+#define PAR_REAP_PERIOD_MS 100
+
+/* ---- growable byte buffer (malloc, owned by whoever holds it) ---------- */
+
+typedef struct {
+  char *p;
+  size_t len, cap;
+} par_buf;
+
+static int buf_reserve(par_buf *b, size_t extra) {
+  if (b->len + extra <= b->cap) return 0;
+  size_t cap = b->cap ? b->cap : 256;
+  while (cap < b->len + extra) cap *= 2;
+  char *p = realloc(b->p, cap);
+  if (!p) return -1;
+  b->p = p;
+  b->cap = cap;
+  return 0;
+}
+
+static void buf_free(par_buf *b) {
+  free(b->p);
+  b->p = NULL;
+  b->len = b->cap = 0;
+}
+
+/* the encoder raises Lua errors (it runs inside a pcall in the child) */
+static void enc_bytes(lua_State *L, par_buf *b, const void *src, size_t n) {
+  if (buf_reserve(b, n)) luaL_error(L, "parallel: out of memory encoding a result");
+  memcpy(b->p + b->len, src, n);
+  b->len += n;
+}
+
+static void enc_tag(lua_State *L, par_buf *b, char tag) { enc_bytes(L, b, &tag, 1); }
+
+static void enc_u64(lua_State *L, par_buf *b, uint64_t v) { enc_bytes(L, b, &v, sizeof v); }
+
+static void enc_string(lua_State *L, par_buf *b, const char *s, size_t n) {
+  enc_tag(L, b, 's');
+  enc_u64(L, b, (uint64_t)n);
+  enc_bytes(L, b, s, n);
+}
+
+/* key order for the non-array part: numbers < strings < booleans */
+static int key_rank(lua_State *L, int i) {
+  switch (lua_type(L, i)) {
+  case LUA_TNUMBER: return 0;
+  case LUA_TSTRING: return 1;
+  case LUA_TBOOLEAN: return 2;
+  default: return 3;
+  }
+}
+
+static int key_less(lua_State *L, int a, int b) {
+  int ra = key_rank(L, a), rb = key_rank(L, b);
+  if (ra != rb) return ra < rb;
+  if (ra == 0) return lua_compare(L, a, b, LUA_OPLT);
+  if (ra == 1) {
+    size_t na, nb;
+    const char *sa = lua_tolstring(L, a, &na), *sb = lua_tolstring(L, b, &nb);
+    int c = memcmp(sa, sb, na < nb ? na : nb);
+    return c < 0 || (c == 0 && na < nb);
+  }
+  return !lua_toboolean(L, a) && lua_toboolean(L, b);
+}
+
+static void enc_value(lua_State *L, par_buf *b, int idx, int depth);
+
+/* encodes the table at idx: array part in order, then the sorted rest */
+static void enc_table(lua_State *L, par_buf *b, int idx, int depth) {
+  if (depth >= PAR_MAX_DEPTH) luaL_error(L, "parallel: result nested deeper than %d (a cycle?)", PAR_MAX_DEPTH);
+  luaL_checkstack(L, 8, "parallel: result too deep");
+  lua_Integer narr = (lua_Integer)lua_rawlen(L, idx);
+  /* collect the keys outside 1..narr into a list */
+  lua_newtable(L); /* [keys] */
+  int keys = lua_gettop(L);
+  lua_Integer nk = 0;
+  lua_pushnil(L);
+  while (lua_next(L, idx)) { /* [keys, k, v] */
+    lua_pop(L, 1);
+    if (lua_isinteger(L, -1)) {
+      lua_Integer k = lua_tointeger(L, -1);
+      if (k >= 1 && k <= narr) continue;
+    }
+    int t = lua_type(L, -1);
+    if (t != LUA_TNUMBER && t != LUA_TSTRING && t != LUA_TBOOLEAN)
+      luaL_error(L, "parallel: cannot send a table key of type %s", lua_typename(L, t));
+    lua_pushvalue(L, -1);
+    lua_rawseti(L, keys, ++nk);
+  }
+  /* insertion sort of the key list (tables in results are small; arrays
+   * never get here) */
+  for (lua_Integer i = 2; i <= nk; i++) {
+    lua_rawgeti(L, keys, i); /* [keys, x] */
+    lua_Integer j = i - 1;
+    for (; j >= 1; j--) {
+      lua_rawgeti(L, keys, j); /* [keys, x, kj] */
+      int less = key_less(L, -2, -1);
+      if (!less) {
+        lua_pop(L, 1);
+        break;
+      }
+      lua_rawseti(L, keys, j + 1); /* [keys, x] */
+    }
+    lua_rawseti(L, keys, j + 1); /* [keys] */
+  }
+  enc_tag(L, b, 'T');
+  enc_u64(L, b, (uint64_t)(narr + nk));
+  for (lua_Integer i = 1; i <= narr; i++) {
+    lua_pushinteger(L, i);
+    enc_value(L, b, lua_gettop(L), depth + 1);
+    lua_rawgeti(L, idx, i);
+    enc_value(L, b, lua_gettop(L), depth + 1);
+    lua_pop(L, 2);
+  }
+  for (lua_Integer i = 1; i <= nk; i++) {
+    lua_rawgeti(L, keys, i); /* [keys, k] */
+    enc_value(L, b, lua_gettop(L), depth + 1);
+    lua_pushvalue(L, -1);
+    lua_rawget(L, idx); /* [keys, k, v] */
+    enc_value(L, b, lua_gettop(L), depth + 1);
+    lua_pop(L, 2);
+  }
+  lua_pop(L, 1); /* [] */
+}
+
+static void enc_value(lua_State *L, par_buf *b, int idx, int depth) {
+  switch (lua_type(L, idx)) {
+  case LUA_TNIL: enc_tag(L, b, 'z'); break;
+  case LUA_TBOOLEAN: enc_tag(L, b, lua_toboolean(L, idx) ? 't' : 'f'); break;
+  case LUA_TNUMBER:
+    if (lua_isinteger(L, idx)) {
+      lua_Integer v = lua_tointeger(L, idx);
+      enc_tag(L, b, 'i');
+      enc_bytes(L, b, &v, sizeof v);
+    } else {
+      lua_Number v = lua_tonumber(L, idx);
+      enc_tag(L, b, 'd');
+      enc_bytes(L, b, &v, sizeof v);
+    }
+    break;
+  case LUA_TSTRING: {
+    size_t n;
+    const char *s = lua_tolstring(L, idx, &n);
+    enc_string(L, b, s, n);
+    break;
+  }
+  case LUA_TTABLE: enc_table(L, b, idx, depth); break;
+  default: luaL_error(L, "parallel: cannot send a value of type %s", luaL_typename(L, idx));
+  }
+}
+
+/* ---- decoder (parent side; returns 0 and pushes one value, or -1) ------ */
+
+typedef struct {
+  const char *p;
+  size_t len, pos;
+} par_reader;
+
+static int rd_bytes(par_reader *r, void *dst, size_t n) {
+  if (r->len - r->pos < n) return -1;
+  memcpy(dst, r->p + r->pos, n);
+  r->pos += n;
+  return 0;
+}
+
+static int dec_value(lua_State *L, par_reader *r, int depth) {
+  char tag;
+  if (depth > PAR_MAX_DEPTH + 1 || rd_bytes(r, &tag, 1)) return -1;
+  if (!lua_checkstack(L, 4)) return -1;
+  switch (tag) {
+  case 'z': lua_pushnil(L); return 0;
+  case 't': lua_pushboolean(L, 1); return 0;
+  case 'f': lua_pushboolean(L, 0); return 0;
+  case 'i': {
+    lua_Integer v;
+    if (rd_bytes(r, &v, sizeof v)) return -1;
+    lua_pushinteger(L, v);
+    return 0;
+  }
+  case 'd': {
+    lua_Number v;
+    if (rd_bytes(r, &v, sizeof v)) return -1;
+    lua_pushnumber(L, v);
+    return 0;
+  }
+  case 's': {
+    uint64_t n;
+    if (rd_bytes(r, &n, sizeof n) || r->len - r->pos < n) return -1;
+    lua_pushlstring(L, r->p + r->pos, (size_t)n);
+    r->pos += (size_t)n;
+    return 0;
+  }
+  case 'T': {
+    uint64_t n;
+    if (rd_bytes(r, &n, sizeof n) || n > r->len) return -1;
+    lua_newtable(L); /* [t] */
+    for (uint64_t i = 0; i < n; i++) {
+      if (dec_value(L, r, depth + 1)) return -1; /* [t, k] */
+      if (dec_value(L, r, depth + 1)) return -1; /* [t, k, v] */
+      if (lua_isnil(L, -2)) return -1;
+      lua_rawset(L, -3); /* [t] */
+    }
+    return 0;
+  }
+  default: return -1;
+  }
+}
+
+/* ---- small helpers ----------------------------------------------------- */
+
+static double now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int write_all(int fd, const char *p, size_t n) {
+  while (n > 0) {
+    ssize_t w = write(fd, p, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return -1;
+    }
+    p += w;
+    n -= (size_t)w;
+  }
+  return 0;
+}
+
+static pid_t wait_pid(pid_t pid, int *status, int flags) {
+  pid_t r;
+  do r = waitpid(pid, status, flags);
+  while (r < 0 && errno == EINTR);
+  return r;
+}
+
+static int cpu_count_raw(void) {
+#ifdef __linux__
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) {
+    int n = CPU_COUNT(&set);
+    if (n > 0) return n;
+  }
+#endif
+  long n = sysconf(_SC_NPROCESSORS_ONLN);
+  return n > 0 ? (int)n : 1;
+}
+
+/* message handler: the error message with a traceback (like lua.c) */
+static int msg_handler(lua_State *L) {
+  const char *msg = lua_tostring(L, 1);
+  if (msg == NULL) {
+    if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) return 1;
+    msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+  }
+  luaL_traceback(L, L, msg, 1);
+  return 1;
+}
+
+/* ---- one evaluation: fn(items[i]) encoded into a buffer ---------------- */
+
+/* protected: [fn, items, i, buf*] -> encodes 'R' value into buf or raises */
+static int eval_body(lua_State *L) {
+  par_buf *b = lua_touserdata(L, 4);
+  lua_settop(L, 3);
+  lua_pushcfunction(L, msg_handler); /* [fn, items, i, h] */
+  lua_pushvalue(L, 1);
+  lua_geti(L, 2, lua_tointeger(L, 3)); /* [fn, items, i, h, fn, item] */
+  if (lua_pcall(L, 1, 1, 4) != LUA_OK) return lua_error(L);
+  b->len = 0;
+  enc_tag(L, b, 'R');
+  enc_value(L, b, lua_gettop(L), 0);
+  return 0;
+}
+
+/* runs one evaluation under pcall; the buffer ends holding 'R'/'E' message.
+ * Returns -1 only when even the error message cannot be stored. */
+static int eval_into(lua_State *L, int fn, int items, lua_Integer i, par_buf *b) {
+  int top = lua_gettop(L);
+  lua_pushcfunction(L, eval_body);
+  lua_pushvalue(L, fn);
+  lua_pushvalue(L, items);
+  lua_pushinteger(L, i);
+  lua_pushlightuserdata(L, b);
+  int st = lua_pcall(L, 4, 0, 0);
+  int rc = 0;
+  if (st != LUA_OK) {
+    size_t n = 0;
+    const char *msg = lua_tolstring(L, -1, &n);
+    if (!msg) msg = "(error object is not a string)", n = strlen(msg);
+    uint64_t n64 = n;
+    b->len = 0;
+    if (buf_reserve(b, 2 + sizeof n64 + n)) {
+      rc = -1;
+    } else {
+      b->p[b->len++] = 'E';
+      b->p[b->len++] = 's';
+      memcpy(b->p + b->len, &n64, sizeof n64);
+      b->len += sizeof n64;
+      memcpy(b->p + b->len, msg, n);
+      b->len += n;
+    }
+  }
+  lua_settop(L, top);
+  return rc;
+}
+
+/* ---- the job: slots of running children, cleaned up by __gc/__close ---- */
+
+typedef struct {
+  pid_t pid; /* 0: slot free */
+  int fd;    /* read end, -1 once closed */
+  lua_Integer item;
+  double t0;
+  int timed_out;
+  par_buf buf;
+} par_slot;
+
+typedef struct {
+  int nslots;
+  par_slot *slots;
+} par_job;
+
+static void slot_close(par_slot *s) {
+  if (s->fd >= 0) close(s->fd);
+  s->fd = -1;
+}
+
+static int job_cleanup(lua_State *L) {
+  par_job *job = luaL_checkudata(L, 1, PAR_JOB_META);
+  for (int k = 0; k < job->nslots && job->slots; k++) {
+    par_slot *s = &job->slots[k];
+    if (s->pid > 0) {
+      int st;
+      kill(s->pid, SIGKILL);
+      wait_pid(s->pid, &st, 0);
+      s->pid = 0;
+    }
+    slot_close(s);
+    buf_free(&s->buf);
+  }
+  free(job->slots);
+  job->slots = NULL;
+  job->nslots = 0;
+  return 0;
+}
+
+/* reads what is available (fd is non-blocking); returns 1 at EOF */
+static int slot_drain(par_slot *s) {
+  char tmp[65536];
+  for (;;) {
+    ssize_t r = read(s->fd, tmp, sizeof tmp);
+    if (r > 0) {
+      if (buf_reserve(&s->buf, (size_t)r)) return -1;
+      memcpy(s->buf.p + s->buf.len, tmp, (size_t)r);
+      s->buf.len += (size_t)r;
+      continue;
+    }
+    if (r == 0) return 1;
+    if (errno == EINTR) continue;
+    if (errno == EAGAIN || errno == EWOULDBLOCK) return 0;
+    return 1; /* a read error ends the stream; the exit status decides */
+  }
+}
+
+/* decodes a finished message at the top of the stack: pushes value, reason
+ * (reason nil on success, value false on failure) */
+static void push_outcome(lua_State *L, const par_buf *b) {
+  par_reader r = {b->p, b->len, 1};
+  int top = lua_gettop(L);
+  if (b->len >= 1 && (b->p[0] == 'R' || b->p[0] == 'E') && dec_value(L, &r, 0) == 0 &&
+      r.pos == r.len) {
+    if (b->p[0] == 'R') {
+      lua_pushnil(L); /* [value, nil] */
+      return;
+    }
+    if (lua_type(L, -1) == LUA_TSTRING) {
+      lua_pushboolean(L, 0);
+      lua_insert(L, -2); /* [false, message] */
+      return;
+    }
+  }
+  lua_settop(L, top);
+  lua_pushboolean(L, 0);
+  lua_pushliteral(L, "corrupt result from worker");
+}
+
+/* stores the outcome of a reaped child into results/errors and frees its
+ * buffer; the caller has already cleared s->pid */
+static void slot_finish(lua_State *L, par_slot *s, int status, double timeout_s, int res, int err) {
+  if (s->timed_out) {
+    char tmp[64];
+    snprintf(tmp, sizeof tmp, "timeout after %g s", timeout_s);
+    lua_pushboolean(L, 0);
+    lua_pushstring(L, tmp);
+  } else if (WIFSIGNALED(status)) {
+    lua_pushboolean(L, 0);
+    lua_pushfstring(L, "crashed: signal %d", WTERMSIG(status));
+  } else if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
+    lua_pushboolean(L, 0);
+    lua_pushfstring(L, "exited with status %d", WEXITSTATUS(status));
+  } else if (s->buf.len == 0) {
+    lua_pushboolean(L, 0);
+    lua_pushliteral(L, "exited without a result");
+  } else {
+    push_outcome(L, &s->buf);
+  }
+  /* [.., value, reason] */
+  buf_free(&s->buf);
+  s->timed_out = 0;
+  lua_seti(L, err, s->item);
+  lua_seti(L, res, s->item);
+}
+
+/* forks one child for items[item]; returns 0 or -1 with errno */
+static int slot_start(lua_State *L, par_job *job, par_slot *s, int fn, int items, lua_Integer item) {
+  int p[2];
+  if (pipe(p) < 0) return -1;
+  pid_t parent = getpid();
+  fflush(NULL); /* nothing buffered may be written twice */
+  pid_t pid = fork();
+  if (pid < 0) {
+    int e = errno;
+    close(p[0]);
+    close(p[1]);
+    errno = e;
+    return -1;
+  }
+  if (pid == 0) {
+    /* child: never returns into the parent's Lua code */
+#ifdef __linux__
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+#endif
+    if (getppid() != parent) _exit(126);
+    close(p[0]);
+    for (int k = 0; k < job->nslots; k++)
+      if (job->slots[k].fd >= 0) close(job->slots[k].fd);
+    signal(SIGPIPE, SIG_DFL);
+    par_buf b = {0};
+    if (eval_into(L, fn, items, item, &b)) _exit(125);
+    if (write_all(p[1], b.p, b.len)) _exit(124);
+    _exit(0);
+  }
+  close(p[1]);
+  fcntl(p[0], F_SETFL, fcntl(p[0], F_GETFL) | O_NONBLOCK);
+  fcntl(p[0], F_SETFD, FD_CLOEXEC);
+  s->pid = pid;
+  s->fd = p[0];
+  s->item = item;
+  s->t0 = now_s();
+  s->timed_out = 0;
+  s->buf.len = 0;
+  return 0;
+}
+
+static int par_map(lua_State *L) {
+  luaL_checkany(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  int workers = cpu_count_raw(), inl = 0;
+  double timeout_s = 0;
+  if (!lua_isnoneornil(L, 3)) {
+    luaL_checktype(L, 3, LUA_TTABLE);
+    if (lua_getfield(L, 3, "workers") != LUA_TNIL) {
+      if (!lua_isinteger(L, -1) || lua_tointeger(L, -1) < 1 || lua_tointeger(L, -1) > 4096)
+        return luaL_argerror(L, 3, "field 'workers' must be an integer in 1..4096");
+      workers = (int)lua_tointeger(L, -1);
+    }
+    if (lua_getfield(L, 3, "timeout_s") != LUA_TNIL) {
+      if (!lua_isnumber(L, -1)) return luaL_argerror(L, 3, "field 'timeout_s' must be a number (s)");
+      timeout_s = lua_tonumber(L, -1);
+    }
+    lua_getfield(L, 3, "inline");
+    inl = lua_toboolean(L, -1);
+    lua_pop(L, 3);
+  }
+  lua_settop(L, 2);
+  lua_Integer n = luaL_len(L, 2);
+  lua_createtable(L, n > INT32_MAX ? 0 : (int)n, 0); /* [fn, items, res] */
+  lua_newtable(L);                                   /* [fn, items, res, err] */
+  const int fn = 1, items = 2, res = 3, err = 4;
+  int nfailed = 0;
+
+  /* inline: same encoding round trip as a child, so results do not differ */
+  if (inl) {
+    for (lua_Integer i = 1; i <= n; i++) {
+      par_buf b = {0};
+      if (eval_into(L, fn, items, i, &b)) {
+        buf_free(&b);
+        return luaL_error(L, "parallel: out of memory");
+      }
+      push_outcome(L, &b);
+      buf_free(&b);
+      if (!lua_isnil(L, -1)) nfailed++;
+      lua_seti(L, err, i);
+      lua_seti(L, res, i);
+    }
+    lua_pushinteger(L, nfailed);
+    return 3;
+  }
+
+  if (workers > n) workers = n > 0 ? (int)n : 1;
+  par_job *job = lua_newuserdatauv(L, sizeof *job, 0); /* [.., job] */
+  job->nslots = 0;
+  job->slots = NULL;
+  luaL_setmetatable(L, PAR_JOB_META);
+  job->slots = calloc((size_t)workers, sizeof *job->slots);
+  if (!job->slots) return luaL_error(L, "parallel: out of memory");
+  job->nslots = workers;
+  for (int k = 0; k < workers; k++) job->slots[k].fd = -1;
+  struct pollfd *pfd = lua_newuserdatauv(L, sizeof *pfd * (size_t)workers, 0); /* [.., job, pfd] */
+  int *pslot = lua_newuserdatauv(L, sizeof *pslot * (size_t)workers, 0);       /* [.., job, pfd, ps] */
+
+  lua_Integer next = 1, done = 0;
+  while (done < n) {
+    /* start children up to the worker limit */
+    for (int k = 0; k < workers && next <= n; k++) {
+      if (job->slots[k].pid != 0) continue;
+      if (slot_start(L, job, &job->slots[k], fn, items, next))
+        return luaL_error(L, "parallel: cannot start a worker: %s", strerror(errno));
+      next++;
+    }
+
+    /* wait for output, a deadline, or the reap period */
+    int np = 0;
+    double t = now_s(), wait_ms = PAR_REAP_PERIOD_MS;
+    for (int k = 0; k < workers; k++) {
+      par_slot *s = &job->slots[k];
+      if (s->pid == 0) continue;
+      if (s->fd >= 0) {
+        pfd[np].fd = s->fd;
+        pfd[np].events = POLLIN;
+        pfd[np].revents = 0;
+        pslot[np++] = k;
+      }
+      if (timeout_s > 0 && !s->timed_out) {
+        double left = (s->t0 + timeout_s - t) * 1e3;
+        if (left < wait_ms) wait_ms = left < 0 ? 0 : left;
+      }
+    }
+    int pr = poll(pfd, (nfds_t)np, (int)(wait_ms + 0.999));
+    if (pr < 0 && errno != EINTR) return luaL_error(L, "parallel: poll: %s", strerror(errno));
+
+    /* read, kill the late, reap the finished */
+    t = now_s();
+    for (int k = 0; k < workers; k++) {
+      par_slot *s = &job->slots[k];
+      if (s->pid == 0) continue;
+      int eof = 0, status = 0;
+      if (s->fd >= 0) {
+        int dr = slot_drain(s);
+        if (dr < 0) return luaL_error(L, "parallel: out of memory reading a result");
+        if (dr == 1) {
+          slot_close(s);
+          eof = 1;
+        }
+      }
+      if (timeout_s > 0 && !s->timed_out && t - s->t0 >= timeout_s) {
+        kill(s->pid, SIGKILL);
+        s->timed_out = 1;
+        slot_close(s);
+        eof = 1;
+      }
+      /* after EOF the child is exiting: wait for it; otherwise only peek */
+      pid_t w = wait_pid(s->pid, &status, eof ? 0 : WNOHANG);
+      if (w == 0) continue;
+      if (w < 0) status = 0; /* cannot happen for our own child */
+      if (s->fd >= 0) {
+        if (slot_drain(s) < 0) return luaL_error(L, "parallel: out of memory reading a result");
+        slot_close(s);
+      }
+      s->pid = 0; /* reaped: the cleanup must not signal or wait for it again */
+      slot_finish(L, s, status, timeout_s, res, err);
+      lua_geti(L, err, s->item);
+      if (!lua_isnil(L, -1)) nfailed++;
+      lua_pop(L, 1);
+      done++;
+    }
+  }
+  lua_pushcfunction(L, job_cleanup);
+  lua_pushvalue(L, 5);
+  lua_call(L, 1, 0); /* free the slots now rather than at the next GC */
+  lua_settop(L, 4);
+  lua_pushinteger(L, nfailed); /* [fn, items, res, err, nfailed] */
+  lua_remove(L, 1);
+  lua_remove(L, 1);
+  return 3;
+}
+
+static int par_cpu_count(lua_State *L) {
+  lua_pushinteger(L, cpu_count_raw());
+  return 1;
+}
+
+static int par_now(lua_State *L) {
+  lua_pushnumber(L, now_s());
+  return 1;
+}
+
+static int par_pid(lua_State *L) {
+  lua_pushinteger(L, (lua_Integer)getpid());
+  return 1;
+}
+
+int nms_open_parallel(lua_State *L) {
+  static const luaL_Reg fns[] = {
+      {"map", par_map}, {"cpu_count", par_cpu_count}, {"now", par_now}, {"pid", par_pid}, {NULL, NULL}};
+  if (luaL_newmetatable(L, PAR_JOB_META)) { /* [mt] */
+    lua_pushcfunction(L, job_cleanup);
+    lua_setfield(L, -2, "__gc");
+    lua_pushcfunction(L, job_cleanup);
+    lua_setfield(L, -2, "__close");
+  }
+  lua_pop(L, 1); /* [] */
+  luaL_newlib(L, fns); /* [parallel] */
+  return 1;
+}
