@@ -1,0 +1,117 @@
+-- nms.serialize: Lua values <-> Lua source text that round-trips exactly.
+-- Used for optimiser checkpoints.
+--
+--   local ser = require("nms.serialize")
+--   local text = ser.encode(value)            -- "return { ... }\n"-free body
+--   local value = ser.decode(text)            -- loads in an empty env
+--   ser.write_file(path, value)               -- temp name + os.rename
+--   local value, err = ser.read_file(path)    -- nil, err when missing/bad
+--
+-- Numbers go through string.format("%q"): integers as decimal, floats as
+-- hex floats (0x1.999999999999ap-4), inf as 1e9999, nan as (0/0), and
+-- math.mininteger as 0x8000000000000000, so every value comes back
+-- bit-identical and keeps its integer/float subtype. Table keys are written
+-- in sorted order (numbers, then strings, then booleans) so the same value
+-- always gives the same text. Only nil, booleans, numbers, strings and
+-- acyclic tables of them are accepted.
+local M = {}
+
+local fmt = string.format
+
+local function key_rank(k)
+  local t = type(k)
+  if t == "number" then return 0 elseif t == "string" then return 1 elseif t == "boolean" then return 2 end
+  error("serialize: cannot encode a key of type " .. t, 3)
+end
+
+local function key_less(a, b)
+  local ra, rb = key_rank(a), key_rank(b)
+  if ra ~= rb then return ra < rb end
+  if ra == 2 then return (not a) and b end
+  return a < b
+end
+
+local function is_ident(s)
+  return type(s) == "string" and s:match("^[%a_][%w_]*$") ~= nil and load("local " .. s) ~= nil
+end
+
+local function enc(v, out, depth, seen)
+  local t = type(v)
+  if t == "number" or t == "string" or t == "boolean" or t == "nil" then
+    out[#out + 1] = fmt("%q", v)
+    return
+  end
+  if t ~= "table" then error("serialize: cannot encode a value of type " .. t, 0) end
+  if seen[v] then error("serialize: cycle in value", 0) end
+  if depth > 100 then error("serialize: nesting deeper than 100", 0) end
+  seen[v] = true
+  local n = #v
+  out[#out + 1] = "{"
+  for i = 1, n do
+    enc(v[i], out, depth + 1, seen)
+    out[#out + 1] = ","
+  end
+  local keys = {}
+  for k in pairs(v) do
+    if not (math.type(k) == "integer" and k >= 1 and k <= n) then keys[#keys + 1] = k end
+  end
+  table.sort(keys, key_less)
+  for _, k in ipairs(keys) do
+    if is_ident(k) then
+      out[#out + 1] = k .. "="
+    else
+      out[#out + 1] = "["
+      enc(k, out, depth + 1, seen)
+      out[#out + 1] = "]="
+    end
+    enc(v[k], out, depth + 1, seen)
+    out[#out + 1] = ","
+  end
+  out[#out + 1] = "}\n"
+  seen[v] = nil
+end
+
+function M.encode(v)
+  local out = {}
+  enc(v, out, 0, {})
+  return table.concat(out)
+end
+
+function M.decode(text)
+  local f, err = load("return " .. text, "=serialized", "t", {})
+  if not f then return nil, err end
+  local ok, v = pcall(f)
+  if not ok then return nil, v end
+  return v
+end
+
+-- writes to path..".tmp.<n>" and renames over path, so a crash never leaves a
+-- half-written file under the real name
+function M.write_file(path, v)
+  local text = "-- nms checkpoint (nms.serialize)\n" .. M.encode(v)
+  local tmp = path .. ".tmp"
+  local f, err = io.open(tmp, "wb")
+  if not f then error("serialize: cannot write " .. tmp .. ": " .. tostring(err), 2) end
+  local ok, werr = f:write(text)
+  if ok then ok, werr = f:flush() end
+  f:close()
+  if not ok then
+    os.remove(tmp)
+    error("serialize: cannot write " .. tmp .. ": " .. tostring(werr), 2)
+  end
+  local rok, rerr = os.rename(tmp, path)
+  if not rok then error("serialize: cannot rename " .. tmp .. " to " .. path .. ": " .. tostring(rerr), 2) end
+end
+
+function M.read_file(path)
+  local f = io.open(path, "rb")
+  if not f then return nil, "no such file: " .. path end
+  local text = f:read("a")
+  f:close()
+  text = text:gsub("^%-%-[^\n]*\n", "")
+  local v, err = M.decode(text)
+  if v == nil then return nil, path .. ": " .. tostring(err) end
+  return v
+end
+
+return M
