@@ -125,8 +125,8 @@ static void phase_rate(const nmn_cpg_params *p, const double th[], double d[]) {
 
 void nmn_cpg_step(nmn_cpg *c, const nmn_cpg_params *p, double dt, double out[]) {
   const int n = p->n;
-  double k1[NMN_CPG_MAX], k2[NMN_CPG_MAX], k3[NMN_CPG_MAX], k4[NMN_CPG_MAX];
-  double tmp[NMN_CPG_MAX];
+  double k1[NMN_CPG_MAX] = {0}, k2[NMN_CPG_MAX] = {0}, k3[NMN_CPG_MAX] = {0};
+  double k4[NMN_CPG_MAX] = {0}, tmp[NMN_CPG_MAX] = {0};
 
   /* phases: classic RK4 (exact for the uncoupled part, constant rate) */
   phase_rate(p, c->theta, k1);
