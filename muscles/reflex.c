@@ -6,6 +6,14 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "mtu.h"
+
+/* one muscle order everywhere (enum nmm_muscle of mtu.h) */
+_Static_assert(NMN_SOL == NMM_SOL && NMN_TA == NMM_TA && NMN_GAS == NMM_GAS &&
+                   NMN_VAS == NMM_VAS && NMN_HAM == NMM_HAM && NMN_GLU == NMM_GLU &&
+                   NMN_HFL == NMM_HFL && NMN_MUSCLES == NMM_MUSCLE_COUNT,
+               "reflex muscle order differs from enum nmm_muscle");
+
 #define ROW(field, def, lo, hi, unit, doc) \
   {#field, offsetof(nmn_gains, field), def, lo, hi, unit, doc}
 
@@ -56,7 +64,7 @@ double *nmn_gain_ptr(nmn_gains *g, int i) {
   return (double *)((char *)g + nmn_gain_table[i].offset);
 }
 
-static double gain_get(const nmn_gains *g, int i) {
+double nmn_gain_get(const nmn_gains *g, int i) {
   return *(const double *)((const char *)g + nmn_gain_table[i].offset);
 }
 
@@ -100,7 +108,7 @@ int nmn_gains_check(const nmn_gains *g, double dt, char *err, size_t errlen) {
     errlen = sizeof dummy;
   }
   for (int i = 0; i < nmn_gain_count; i++) {
-    double v = gain_get(g, i);
+    double v = nmn_gain_get(g, i);
     const char *name = nmn_gain_table[i].name;
     if (!isfinite(v)) {
       snprintf(err, errlen, "gain '%s' must be a finite number", name);

@@ -124,6 +124,8 @@ void nmn_gains_seed_ref(nmn_gains *g);
 int nmn_gain_find(const char *name);
 /* Pointer to the field of row i (0 ... nmn_gain_count-1) inside g. */
 double *nmn_gain_ptr(nmn_gains *g, int i);
+/* Value of the field of row i in g. */
+double nmn_gain_get(const nmn_gains *g, int i);
 /* Validates g: every value finite, delays and load_tau >= 0, options
  * known, and (if dt > 0) every delay fitting NMN_DELAY_MAX samples at dt.
  * Returns 0, or -1 with a message naming the field in err (may be NULL). */
