@@ -160,7 +160,8 @@ enum {
   NMN_LINES_PER_LEG
 };
 
-/* Controller state: plain old data (memcpy-able), about 220 kB. */
+/* Controller state: plain old data (memcpy-able), about 200 kB (24 delay
+ * lines of NMN_DELAY_MAX doubles): keep it static or in the run state. */
 typedef struct nmn_reflex {
   nmn_delay leg[2][NMN_LINES_PER_LEG];
   nmn_delay theta, dtheta;  /* trunk lean and rate, t_s */
@@ -172,7 +173,7 @@ typedef struct nmn_reflex {
   int stance[2];             /* delayed contact: stance laws active (last step) */
   int dsup[2];               /* leg is the trailing leg in double support */
   int prev_ds;               /* double support at the previous step */
-  double theta_to[2];        /* theta - theta_ref (t_s) held from the last stance step */
+  double theta_to[2];        /* theta - theta_ref (t_s): live in stance, held in swing */
   long steps;                /* steps taken since init */
 } nmn_reflex;
 
