@@ -1,0 +1,73 @@
+# nms: the neuromuscular walking sandbox. Plain make; quiet unless V=1.
+CC ?= cc
+PREFIX ?= /usr/local
+V ?= 0
+Q := $(if $(filter 1,$(V)),,@)
+
+PKGS := ode lua5.4 libcjson libedit egl glesv2 libpng freetype2
+VERSION := 0.1.0
+
+CFLAGS ?= -O2 -g
+CFLAGS += -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Wshadow \
+          -Wstrict-prototypes -Wmissing-prototypes -ffp-contract=off -fno-fast-math \
+          -MMD -MP -Iengine -Imuscles -Irender \
+          -DNMS_VERSION=\"$(VERSION)\" \
+          $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
+LDLIBS += $(shell pkg-config --libs $(PKGS) 2>/dev/null) -lm
+
+BUILD ?= build
+LIB_SRC := $(filter-out engine/main.c,$(wildcard engine/*.c muscles/*.c render/*.c))
+LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
+TEST_SRC := $(wildcard tests/*.c)
+TEST_OBJ := $(TEST_SRC:%.c=$(BUILD)/%.o)
+
+all: $(BUILD)/nms $(BUILD)/nms_test
+
+$(BUILD)/%.o: %.c
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC      $<")
+	$(Q)$(CC) $(CFLAGS) -c $< -o $@
+
+$(BUILD)/libnms.a: $(LIB_OBJ)
+	$(Q)rm -f $@ && ar rcs $@ $^
+
+$(BUILD)/nms: $(BUILD)/engine/main.o $(BUILD)/libnms.a
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
+$(BUILD)/nms_test: $(TEST_OBJ) $(BUILD)/libnms.a
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
+# deps: install the Debian packages when root, else print the line to run
+deps:
+	$(Q)sh tools/deps.sh
+
+test: deps all
+	$(Q)sh tests/run.sh $(BUILD)
+
+demo: deps all
+	$(Q)sh tools/demo.sh $(BUILD)
+
+bench: deps all
+	$(Q)sh tools/bench.sh $(BUILD)
+
+paper: deps all
+	$(Q)$(BUILD)/nms run scripts/paper.lua
+
+check-asan:
+	$(Q)$(MAKE) --no-print-directory BUILD=build/asan \
+	  CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer" \
+	  LDFLAGS="-fsanitize=address,undefined" all
+	$(Q)ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1 NMS_QUICK=1 sh tests/run.sh build/asan
+
+install: all
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/nms
+	install -m 755 $(BUILD)/nms $(DESTDIR)$(PREFIX)/bin/nms
+	cp -r scripts scenes $(DESTDIR)$(PREFIX)/share/nms/
+
+clean:
+	rm -rf build
+
+.PHONY: all deps test demo bench paper check-asan install clean
+-include $(LIB_OBJ:.o=.d) $(TEST_OBJ:.o=.d) $(BUILD)/engine/main.d

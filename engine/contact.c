@@ -1,0 +1,75 @@
+/* Ground contact laws (see contact.h). */
+#include "contact.h"
+
+#include <math.h>
+
+void nms_geyer_ground_default(double body_mass, double gravity, nms_geyer_ground *g) {
+  /* geyer2010.md 4, [MI]: stiffnesses scale with body weight */
+  g->k_y = body_mass * gravity / 0.01;
+  g->v_y_max = 0.03;
+  g->k_x = body_mass * gravity / 0.1;
+  g->v_x_max = 0.03;
+  g->mu_slide = 0.8;
+  g->mu_stick = 0.9;
+  g->v_lim = 0.01;
+}
+
+/* Geyer 2010 ground, [SL] "Ground Friction Model": F_y = k d (1 - y'/v_max) */
+double nms_geyer_normal_force(const nms_geyer_ground *g, double depth, double dvn) {
+  if (depth <= 0 || dvn >= g->v_y_max) return 0;
+  return g->k_y * depth * (1 - dvn / g->v_y_max);
+}
+
+/* Geyer 2010 stiction: F_x = -k dx (1 + sgn(dx) x'/v_max) */
+double nms_geyer_stick_force(const nms_geyer_ground *g, double dx, double v, double fn) {
+  if (fn <= 0) return 0;
+  double sgn = dx > 0 ? 1 : (dx < 0 ? -1 : 0);
+  return -g->k_x * dx * (1 + sgn * v / g->v_x_max);
+}
+
+/* Geyer 2010 sliding: F_x = -sgn(x') mu_slide F_y */
+double nms_geyer_slide_force(const nms_geyer_ground *g, double v, double fn) {
+  double sgn = v > 0 ? 1 : (v < 0 ? -1 : 0);
+  return -sgn * g->mu_slide * fn;
+}
+
+void nms_geyer_latch(const nms_geyer_ground *g, nms_contact_state *c, int touching, double s,
+                     double v, double ft, double fn) {
+  if (!touching) {
+    /* lift-off: every contact state resets */
+    c->in_contact = 0;
+    c->mode = NMS_SLIDING;
+    c->steps = 0;
+    c->was_slow = 0;
+    c->was_over = 0;
+    c->anchor = s;
+    return;
+  }
+  if (!c->in_contact) {
+    /* touch-down: [SL] sticks from the start, anchored where the point lands */
+    c->in_contact = 1;
+    c->mode = NMS_STICKING;
+    c->steps = 0;
+    c->anchor = s;
+    c->was_slow = fabs(v) < g->v_lim;
+    c->was_over = 0;
+    return;
+  }
+  c->steps++;
+  int slow = fabs(v) < g->v_lim;
+  int over = fabs(ft) > g->mu_stick * fn;
+  if (c->mode == NMS_SLIDING && slow && !c->was_slow) {
+    c->mode = NMS_STICKING;
+    c->anchor = s;
+  } else if (c->mode == NMS_STICKING && over && !c->was_over) {
+    c->mode = NMS_SLIDING;
+  }
+  c->was_slow = slow;
+  c->was_over = over;
+}
+
+void nms_soft_erp_cfm(double k, double c, double h, double *erp, double *cfm) {
+  double d = h * k + c;
+  *erp = h * k / d;
+  *cfm = 1 / d;
+}

@@ -1,0 +1,62 @@
+/* Ground contact laws, pure functions of numbers.
+ *
+ * Geyer 2010 compliant point contact (geyer2010.md 4): a vertical
+ * spring-damper whose damping grows with penetration, and a horizontal
+ * force that is either sliding (Coulomb) or sticking (a spring-damper to an
+ * anchor), switched by a latch. The engine realises these laws either as
+ * forces at the contact points (explicit, needs dt <= ~0.05 ms) or through
+ * ODE constraint rows that evaluate the same spring-dampers implicitly at
+ * the end of the step (stable at 1 ms); see engine/ground.c. */
+#ifndef NMS_CONTACT_H
+#define NMS_CONTACT_H
+
+typedef struct nms_geyer_ground {
+  double k_y;      /* N/m, vertical stiffness (M g / 0.01 m = 78480) */
+  double v_y_max;  /* m/s, vertical relaxation speed (0.03) */
+  double k_x;      /* N/m, stiction stiffness (M g / 0.1 m = 7848) */
+  double v_x_max;  /* m/s, horizontal relaxation speed (0.03) */
+  double mu_slide; /* sliding friction coefficient (0.8) */
+  double mu_stick; /* stiction limit coefficient (0.9) */
+  double v_lim;    /* m/s, slide -> stick speed threshold (0.01) */
+} nms_geyer_ground;
+
+enum { NMS_SLIDING = 0, NMS_STICKING = 1 };
+
+/* Per contact point latch state (plain data, part of nms_state). */
+typedef struct nms_contact_state {
+  int in_contact;   /* penetration >= 0 at the last step */
+  int mode;         /* NMS_SLIDING or NMS_STICKING */
+  int steps;        /* steps since touch-down */
+  int was_slow;     /* |v_t| < v_lim at the previous step (rising-edge memory) */
+  int was_over;     /* |F_t| > mu_stick F_n at the previous step */
+  double anchor;    /* tangential ground coordinate of the stick anchor, m */
+  double f[2];      /* last ground force on the point, world frame, N */
+} nms_contact_state;
+
+void nms_geyer_ground_default(double body_mass, double gravity, nms_geyer_ground *g);
+
+/* Normal force for penetration depth >= 0 and normal rate dvn (m/s, positive
+ * = moving out of the ground): F = k d (1 - dvn/v_max), never negative. */
+double nms_geyer_normal_force(const nms_geyer_ground *g, double depth, double dvn);
+
+/* Sticking force along the ground for displacement dx = x - anchor and rate
+ * v: F = -k dx (1 + sgn(dx) v / v_max), 0 when fn <= 0. */
+double nms_geyer_stick_force(const nms_geyer_ground *g, double dx, double v, double fn);
+
+/* Sliding force: -sgn(v) mu_slide fn. */
+double nms_geyer_slide_force(const nms_geyer_ground *g, double v, double fn);
+
+/* Advance the latch by one step given this step's penetration state,
+ * tangential coordinate s and rate v of the point, and the forces of the
+ * previous step. Handles touch-down (reset, stick anchored at s), the
+ * rising edges slide -> stick (|v| < v_lim, anchor = s) and stick -> slide
+ * (|F_t| > mu_stick F_n), and lift-off (reset). */
+void nms_geyer_latch(const nms_geyer_ground *g, nms_contact_state *c, int touching, double s,
+                     double v, double ft, double fn);
+
+/* ODE's soft-constraint parameters for a spring k (N/m) and damper c (N s/m)
+ * at step h (s): erp = h k / (h k + c), cfm = 1 / (h k + c). The one place
+ * physical softness becomes ERP/CFM. */
+void nms_soft_erp_cfm(double k, double c, double h, double *erp, double *cfm);
+
+#endif

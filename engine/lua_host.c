@@ -1,0 +1,204 @@
+/* The Lua host (see lua_host.h). */
+#include "lua_host.h"
+
+#include <lauxlib.h>
+#include <limits.h>
+#include <lualib.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* Modules written in other files; weak so that a build without one of them
+ * still links (its nms.<name> is then absent). */
+#pragma weak nms_open_mtu
+#pragma weak nms_open_reflex
+#pragma weak nms_open_render
+#pragma weak nms_open_parallel
+#pragma weak nms_open_actuation
+
+static int file_exists(const char *p) {
+  struct stat st;
+  return stat(p, &st) == 0;
+}
+
+/* The folder holding scripts/nms/init.lua: $NMS_HOME, the build's source
+ * tree (exe/../), or an installed share/nms. */
+static void find_home(char *home, size_t n) {
+  const char *env = getenv("NMS_HOME");
+  char probe[2 * PATH_MAX + 64];
+  if (env && *env) {
+    snprintf(home, n, "%s", env);
+    return;
+  }
+  char exe[PATH_MAX];
+  ssize_t len = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (len > 0) {
+    exe[len] = 0;
+    char *slash = strrchr(exe, '/');
+    if (slash) *slash = 0;
+    const char *cands[] = {"/..", "/../..", "/../share/nms"};
+    for (int i = 0; i < 3; i++) {
+      snprintf(probe, sizeof probe, "%s%s/scripts/nms/init.lua", exe, cands[i]);
+      if (file_exists(probe)) {
+        snprintf(probe, sizeof probe, "%s%s", exe, cands[i]);
+        if (!realpath(probe, home)) snprintf(home, n, "%.*s", (int)(n - 1), probe);
+        return;
+      }
+    }
+  }
+  snprintf(home, n, ".");
+}
+
+static int traceback(lua_State *L) {
+  const char *msg = lua_tostring(L, 1);
+  if (!msg) {
+    if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) return 1;
+    msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+  }
+  luaL_traceback(L, L, msg, 1);
+  return 1;
+}
+
+static int docall(lua_State *L, int narg, int nres) {
+  int base = lua_gettop(L) - narg;
+  lua_pushcfunction(L, traceback);
+  lua_insert(L, base);
+  int st = lua_pcall(L, narg, nres, base);
+  lua_remove(L, base);
+  if (st != LUA_OK) {
+    fprintf(stderr, "nms: %s\n", lua_tostring(L, -1));
+    lua_pop(L, 1);
+  }
+  return st;
+}
+
+int nms_host_dostring(lua_State *L, const char *code, const char *name) {
+  if (luaL_loadbuffer(L, code, strlen(code), name) != LUA_OK) {
+    fprintf(stderr, "nms: %s\n", lua_tostring(L, -1));
+    lua_pop(L, 1);
+    return 1;
+  }
+  return docall(L, 0, 0);
+}
+
+static void open_module(lua_State *L, int nms, const char *name, lua_CFunction f) {
+  if (!f) return;
+  lua_pushcfunction(L, f);
+  lua_call(L, 0, 1);
+  lua_setfield(L, nms, name);
+}
+
+static void scenario_name(const char *script, char *out, size_t n) {
+  const char *b = script ? strrchr(script, '/') : NULL;
+  b = b ? b + 1 : (script ? script : "interactive");
+  snprintf(out, n, "%s", b);
+  char *dot = strrchr(out, '.');
+  if (dot && !strcmp(dot, ".lua")) *dot = 0;
+}
+
+lua_State *nms_host_new(const nms_host_opts *o) {
+  lua_State *L = luaL_newstate();
+  if (!L) {
+    fprintf(stderr, "nms: cannot create a Lua state\n");
+    return NULL;
+  }
+  luaL_openlibs(L);
+  char home[PATH_MAX], buf[3 * PATH_MAX];
+  find_home(home, sizeof home);
+
+  /* package.path: the nms library first, then the script's own folder */
+  lua_getglobal(L, "package");
+  snprintf(buf, sizeof buf, "%s/scripts/?.lua;%s/scripts/?/init.lua;./?.lua", home, home);
+  lua_pushstring(L, buf);
+  lua_setfield(L, -2, "path");
+  lua_pop(L, 1);
+
+  lua_newtable(L); /* [nms] */
+  int nms = lua_gettop(L);
+  lua_pushstring(L, NMS_VERSION);
+  lua_setfield(L, nms, "version");
+  lua_pushstring(L, home);
+  lua_setfield(L, nms, "home");
+  char scen[256];
+  scenario_name(o->script, scen, sizeof scen);
+  lua_pushstring(L, scen);
+  lua_setfield(L, nms, "scenario");
+  if (o->script) {
+    lua_pushstring(L, o->script);
+    lua_setfield(L, nms, "script");
+  }
+  if (o->out_dir) {
+    lua_pushstring(L, o->out_dir);
+  } else {
+    lua_pushfstring(L, "out/%s", scen);
+  }
+  lua_setfield(L, nms, "out_dir");
+  lua_pushboolean(L, o->interactive);
+  lua_setfield(L, nms, "interactive");
+
+  /* -D key=value: numbers where the value reads as one, else strings */
+  lua_newtable(L);
+  for (int i = 0; i < o->nparams; i++) {
+    const char *v = o->param_val[i];
+    if (lua_stringtonumber(L, v) == 0) lua_pushstring(L, v);
+    lua_setfield(L, -2, o->param_key[i]);
+  }
+  lua_setfield(L, nms, "params");
+
+  open_module(L, nms, "core", nms_open_sim);
+  open_module(L, nms, "json", nms_open_json);
+  open_module(L, nms, "mtu", nms_open_mtu);
+  open_module(L, nms, "reflex", nms_open_reflex);
+  open_module(L, nms, "render", nms_open_render);
+  open_module(L, nms, "parallel", nms_open_parallel);
+  open_module(L, nms, "actuation", nms_open_actuation);
+
+  /* the global `nms`, also what require("nms") returns */
+  lua_pushvalue(L, nms);
+  lua_setglobal(L, "nms");
+  lua_getglobal(L, "package");
+  lua_getfield(L, -1, "loaded");
+  lua_pushvalue(L, nms);
+  lua_setfield(L, -2, "nms.core_table");
+  lua_pop(L, 3); /* [] */
+
+  /* the Lua half of the library extends the table */
+  snprintf(buf, sizeof buf, "%s/scripts/nms/init.lua", home);
+  if (luaL_loadfile(L, buf) != LUA_OK) {
+    fprintf(stderr, "nms: %s\n", lua_tostring(L, -1));
+    lua_close(L);
+    return NULL;
+  }
+  if (docall(L, 0, 1) != LUA_OK) {
+    lua_close(L);
+    return NULL;
+  }
+  lua_getglobal(L, "package");
+  lua_getfield(L, -1, "loaded");
+  lua_pushvalue(L, -3);
+  lua_setfield(L, -2, "nms");
+  lua_pop(L, 3);
+  return L;
+}
+
+int nms_host_run(lua_State *L, const nms_host_opts *o) {
+  int st = 0;
+  if (o->script) {
+    if (luaL_loadfile(L, o->script) != LUA_OK) {
+      fprintf(stderr, "nms: %s\n", lua_tostring(L, -1));
+      lua_pop(L, 1);
+      return 1;
+    }
+    st = docall(L, 0, 0);
+    if (st == LUA_OK) {
+      /* flush outputs the library still holds (nms.finish is idempotent) */
+      st = nms_host_dostring(L, "if nms.at_exit then nms.at_exit() end", "=at_exit");
+    } else {
+      nms_host_dostring(L, "if nms.at_exit then nms.at_exit(true) end", "=at_exit");
+    }
+  }
+  if (o->interactive) st = nms_repl(L) || st;
+  return st ? 1 : 0;
+}

@@ -1,0 +1,40 @@
+/* The Lua host: a Lua 5.4 state with the `nms` module (C bindings plus the
+ * Lua library in scripts/nms/), script running with tracebacks, -D params. */
+#ifndef NMS_LUA_HOST_H
+#define NMS_LUA_HOST_H
+
+#include <lua.h>
+
+struct nms_sim;
+
+typedef struct nms_host_opts {
+  const char *script;   /* NULL for a bare interactive prompt */
+  const char *out_dir;  /* NULL: out/<scenario> */
+  int nparams;
+  const char *param_key[64], *param_val[64];
+  int interactive;
+} nms_host_opts;
+
+/* Creates the Lua state with `nms` loaded; NULL on failure (message printed). */
+lua_State *nms_host_new(const nms_host_opts *o);
+/* Runs the script (if any); prints "file:line: message" and a traceback on
+ * error. Returns 0 on success. */
+int nms_host_run(lua_State *L, const nms_host_opts *o);
+/* Runs a chunk string with the traceback handler; returns 0 on success. */
+int nms_host_dostring(lua_State *L, const char *code, const char *name);
+/* The interactive prompt (engine/repl.c). */
+int nms_repl(lua_State *L);
+
+/* Binding modules (each pushes one table, put at nms.<name>). */
+int nms_open_sim(lua_State *L);
+int nms_open_mtu(lua_State *L);
+int nms_open_reflex(lua_State *L);
+int nms_open_render(lua_State *L);
+int nms_open_parallel(lua_State *L);
+int nms_open_json(lua_State *L);
+int nms_open_actuation(lua_State *L);
+
+/* Checks that argument idx is a sim; raises a Lua error otherwise. */
+struct nms_sim *nms_lua_checksim(lua_State *L, int idx);
+
+#endif

@@ -1,0 +1,39 @@
+#include "model.h"
+
+#include <string.h>
+
+int nms_model_find_segment(const nms_model *m, const char *name) {
+  for (int i = 0; i < m->nseg; i++)
+    if (!strcmp(m->seg[i].name, name)) return i;
+  return -1;
+}
+
+int nms_model_find_joint(const nms_model *m, const char *name) {
+  for (int i = 0; i < m->njoint; i++)
+    if (!strcmp(m->joint[i].name, name)) return i;
+  return -1;
+}
+
+int nms_model_find_point(const nms_model *m, int seg, const char *name) {
+  for (int i = 0; i < m->seg[seg].npoints; i++)
+    if (!strcmp(m->seg[seg].points[i].name, name)) return i;
+  return -1;
+}
+
+void nms_model_finish(nms_model *m) {
+  m->total_mass = 0;
+  for (int i = 0; i < m->nseg; i++) m->total_mass += m->seg[i].mass;
+  for (int l = 0; l < 2; l++)
+    for (int k = 0; k < 3; k++) m->leg_joint[l][k] = -1;
+  for (int j = 0; j < m->njoint; j++) {
+    const nms_joint_def *jd = &m->joint[j];
+    if (jd->leg >= 0 && jd->kind >= 0) m->leg_joint[jd->leg][jd->kind] = j;
+    /* inertia of b about the pivot: the lighter, distal side of a leg joint */
+    const nms_segment_def *b = &m->seg[jd->b], *a = &m->seg[jd->a];
+    const double *pb = b->points[jd->pb].p, *pa = a->points[jd->pa].p;
+    double db = (pb[0] - b->com[0]) * (pb[0] - b->com[0]) + (pb[1] - b->com[1]) * (pb[1] - b->com[1]);
+    double da = (pa[0] - a->com[0]) * (pa[0] - a->com[0]) + (pa[1] - a->com[1]) * (pa[1] - a->com[1]);
+    double ib = b->inertia + b->mass * db, ia = a->inertia + a->mass * da;
+    m->joint_child_inertia[j] = ib < ia ? ib : ia;
+  }
+}

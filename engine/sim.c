@@ -1,0 +1,620 @@
+/* The ODE world of a planar walker and its fixed-step loop.
+ *
+ * One step: joint torques (script + actuation layer + soft limits) ->
+ * ground contact (forces or ODE contact rows) -> dWorldStep -> planar
+ * projection -> kinematics -> contact latches -> fall and NaN checks. */
+#include "sim.h"
+
+#include <math.h>
+#include <ode/ode.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "actuation.h"
+#include "contact.h"
+#include "ground.h"
+#include "joint_limits.h"
+
+struct nms_sim {
+  nms_model m;
+  nms_state st;
+  nms_kin kin;
+  dWorldID world;
+  dJointGroupID contacts;
+  dSpaceID space;                 /* ODE ground model only */
+  dGeomID ground_geom[NMS_MAX_GROUND];
+  dGeomID point_geom[NMS_MAX_CONTACTS];
+  int nground_geom;
+  dBodyID body[NMS_MAX_SEGMENTS];
+  dJointID hinge[NMS_MAX_JOINTS];
+  dJointID contact_joint[NMS_MAX_CONTACTS];
+  dJointFeedback contact_fb[NMS_MAX_CONTACTS];
+  nms_geyer_ground geyer;
+  struct nms_actuation *act;
+};
+
+static int ode_ready;
+
+static void ode_message(int num, const char *msg, va_list ap) {
+  (void)num;
+  fprintf(stderr, "nms: ODE: ");
+  vfprintf(stderr, msg, ap);
+  fputc('\n', stderr);
+}
+
+static void ode_init_once(void) {
+  if (ode_ready) return;
+  dInitODE2(0);
+  /* ODE's default handlers abort or exit: report and carry on, the step's
+   * NaN check ends a run that went bad */
+  dSetErrorHandler(ode_message);
+  dSetDebugHandler(ode_message);
+  dSetMessageHandler(ode_message);
+  dRandSetSeed(1);
+  ode_ready = 1;
+}
+
+/* ---- small planar helpers ---- */
+
+static void rot(double a, const double p[2], double out[2]) {
+  double c = cos(a), s = sin(a);
+  out[0] = c * p[0] - s * p[1];
+  out[1] = s * p[0] + c * p[1];
+}
+
+static double wrap_pi(double a) {
+  a = fmod(a, 2 * M_PI);
+  if (a > M_PI) a -= 2 * M_PI;
+  if (a <= -M_PI) a += 2 * M_PI;
+  return a;
+}
+
+static double wrap_2pi(double a) {
+  a = fmod(a, 2 * M_PI);
+  if (a < 0) a += 2 * M_PI;
+  return a;
+}
+
+/* a point of segment i relative to its CoM, segment frame */
+static void rel_com(const nms_segment_def *sd, const double p[2], double out[2]) {
+  out[0] = p[0] - sd->com[0];
+  out[1] = p[1] - sd->com[1];
+}
+
+/* ---- kinematics ---- */
+
+static void update_kin(nms_sim *s) {
+  const nms_model *m = &s->m;
+  nms_kin *k = &s->kin;
+  double mx = 0, my = 0, mvx = 0, mvy = 0;
+  for (int i = 0; i < m->nseg; i++) {
+    const dReal *p = dBodyGetPosition(s->body[i]);
+    const dReal *q = dBodyGetQuaternion(s->body[i]);
+    const dReal *v = dBodyGetLinearVel(s->body[i]);
+    const dReal *w = dBodyGetAngularVel(s->body[i]);
+    k->seg_pos[i][0] = p[0];
+    k->seg_pos[i][1] = p[1];
+    k->seg_vel[i][0] = v[0];
+    k->seg_vel[i][1] = v[1];
+    k->seg_angle[i] = wrap_pi(2 * atan2(q[3], q[0]));
+    k->seg_omega[i] = w[2];
+    double mi = m->seg[i].mass;
+    mx += mi * p[0];
+    my += mi * p[1];
+    mvx += mi * v[0];
+    mvy += mi * v[1];
+  }
+  k->com[0] = mx / m->total_mass;
+  k->com[1] = my / m->total_mass;
+  k->com_vel[0] = mvx / m->total_mass;
+  k->com_vel[1] = mvy / m->total_mass;
+  for (int j = 0; j < m->njoint; j++) {
+    const nms_joint_def *jd = &m->joint[j];
+    k->joint_angle[j] = wrap_2pi(jd->offset + k->seg_angle[jd->a] - k->seg_angle[jd->b]);
+    k->joint_rate[j] = k->seg_omega[jd->a] - k->seg_omega[jd->b];
+  }
+  for (int c = 0; c < m->ncontact; c++) {
+    const nms_contact_def *cd = &m->contact[c];
+    nms_sim_point(s, cd->segment, m->seg[cd->segment].points[cd->point].p, k->contact_pos[c],
+                  k->contact_vel[c]);
+  }
+}
+
+void nms_sim_point(const nms_sim *s, int seg, const double local[2], double pos[2],
+                   double vel[2]) {
+  const nms_segment_def *sd = &s->m.seg[seg];
+  double r[2], rw[2];
+  rel_com(sd, local, r);
+  const dReal *p = dBodyGetPosition(s->body[seg]);
+  const dReal *q = dBodyGetQuaternion(s->body[seg]);
+  rot(2 * atan2(q[3], q[0]), r, rw);
+  pos[0] = p[0] + rw[0];
+  pos[1] = p[1] + rw[1];
+  if (vel) {
+    const dReal *v = dBodyGetLinearVel(s->body[seg]);
+    const dReal *w = dBodyGetAngularVel(s->body[seg]);
+    vel[0] = v[0] - w[2] * rw[1];
+    vel[1] = v[1] + w[2] * rw[0];
+  }
+}
+
+/* ---- building ---- */
+
+static int initial_angles(const nms_model *m, double alpha[], char *err, int errlen) {
+  int known[NMS_MAX_SEGMENTS] = {0};
+  alpha[m->init.root_segment] = m->init.root_angle;
+  known[m->init.root_segment] = 1;
+  for (int pass = 0; pass < m->njoint + 1; pass++) {
+    for (int j = 0; j < m->njoint; j++) {
+      const nms_joint_def *jd = &m->joint[j];
+      double phi = m->init.joint_angle[j];
+      if (known[jd->a] && !known[jd->b]) {
+        alpha[jd->b] = jd->offset + alpha[jd->a] - phi;
+        known[jd->b] = 1;
+      } else if (known[jd->b] && !known[jd->a]) {
+        alpha[jd->a] = phi - jd->offset + alpha[jd->b];
+        known[jd->a] = 1;
+      }
+    }
+  }
+  for (int i = 0; i < m->nseg; i++)
+    if (!known[i]) {
+      snprintf(err, (size_t)errlen, "%s: segment '%s' is not connected to the root by joints",
+               m->source, m->seg[i].name);
+      return -1;
+    }
+  return 0;
+}
+
+static int initial_origins(const nms_model *m, const double alpha[], double origin[][2]) {
+  int known[NMS_MAX_SEGMENTS] = {0};
+  int r = m->init.root_segment;
+  double w[2];
+  rot(alpha[r], m->seg[r].points[m->init.root_point].p, w);
+  origin[r][0] = m->init.root_pos[0] - w[0];
+  origin[r][1] = m->init.root_pos[1] - w[1];
+  known[r] = 1;
+  for (int pass = 0; pass < m->njoint + 1; pass++) {
+    for (int j = 0; j < m->njoint; j++) {
+      const nms_joint_def *jd = &m->joint[j];
+      int from, to, pf, pt;
+      if (known[jd->a] && !known[jd->b]) {
+        from = jd->a, to = jd->b, pf = jd->pa, pt = jd->pb;
+      } else if (known[jd->b] && !known[jd->a]) {
+        from = jd->b, to = jd->a, pf = jd->pb, pt = jd->pa;
+      } else {
+        continue;
+      }
+      double a[2], b[2];
+      rot(alpha[from], m->seg[from].points[pf].p, a);
+      rot(alpha[to], m->seg[to].points[pt].p, b);
+      origin[to][0] = origin[from][0] + a[0] - b[0];
+      origin[to][1] = origin[from][1] + a[1] - b[1];
+      known[to] = 1;
+    }
+  }
+  return 0;
+}
+
+static void build_ground_geoms(nms_sim *s) {
+  const nms_ground_def *g = &s->m.ground;
+  s->space = dSimpleSpaceCreate(0);
+  for (int i = 0; i + 1 < g->nvert; i++) {
+    double x0 = g->vert[i][0], y0 = g->vert[i][1], x1 = g->vert[i + 1][0], y1 = g->vert[i + 1][1];
+    if (i == 0) x0 -= 1000, y0 -= 0; /* extend the ends flat-ish far away */
+    if (i + 2 == g->nvert) x1 += 1000;
+    double dx = x1 - x0, dy = y1 - y0, len = sqrt(dx * dx + dy * dy);
+    if (dx <= 0) continue; /* vertical step faces come from the neighbours' box ends */
+    const double thick = 1.0;
+    dGeomID b = dCreateBox(s->space, len, thick, 1.0);
+    double a = atan2(dy, dx);
+    /* box centre half a thickness below the segment's midpoint, along its normal */
+    double cx = 0.5 * (x0 + x1) + sin(a) * thick / 2, cy = 0.5 * (y0 + y1) - cos(a) * thick / 2;
+    dGeomSetPosition(b, cx, cy, 0);
+    dMatrix3 R;
+    dRFromAxisAndAngle(R, 0, 0, 1, a);
+    dGeomSetRotation(b, R);
+    s->ground_geom[s->nground_geom++] = b;
+  }
+  for (int c = 0; c < s->m.ncontact; c++) {
+    const nms_contact_def *cd = &s->m.contact[c];
+    const nms_segment_def *sd = &s->m.seg[cd->segment];
+    double r[2];
+    rel_com(sd, sd->points[cd->point].p, r);
+    dGeomID sp = dCreateSphere(s->space, g->radius);
+    dGeomSetBody(sp, s->body[cd->segment]);
+    dGeomSetOffsetPosition(sp, r[0], r[1], 0);
+    s->point_geom[c] = sp;
+  }
+}
+
+nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen) {
+  ode_init_once();
+  nms_sim *s = calloc(1, sizeof *s);
+  if (!s) {
+    snprintf(err, (size_t)errlen, "out of memory");
+    return NULL;
+  }
+  s->m = *m;
+  m = &s->m;
+  double alpha[NMS_MAX_SEGMENTS], origin[NMS_MAX_SEGMENTS][2];
+  if (initial_angles(m, alpha, err, errlen)) {
+    free(s);
+    return NULL;
+  }
+  initial_origins(m, alpha, origin);
+
+  s->world = dWorldCreate();
+  dWorldSetGravity(s->world, 0, -m->gravity, 0);
+  dWorldSetContactMaxCorrectingVel(s->world, dInfinity);
+  dWorldSetContactSurfaceLayer(s->world, 0);
+  dWorldSetERP(s->world, 0.2);
+  dWorldSetCFM(s->world, 1e-10);
+  s->contacts = dJointGroupCreate(0);
+
+  for (int i = 0; i < m->nseg; i++) {
+    const nms_segment_def *sd = &m->seg[i];
+    dBodyID b = dBodyCreate(s->world);
+    dMass mass;
+    dMassSetZero(&mass);
+    mass.mass = sd->mass;
+    /* planar: only I_zz matters; the others equal it to keep the tensor sane */
+    dMassSetParameters(&mass, sd->mass, 0, 0, 0, sd->inertia, sd->inertia, sd->inertia, 0, 0, 0);
+    dBodySetMass(b, &mass);
+    double c[2];
+    rot(alpha[i], sd->com, c);
+    dBodySetPosition(b, origin[i][0] + c[0], origin[i][1] + c[1], 0);
+    dQuaternion q = {cos(alpha[i] / 2), 0, 0, sin(alpha[i] / 2)};
+    dBodySetQuaternion(b, q);
+    dBodySetLinearVel(b, m->init.vx, m->init.vy, 0);
+    dBodySetAutoDisableFlag(b, 0);
+    dBodySetGyroscopicMode(b, 0);
+    s->body[i] = b;
+    if (m->planar_joints) {
+      dJointID p2 = dJointCreatePlane2D(s->world, 0);
+      dJointAttach(p2, b, 0);
+    }
+  }
+  for (int j = 0; j < m->njoint; j++) {
+    const nms_joint_def *jd = &m->joint[j];
+    dJointID h = dJointCreateHinge(s->world, 0);
+    dJointAttach(h, s->body[jd->a], s->body[jd->b]);
+    double pw[2];
+    rot(alpha[jd->a], m->seg[jd->a].points[jd->pa].p, pw);
+    dJointSetHingeAnchor(h, origin[jd->a][0] + pw[0], origin[jd->a][1] + pw[1], 0);
+    dJointSetHingeAxis(h, 0, 0, 1);
+    s->hinge[j] = h;
+  }
+  nms_geyer_ground_default(m->total_mass, m->gravity, &s->geyer);
+  s->geyer.k_y = m->ground.k_y;
+  s->geyer.v_y_max = m->ground.v_y_max;
+  s->geyer.k_x = m->ground.k_x;
+  s->geyer.v_x_max = m->ground.v_x_max;
+  s->geyer.mu_slide = m->ground.mu_slide;
+  s->geyer.mu_stick = m->ground.mu_stick;
+  s->geyer.v_lim = m->ground.v_lim;
+  if (m->ground.model == NMS_GROUND_ODE) build_ground_geoms(s);
+
+  update_kin(s);
+  for (int c = 0; c < m->ncontact; c++) {
+    double n[2], t[2], depth, sc;
+    nms_ground_probe(&m->ground, s->kin.contact_pos[c], &depth, n, t, &sc);
+    s->st.contact[c].anchor = sc;
+  }
+  return s;
+}
+
+void nms_sim_destroy(nms_sim *s) {
+  if (!s) return;
+  dJointGroupDestroy(s->contacts);
+  if (s->space) {
+    for (int i = 0; i < s->nground_geom; i++) dGeomDestroy(s->ground_geom[i]);
+    for (int c = 0; c < s->m.ncontact; c++) dGeomDestroy(s->point_geom[c]);
+    dSpaceDestroy(s->space);
+  }
+  dWorldDestroy(s->world);
+  free(s);
+}
+
+const nms_model *nms_sim_model(const nms_sim *s) { return &s->m; }
+const nms_state *nms_sim_state(const nms_sim *s) { return &s->st; }
+const nms_kin *nms_sim_kin(const nms_sim *s) { return &s->kin; }
+double nms_sim_time(const nms_sim *s) { return (double)s->st.step * s->m.dt; }
+void nms_sim_set_torque(nms_sim *s, int joint, double torque) {
+  s->st.ext_torque[joint] = torque;
+}
+void nms_sim_set_actuation(nms_sim *s, struct nms_actuation *a) { s->act = a; }
+struct nms_actuation *nms_sim_actuation(const nms_sim *s) { return s->act; }
+double nms_sim_joint_torque(const nms_sim *s, int j) { return s->st.joint_torque[j]; }
+double nms_sim_limit_torque(const nms_sim *s, int j) { return s->st.limit_torque[j]; }
+void nms_sim_contact_force(const nms_sim *s, int c, double f[2], int *touching) {
+  f[0] = s->st.contact[c].f[0];
+  f[1] = s->st.contact[c].f[1];
+  if (touching) *touching = s->st.contact[c].in_contact;
+}
+double nms_sim_ground_height(const nms_sim *s, double x) {
+  return nms_ground_height(&s->m.ground, x);
+}
+
+/* ---- one step ---- */
+
+static void apply_joint_torques(nms_sim *s) {
+  const nms_model *m = &s->m;
+  double tau[NMS_MAX_JOINTS] = {0};
+  if (s->act) nms_actuation_torques(s->act, s, tau);
+  for (int j = 0; j < m->njoint; j++) {
+    const nms_joint_def *jd = &m->joint[j];
+    double phi = s->kin.joint_angle[j], dphi = s->kin.joint_rate[j];
+    double cap = m->limits.implicit_clamp ? m->joint_child_inertia[j] * fabs(dphi) / m->dt
+                                          : INFINITY;
+    double lim = nms_soft_limit_torque(phi, dphi, jd->lim_lo, jd->lim_hi, m->limits.k,
+                                       m->limits.w_max, cap);
+    s->st.limit_torque[j] = lim;
+    double total = tau[j] + s->st.ext_torque[j] + lim;
+    s->st.joint_torque[j] = total;
+    dBodyAddTorque(s->body[jd->a], 0, 0, total);
+    dBodyAddTorque(s->body[jd->b], 0, 0, -total);
+  }
+}
+
+/* Geyer contact. Implicit: the normal and tangential spring-dampers become
+ * ODE contact rows whose ERP/CFM (normal) and motion/slip (tangential) make
+ * the constraint solver evaluate F = k d + c d' at the end of the step;
+ * ODE's friction bound mu F_n is the stick limit. Explicit: the same laws
+ * as forces from the start-of-step state. */
+static void geyer_contacts(nms_sim *s) {
+  const nms_model *m = &s->m;
+  const nms_geyer_ground *g = &s->geyer;
+  double h = m->dt, vb = m->ground.belt_speed;
+  for (int c = 0; c < m->ncontact; c++) {
+    nms_contact_state *cs = &s->st.contact[c];
+    s->contact_joint[c] = 0;
+    if (!cs->in_contact) continue;
+    const double *p = s->kin.contact_pos[c], *v = s->kin.contact_vel[c];
+    double depth, n[2], t[2], sc;
+    nms_ground_probe(&m->ground, p, &depth, n, t, &sc);
+    if (depth < 0) depth = 0;
+    double vn = v[0] * n[0] + v[1] * n[1];           /* + = leaving the ground */
+    double vt = v[0] * t[0] + v[1] * t[1] + vb;       /* relative to the belt (moving -x) */
+    double dx = sc - cs->anchor;
+    dBodyID body = s->body[m->contact[c].segment];
+    if (m->ground.integration == NMS_INTEGRATE_EXPLICIT) {
+      double fn = nms_geyer_normal_force(g, depth, vn);
+      double ft = cs->mode == NMS_STICKING ? nms_geyer_stick_force(g, dx, vt, fn)
+                                           : nms_geyer_slide_force(g, vt, fn);
+      double fx = fn * n[0] + ft * t[0], fy = fn * n[1] + ft * t[1];
+      dBodyAddForceAtPos(body, fx, fy, 0, p[0], p[1], 0);
+      cs->f[0] = fx;
+      cs->f[1] = fy;
+      continue;
+    }
+    dContact ct;
+    memset(&ct, 0, sizeof ct);
+    ct.geom.pos[0] = p[0];
+    ct.geom.pos[1] = p[1];
+    ct.geom.normal[0] = n[0];
+    ct.geom.normal[1] = n[1];
+    ct.geom.depth = depth;
+    double erp, cfm;
+    double cy = g->k_y * depth / g->v_y_max; /* Geyer's damping at this depth */
+    nms_soft_erp_cfm(g->k_y, cy, h, &erp, &cfm);
+    ct.surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1 | dContactFDir1 |
+                      dContactMu2 | dContactMotion1;
+    ct.surface.soft_erp = erp;
+    ct.surface.soft_cfm = cfm;
+    ct.surface.mu2 = 0;
+    ct.fdir1[0] = t[0];
+    ct.fdir1[1] = t[1];
+    if (cs->mode == NMS_STICKING) {
+      /* F_t = -k_x (dx + h v) - c_x v (implicit spring-damper to the anchor) */
+      double cx = g->k_x * fabs(dx) / g->v_x_max;
+      double kk = h * g->k_x + cx;
+      ct.surface.mode |= dContactSlip1;
+      ct.surface.slip1 = 1 / kk;
+      ct.surface.motion1 = -vb - g->k_x * dx / kk;
+      ct.surface.mu = g->mu_stick;
+    } else {
+      /* Coulomb sliding, resolved implicitly: it can stop the point */
+      ct.surface.motion1 = -vb;
+      ct.surface.mu = g->mu_slide;
+    }
+    dJointID jc = dJointCreateContact(s->world, s->contacts, &ct);
+    dJointAttach(jc, body, 0);
+    dJointSetFeedback(jc, &s->contact_fb[c]);
+    s->contact_joint[c] = jc;
+  }
+}
+
+static void ode_contacts(nms_sim *s) {
+  const nms_model *m = &s->m;
+  double erp, cfm;
+  nms_soft_erp_cfm(m->ground.stiffness, m->ground.damping, m->dt, &erp, &cfm);
+  for (int c = 0; c < m->ncontact; c++) {
+    s->contact_joint[c] = 0;
+    s->st.contact[c].f[0] = s->st.contact[c].f[1] = 0;
+    dContactGeom best;
+    int found = 0;
+    for (int i = 0; i < s->nground_geom; i++) {
+      dContactGeom cg[2];
+      int n = dCollide(s->point_geom[c], s->ground_geom[i], 2, cg, sizeof cg[0]);
+      for (int k = 0; k < n; k++)
+        if (!found || cg[k].depth > best.depth) best = cg[k], found = 1;
+    }
+    s->st.contact[c].in_contact = found;
+    if (!found) continue;
+    dContact ct;
+    memset(&ct, 0, sizeof ct);
+    ct.geom = best;
+    ct.surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1 | dContactFDir1 |
+                      dContactMu2 | dContactMotion1;
+    ct.surface.soft_erp = erp;
+    ct.surface.soft_cfm = cfm;
+    ct.surface.mu = m->ground.mu;
+    ct.surface.mu2 = 0;
+    /* tangent in the plane, along +x of the surface */
+    ct.fdir1[0] = best.normal[1];
+    ct.fdir1[1] = -best.normal[0];
+    if (ct.fdir1[0] < 0) ct.fdir1[0] = -ct.fdir1[0], ct.fdir1[1] = -ct.fdir1[1];
+    ct.surface.motion1 = -m->ground.belt_speed;
+    dJointID jc = dJointCreateContact(s->world, s->contacts, &ct);
+    /* dCollide's normal points from the second geom into the first (the foot) */
+    dJointAttach(jc, dGeomGetBody(s->point_geom[c]), 0);
+    dJointSetFeedback(jc, &s->contact_fb[c]);
+    s->contact_joint[c] = jc;
+  }
+}
+
+/* keep every body exactly in the plane: no drift out of z = 0 */
+static void project_planar(nms_sim *s) {
+  for (int i = 0; i < s->m.nseg; i++) {
+    dBodyID b = s->body[i];
+    const dReal *p = dBodyGetPosition(b);
+    const dReal *q = dBodyGetQuaternion(b);
+    const dReal *v = dBodyGetLinearVel(b);
+    const dReal *w = dBodyGetAngularVel(b);
+    double a = 2 * atan2(q[3], q[0]);
+    dQuaternion qq = {cos(a / 2), 0, 0, sin(a / 2)};
+    dBodySetPosition(b, p[0], p[1], 0);
+    dBodySetQuaternion(b, qq);
+    dBodySetLinearVel(b, v[0], v[1], 0);
+    dBodySetAngularVel(b, 0, 0, w[2]);
+  }
+}
+
+static void end_run(nms_sim *s, int status, const char *why) {
+  s->st.status = status;
+  s->st.fall_step = s->st.step;
+  snprintf(s->st.fall_reason, sizeof s->st.fall_reason, "%s", why);
+}
+
+static int finite_state(const nms_sim *s) {
+  for (int i = 0; i < s->m.nseg; i++)
+    if (!isfinite(s->kin.seg_pos[i][0]) || !isfinite(s->kin.seg_pos[i][1]) ||
+        !isfinite(s->kin.seg_angle[i]) || !isfinite(s->kin.seg_vel[i][0]) ||
+        !isfinite(s->kin.seg_vel[i][1]) || !isfinite(s->kin.seg_omega[i]))
+      return 0;
+  return 1;
+}
+
+static void check_fall(nms_sim *s) {
+  const nms_model *m = &s->m;
+  char why[96];
+  if (m->fall.joint_ranges) {
+    for (int j = 0; j < m->njoint; j++) {
+      const nms_joint_def *jd = &m->joint[j];
+      double phi = s->kin.joint_angle[j];
+      if ((!isnan(jd->range_lo) && phi < jd->range_lo) ||
+          (!isnan(jd->range_hi) && phi > jd->range_hi)) {
+        snprintf(why, sizeof why, "joint %s left its range (%.1f deg)", jd->name,
+                 phi * 180 / M_PI);
+        end_run(s, NMS_FELL, why);
+        return;
+      }
+    }
+  }
+  if (!isnan(m->fall.com_min_y) && s->kin.com[1] < m->fall.com_min_y) {
+    snprintf(why, sizeof why, "centre of mass below %.2f m", m->fall.com_min_y);
+    end_run(s, NMS_FELL, why);
+    return;
+  }
+  if (!isnan(m->fall.hat_vx_min) && m->fall.hat_segment >= 0 &&
+      s->kin.seg_vel[m->fall.hat_segment][0] < m->fall.hat_vx_min) {
+    snprintf(why, sizeof why, "trunk forward velocity below %.2f m/s", m->fall.hat_vx_min);
+    end_run(s, NMS_FELL, why);
+  }
+}
+
+static void update_contacts_after_step(nms_sim *s) {
+  const nms_model *m = &s->m;
+  for (int c = 0; c < m->ncontact; c++) {
+    nms_contact_state *cs = &s->st.contact[c];
+    double depth, n[2], t[2], sc;
+    nms_ground_probe(&m->ground, s->kin.contact_pos[c], &depth, n, t, &sc);
+    double fn = 0, ft = 0;
+    if (s->contact_joint[c]) {
+      const dJointFeedback *fb = &s->contact_fb[c];
+      cs->f[0] = fb->f1[0];
+      cs->f[1] = fb->f1[1];
+    } else if (m->ground.integration != NMS_INTEGRATE_EXPLICIT ||
+               m->ground.model == NMS_GROUND_ODE || !cs->in_contact) {
+      cs->f[0] = cs->f[1] = 0;
+    }
+    fn = cs->f[0] * n[0] + cs->f[1] * n[1];
+    ft = cs->f[0] * t[0] + cs->f[1] * t[1];
+    if (m->ground.model == NMS_GROUND_GEYER) {
+      const double *v = s->kin.contact_vel[c];
+      double vt = v[0] * t[0] + v[1] * t[1] + m->ground.belt_speed;
+      if (cs->in_contact) cs->anchor -= m->ground.belt_speed * m->dt; /* anchor rides the belt */
+      nms_geyer_latch(&s->geyer, cs, depth >= 0, sc, vt, ft, fn);
+    }
+  }
+}
+
+int nms_sim_step(nms_sim *s) {
+  if (s->st.status != NMS_RUNNING) return 1;
+  const nms_model *m = &s->m;
+  apply_joint_torques(s);
+  if (m->ground.model == NMS_GROUND_GEYER)
+    geyer_contacts(s);
+  else
+    ode_contacts(s);
+  if (!dWorldStep(s->world, m->dt)) {
+    dJointGroupEmpty(s->contacts);
+    end_run(s, NMS_DIVERGED, "ODE step failed (out of memory)");
+    return 1;
+  }
+  dJointGroupEmpty(s->contacts);
+  project_planar(s);
+  s->st.step++;
+  s->st.belt_pos += m->ground.belt_speed * m->dt;
+  update_kin(s);
+  update_contacts_after_step(s);
+  if (s->act) nms_actuation_after_step(s->act, s);
+  if (!finite_state(s)) {
+    end_run(s, NMS_DIVERGED, "non-finite state (NaN or Inf)");
+    return 1;
+  }
+  check_fall(s);
+  return s->st.status != NMS_RUNNING;
+}
+
+/* ---- save, restore, hash ---- */
+
+void nms_sim_save(const nms_sim *s, nms_snapshot *out) {
+  memset(out, 0, sizeof *out);
+  out->state = s->st;
+  for (int i = 0; i < s->m.nseg; i++) {
+    nms_body_state *b = &out->body[i];
+    memcpy(b->pos, dBodyGetPosition(s->body[i]), sizeof b->pos);
+    memcpy(b->quat, dBodyGetQuaternion(s->body[i]), sizeof b->quat);
+    memcpy(b->vel, dBodyGetLinearVel(s->body[i]), sizeof b->vel);
+    memcpy(b->avel, dBodyGetAngularVel(s->body[i]), sizeof b->avel);
+  }
+}
+
+void nms_sim_restore(nms_sim *s, const nms_snapshot *in) {
+  s->st = in->state;
+  for (int i = 0; i < s->m.nseg; i++) {
+    const nms_body_state *b = &in->body[i];
+    dBodySetPosition(s->body[i], b->pos[0], b->pos[1], b->pos[2]);
+    dBodySetQuaternion(s->body[i], b->quat);
+    dBodySetLinearVel(s->body[i], b->vel[0], b->vel[1], b->vel[2]);
+    dBodySetAngularVel(s->body[i], b->avel[0], b->avel[1], b->avel[2]);
+    dBodySetForce(s->body[i], 0, 0, 0);
+    dBodySetTorque(s->body[i], 0, 0, 0);
+  }
+  update_kin(s);
+}
+
+uint64_t nms_sim_hash(const nms_sim *s) {
+  static nms_snapshot snap; /* large; hashing is not re-entrant anyway */
+  nms_sim_save(s, &snap);
+  const unsigned char *p = (const unsigned char *)&snap;
+  uint64_t h = 1469598103934665603ull;
+  for (size_t i = 0; i < sizeof snap; i++) {
+    h ^= p[i];
+    h *= 1099511628211ull;
+  }
+  return h;
+}

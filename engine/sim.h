@@ -1,0 +1,70 @@
+/* A running simulation: an ODE world built from a constant nms_model, the
+ * plain-data state that a step advances, and derived kinematics. The sim
+ * owns its ODE objects; nothing here allocates once built. Not thread-safe:
+ * ODE's global state is initialised once per process (nms_sim_create). */
+#ifndef NMS_SIM_H
+#define NMS_SIM_H
+
+#include <stdint.h>
+
+#include "model.h"
+#include "state.h"
+
+typedef struct nms_sim nms_sim;
+struct nmv_figure;
+struct nms_actuation;
+
+/* Kinematics derived from the bodies after every step (world frame). */
+typedef struct nms_kin {
+  double seg_pos[NMS_MAX_SEGMENTS][2];   /* CoM, m */
+  double seg_vel[NMS_MAX_SEGMENTS][2];   /* CoM velocity, m/s */
+  double seg_angle[NMS_MAX_SEGMENTS];    /* alpha, rad, CCW from +x, unwrapped to (-pi, pi] */
+  double seg_omega[NMS_MAX_SEGMENTS];    /* rad/s */
+  double joint_angle[NMS_MAX_JOINTS];    /* Geyer inner angle in [0, 2 pi) */
+  double joint_rate[NMS_MAX_JOINTS];     /* rad/s */
+  double com[2], com_vel[2];
+  double contact_pos[NMS_MAX_CONTACTS][2];
+  double contact_vel[NMS_MAX_CONTACTS][2];
+} nms_kin;
+
+/* Builds the ODE world at the model's initial state. Returns NULL and a
+ * message in err on failure. The model is copied. */
+nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen);
+void nms_sim_destroy(nms_sim *s);
+
+const nms_model *nms_sim_model(const nms_sim *s);
+const nms_state *nms_sim_state(const nms_sim *s);
+const nms_kin *nms_sim_kin(const nms_sim *s);
+double nms_sim_time(const nms_sim *s); /* step * dt, s */
+
+/* Advances one fixed step. Returns 0, or 1 once the run has ended (fall or
+ * a non-finite state; see the state's fall fields). */
+int nms_sim_step(nms_sim *s);
+
+/* External joint torque (N m, increases the angle) held until changed. */
+void nms_sim_set_torque(nms_sim *s, int joint, double torque);
+
+/* Attaches the muscle/spring/neural layer (NULL to detach). Not owned. */
+void nms_sim_set_actuation(nms_sim *s, struct nms_actuation *a);
+struct nms_actuation *nms_sim_actuation(const nms_sim *s);
+
+/* Whole state as plain bytes: bodies, latches, muscles, counters. */
+void nms_sim_save(const nms_sim *s, nms_snapshot *out);
+void nms_sim_restore(nms_sim *s, const nms_snapshot *in);
+/* 64-bit FNV-1a hash of the saved state, printed as 16 hex digits. */
+uint64_t nms_sim_hash(const nms_sim *s);
+
+/* World position and velocity of a named point of a segment. */
+void nms_sim_point(const nms_sim *s, int seg, const double local[2], double pos[2], double vel[2]);
+/* Total joint torque of the last step, split into its parts (N m). */
+double nms_sim_joint_torque(const nms_sim *s, int joint);
+double nms_sim_limit_torque(const nms_sim *s, int joint);
+/* Ground force on a contact point at the last step (world, N) and whether it touches. */
+void nms_sim_contact_force(const nms_sim *s, int c, double f[2], int *touching);
+/* Ground height under x (m), for drawing and tests. */
+double nms_sim_ground_height(const nms_sim *s, double x);
+
+/* The current pose as a GL-free figure (render/figure.h). */
+int nms_sim_fill_figure(const nms_sim *s, struct nmv_figure *fig);
+
+#endif

@@ -1,0 +1,33 @@
+#!/bin/sh
+# Runs the C unit tests and every Lua scenario test through the real nms
+# binary; sums their "N passed, N failed" lines into one last line.
+# NMS_QUICK=1 skips tests marked slow (used by check-asan).
+BUILD=${1:-build}
+P=0; F=0
+tally() { # $1 = log file, $2 = label, $3 = exit code
+  line=$(grep -E '^[0-9]+ passed, [0-9]+ failed' "$1" | tail -n 1)
+  if [ -z "$line" ]; then
+    echo "FAIL $2 (no result line, exit $3)"; tail -n 20 "$1"; F=$((F + 1)); return
+  fi
+  p=$(echo "$line" | cut -d' ' -f1); f=$(echo "$line" | cut -d' ' -f3)
+  if [ "$3" -ne 0 ] && [ "$f" -eq 0 ]; then f=1; echo "FAIL $2 (exit $3)"; tail -n 20 "$1"; fi
+  P=$((P + p)); F=$((F + f))
+}
+mkdir -p out/tests
+log=out/tests/unit.log
+"$BUILD/nms_test" > "$log" 2>&1; rc=$?
+grep -E '^(FAIL|  )' "$log"
+tally "$log" unit $rc
+echo "unit: $(tail -n 1 "$log")"
+for t in tests/lua/test_*.lua; do
+  [ -f "$t" ] || continue
+  name=$(basename "$t" .lua)
+  if [ -n "$NMS_QUICK" ] && grep -q '^-- slow' "$t"; then continue; fi
+  log=out/tests/$name.log
+  "$BUILD/nms" run "$t" -o "out/tests/$name" > "$log" 2>&1; rc=$?
+  grep -E '^(FAIL|  )' "$log"
+  tally "$log" "$name" $rc
+  echo "$name: $(grep -E '^[0-9]+ passed' "$log" | tail -n 1)"
+done
+echo "$P passed, $F failed"
+[ "$F" -eq 0 ]
