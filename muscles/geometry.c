@@ -38,38 +38,38 @@ void nmm_geometry_default(nmm_muscle m, nmm_geometry *g) {
   /* geyer2010.md table 3.1 (r0 m, phi_max deg, phi_ref deg, rho) with the
    * torque signs of table 3.2 */
   switch (m) {
-  case NMM_SOL:
-    g->n = 1;
-    g->a[0] = att(A, COS, 0.05, 110, 80, 0.5, +1);
-    break;
-  case NMM_TA:
-    g->n = 1;
-    g->a[0] = att(A, COS, 0.04, 80, 110, 0.7, -1);
-    break;
-  case NMM_GAS:
-    g->n = 2;
-    g->a[0] = att(A, COS, 0.05, 110, 80, 0.7, +1);
-    g->a[1] = att(K, COS, 0.05, 140, 165, 0.7, -1);
-    break;
-  case NMM_VAS:
-    g->n = 1;
-    g->a[0] = att(K, COS, 0.06, 165, 125, 0.7, +1);
-    break;
-  case NMM_HAM:
-    g->n = 2;
-    g->a[0] = att(K, COS, 0.05, 180, 180, 0.7, -1);
-    g->a[1] = att(H, CON, 0.08, 0, 155, 0.7, +1);
-    break;
-  case NMM_GLU:
-    g->n = 1;
-    g->a[0] = att(H, CON, 0.10, 0, 150, 0.5, +1);
-    break;
-  case NMM_HFL:
-    g->n = 1;
-    g->a[0] = att(H, CON, 0.10, 0, 180, 0.5, -1);
-    break;
-  default:
-    break;
+    case NMM_SOL:
+      g->n = 1;
+      g->a[0] = att(A, COS, 0.05, 110, 80, 0.5, +1);
+      break;
+    case NMM_TA:
+      g->n = 1;
+      g->a[0] = att(A, COS, 0.04, 80, 110, 0.7, -1);
+      break;
+    case NMM_GAS:
+      g->n = 2;
+      g->a[0] = att(A, COS, 0.05, 110, 80, 0.7, +1);
+      g->a[1] = att(K, COS, 0.05, 140, 165, 0.7, -1);
+      break;
+    case NMM_VAS:
+      g->n = 1;
+      g->a[0] = att(K, COS, 0.06, 165, 125, 0.7, +1);
+      break;
+    case NMM_HAM:
+      g->n = 2;
+      g->a[0] = att(K, COS, 0.05, 180, 180, 0.7, -1);
+      g->a[1] = att(H, CON, 0.08, 0, 155, 0.7, +1);
+      break;
+    case NMM_GLU:
+      g->n = 1;
+      g->a[0] = att(H, CON, 0.10, 0, 150, 0.5, +1);
+      break;
+    case NMM_HFL:
+      g->n = 1;
+      g->a[0] = att(H, CON, 0.10, 0, 180, 0.5, -1);
+      break;
+    default:
+      break;
   }
 }
 

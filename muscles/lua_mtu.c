@@ -101,10 +101,10 @@ void nms_lua_read_mtu_params(lua_State *L, int table_idx, nmm_mtu_params *p) {
   struct {
     const char *name;
     double *field;
-  } pos[] = {{"F_max", &p->F_max},     {"l_opt", &p->l_opt},   {"v_max", &p->v_max},
-             {"l_slack", &p->l_slack}, {"tau", &p->tau},       {"w", &p->w},
-             {"K", &p->K},             {"eps_ref", &p->eps_ref}, {"eps_pe", &p->eps_pe},
-             {"eps_be", &p->eps_be}};
+  } pos[] = {
+      {"F_max", &p->F_max},   {"l_opt", &p->l_opt},  {"v_max", &p->v_max}, {"l_slack", &p->l_slack},
+      {"tau", &p->tau},       {"w", &p->w},          {"K", &p->K},         {"eps_ref", &p->eps_ref},
+      {"eps_pe", &p->eps_pe}, {"eps_be", &p->eps_be}};
   for (size_t i = 0; i < sizeof pos / sizeof pos[0]; i++)
     if (opt_number(L, t, pos[i].name, pos[i].field)) check_positive(L, pos[i].name, *pos[i].field);
 
@@ -137,7 +137,7 @@ static void read_angles(lua_State *L, int t, double phi[3]) {
 }
 
 static void set_num(lua_State *L, const char *k, double v) {
-  lua_pushnumber(L, v);  /* [..., t, v] */
+  lua_pushnumber(L, v);   /* [..., t, v] */
   lua_setfield(L, -2, k); /* [..., t] */
 }
 
@@ -315,7 +315,8 @@ static int l_cable_force(lua_State *L) {
   if (lua_getfield(L, 1, "joints") != LUA_TTABLE) /* [cable, ang, joints] */
     return luaL_error(L, "field 'joints': expected a table of 1 or 2 {joint=, r=, theta0_deg=}");
   c.n = (int)luaL_len(L, -1);
-  if (c.n < 1 || c.n > 2) return luaL_error(L, "field 'joints': expected 1 or 2 entries, got %d", c.n);
+  if (c.n < 1 || c.n > 2)
+    return luaL_error(L, "field 'joints': expected 1 or 2 entries, got %d", c.n);
   for (int j = 0; j < c.n; j++) {
     if (lua_rawgeti(L, -1, j + 1) != LUA_TTABLE) /* [cable, ang, joints, jt] */
       return luaL_error(L, "field 'joints[%d]': expected a table", j + 1);
@@ -326,7 +327,8 @@ static int l_cable_force(lua_State *L) {
     for (int i = 0; jn && joint_names[i]; i++)
       if (strcmp(jn, joint_names[i]) == 0) c.joint[j] = i;
     if (c.joint[j] < 0)
-      return luaL_error(L, "field 'joints[%d].joint': expected \"ankle\", \"knee\" or \"hip\"", j + 1);
+      return luaL_error(L, "field 'joints[%d].joint': expected \"ankle\", \"knee\" or \"hip\"",
+                        j + 1);
     lua_pop(L, 1); /* [.., jt] */
     c.r[j] = req_number(L, jt, "r");
     c.theta0[j] = req_number(L, jt, "theta0_deg") * DEG;
@@ -342,7 +344,7 @@ static int l_cable_force(lua_State *L) {
 
   double F = nmm_cable_force(&c, theta);
   nmm_cable_torques(&c, theta, F, tau);
-  lua_pushnumber(L, F);      /* [cable, ang, F] */
+  lua_pushnumber(L, F);     /* [cable, ang, F] */
   lua_createtable(L, 0, 3); /* [cable, ang, F, tau] */
   for (int j = 0; j < 3; j++) set_num(L, joint_names[j], tau[j]);
   return 2;
@@ -350,14 +352,10 @@ static int l_cable_force(lua_State *L) {
 
 int nms_open_mtu(lua_State *L) {
   static const luaL_Reg funcs[] = {
-      {"params", l_params},
-      {"eval", l_eval},
-      {"length", l_length},
-      {"lever", l_lever},
-      {"energy", l_energy},
-      {"spring_force", l_spring_force},
-      {"cable_force", l_cable_force},
-      {NULL, NULL},
+      {"params", l_params},           {"eval", l_eval},
+      {"length", l_length},           {"lever", l_lever},
+      {"energy", l_energy},           {"spring_force", l_spring_force},
+      {"cable_force", l_cable_force}, {NULL, NULL},
   };
   luaL_newlib(L, funcs); /* [mtu] */
   return 1;

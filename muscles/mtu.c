@@ -108,7 +108,7 @@ double nmm_fl(const nmm_mtu_params *p, double lambda) {
   return exp(log(c) * x * x * x);
 }
 
-/* Geyer & Herr 2010 eq. f_pe (geyer2010.md 5.3, [SL] PE block): ((lambda-1)/eps_pe)^2, lambda > 1 */
+/* Geyer & Herr 2010 eq. f_pe (geyer2010.md 5.3, [SL]): ((lambda-1)/eps_pe)^2, lambda > 1 */
 double nmm_fpe(const nmm_mtu_params *p, double lambda) {
   double eps_pe = p->eps_pe;
   if (lambda <= 1.0) return 0.0;
@@ -208,7 +208,8 @@ void nmm_mtu_init_state(const nmm_mtu_params *p, double lmtu, double act0, nmm_m
 
 /* One backward-Euler step of l_ce at fixed activation act: solves
  * x = lce0 + h v_ce(act, x, lmtu) inside its guaranteed bracket (see the top). */
-static double implicit_lce(const nmm_mtu_params *p, double act, double lce0, double lmtu, double h) {
+static double implicit_lce(const nmm_mtu_params *p, double act, double lce0, double lmtu,
+                           double h) {
   double V = p->v_max * p->l_opt;
   double vc = p->v_clamp > 1.0 ? p->v_clamp : 1.0;
   double tol = 1e-13 * p->l_opt;

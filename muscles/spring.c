@@ -15,7 +15,6 @@
  *   the robot's, so map them onto r[j] and theta0[j] when building a cable. */
 #include "spring.h"
 
-
 /* seed paper, MTU replacement: F_s = k (l_mtu - l0) when stretched */
 double nmm_linear_spring_force(double k, double l0, double lmtu) {
   double x = lmtu - l0;

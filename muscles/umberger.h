@@ -8,11 +8,11 @@
 
 /* Parameters of the energy model for one muscle. */
 typedef struct nmm_umberger_params {
-  double pct_ft;    /* fast-twitch fibre percentage, 0..100 */
-  double sigma;     /* specific tension [Pa], 0.25e6 */
-  double rho;       /* muscle density [kg/m^3], 1059.7 */
-  double s_aerobic; /* aerobic scale S, 1.5 (1.0 anaerobic) */
-  double vmax_ft;   /* fast-twitch maximum shortening velocity [l_opt/s] */
+  double pct_ft;        /* fast-twitch fibre percentage, 0..100 */
+  double sigma;         /* specific tension [Pa], 0.25e6 */
+  double rho;           /* muscle density [kg/m^3], 1059.7 */
+  double s_aerobic;     /* aerobic scale S, 1.5 (1.0 anaerobic) */
+  double vmax_ft;       /* fast-twitch maximum shortening velocity [l_opt/s] */
   double vmax_st_ratio; /* v_max,ST = vmax_ft / vmax_st_ratio, 2.5 [OSIM, SCONE] */
   /* 1: Umberger 2003 (negative CE work counted, alpha_L = 4 alpha_ST);
    * 0: Umberger 2010 (work rate >= 0, alpha_L = 0.3 alpha_ST). */

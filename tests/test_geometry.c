@@ -2,12 +2,12 @@
  * the initial CE lengths listed there for the posture of 2.4, the sign table,
  * and a one-joint system (SOL on an ankle lever) settling at its static
  * equilibrium. */
+#include <math.h>
+#include <stdio.h>
+
 #include "geometry.h"
 #include "mtu.h"
 #include "test.h"
-
-#include <math.h>
-#include <stdio.h>
 
 #define DEG (3.14159265358979323846 / 180.0)
 
@@ -142,8 +142,8 @@ NMT_TEST(geometry_sign_table) {
 
 /* static equilibrium of SOL on the ankle: for a given phi, l_ce on the
  * ascending limb from f_se + f_be = A f_l + f_pe (v = 0), by bisection */
-static double sol_static_force(const nmm_mtu_params *p, const nmm_geometry *g, double A,
-                               double phi, double *lam) {
+static double sol_static_force(const nmm_mtu_params *p, const nmm_geometry *g, double A, double phi,
+                               double *lam) {
   double ph[3] = {phi, 0, 0};
   double lmtu = nmm_geometry_length(g, p->l_opt + p->l_slack, ph);
   double lo = (1.0 - p->w) * p->l_opt, hi = fmin(p->l_opt, lmtu - p->l_slack);

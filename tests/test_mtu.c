@@ -1,11 +1,11 @@
 /* Tests of muscles/mtu.c: the Geyer 2010 force laws (geyer2010.md 5.1-5.3), the
  * static evaluation and the stability/accuracy of nmm_mtu_step (5.5). */
-#include "mtu.h"
-#include "test.h"
-
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "mtu.h"
+#include "test.h"
 
 NMT_TEST(mtu_names) {
   /* project muscle order: SOL, TA, GAS, VAS, HAM, GLU, HFL (CONVENTIONS.md) */
@@ -328,14 +328,16 @@ NMT_TEST(mtu_lua_binding) {
   const char *chunk =
       "local p = mtu.params('SOL')\n"
       "assert(p.F_max == 4000 and p.l_opt == 0.04 and p.v_max == 6 and p.l_slack == 0.26)\n"
-      "assert(math.abs(p.l0 - 0.30) < 1e-15 and p.fv_inverse == 'geyer' and p.pe_mode == 'scaled')\n"
+      "assert(math.abs(p.l0 - 0.30) < 1e-15 and p.fv_inverse == 'geyer' and p.pe_mode == "
+      "'scaled')\n"
       "assert(math.abs(p.mass - 0.678208) < 1e-6 and math.abs(p.pct_ft - 19.7) < 1e-12)\n"
       "local g = p.geometry[1]\n"
       "assert(#p.geometry == 1 and g.joint == 'ankle' and g.law == 'cos' and g.r0 == 0.05)\n"
       "assert(math.abs(g.phi_max_deg - 110) < 1e-12 and math.abs(g.phi_ref_deg - 80) < 1e-12)\n"
       "assert(g.rho == 0.5 and g.sign == 1)\n"
       "local h = mtu.params('HAM').geometry\n"
-      "assert(#h == 2 and h[2].joint == 'hip' and h[2].law == 'const' and h[2].phi_max_deg == nil)\n"
+      "assert(#h == 2 and h[2].joint == 'hip' and h[2].law == 'const' and h[2].phi_max_deg == "
+      "nil)\n"
       "local e = mtu.eval('SOL', {act = 1, lce = 0.04, lmtu = 0.04 + 0.26 * 1.04})\n"
       "assert(math.abs(e.F - 4000) < 1e-8 and math.abs(e.vce) < 1e-12 and e.fl == 1)\n"
       "local e2 = mtu.eval('SOL', {act = 1, lce = 0.04, lmtu = 0.04 + 0.26 * 1.04, F_max = 2000})\n"
@@ -350,7 +352,8 @@ NMT_TEST(mtu_lua_binding) {
       "assert(en.am == 0 and math.abs(en.total - 0.31791) < 1e-9)\n"
       "assert(mtu.spring_force(60000, 0.44, 0.45) == 60000 * (0.45 - 0.44))\n"
       "assert(mtu.spring_force(60000, 0.44, 0.43) == 0)\n"
-      "local F, tau = mtu.cable_force({k = 1000, joints = {{joint = 'ankle', r = -0.01, theta0_deg = 90}}},\n"
+      "local F, tau = mtu.cable_force({k = 1000, joints = {{joint = 'ankle', r = -0.01, theta0_deg "
+      "= 90}}},\n"
       "                               {ankle = 90 - 180 / math.pi})\n"
       "assert(math.abs(F - 10) < 1e-12 and math.abs(tau.ankle - 0.1) < 1e-12 and tau.knee == 0)\n";
   CHECK(run_lua(chunk, msg, sizeof msg));
@@ -359,21 +362,25 @@ NMT_TEST(mtu_lua_binding) {
   /* errors name the field or the bad muscle */
   CHECK(!run_lua("mtu.params('QUAD')", msg, sizeof msg));
   CHECK(strstr(msg, "QUAD") && strstr(msg, "SOL, TA, GAS, VAS, HAM, GLU, HFL"));
-  CHECK(!run_lua("mtu.eval('SOL', {act = 1, lce = 0.04, lmtu = 0.3, F_max = -1})", msg, sizeof msg));
+  CHECK(
+      !run_lua("mtu.eval('SOL', {act = 1, lce = 0.04, lmtu = 0.3, F_max = -1})", msg, sizeof msg));
   CHECK(strstr(msg, "F_max") != NULL);
   CHECK(!run_lua("mtu.eval('SOL', {act = 1, lce = 0.04, lmtu = 0.3, tau = 0/0})", msg, sizeof msg));
   CHECK(strstr(msg, "tau") != NULL);
-  CHECK(!run_lua("mtu.eval('SOL', {act = 1, lce = 0.04, lmtu = 0.3, l_opt = 'x'})", msg, sizeof msg));
+  CHECK(
+      !run_lua("mtu.eval('SOL', {act = 1, lce = 0.04, lmtu = 0.3, l_opt = 'x'})", msg, sizeof msg));
   CHECK(strstr(msg, "l_opt") != NULL);
-  CHECK(!run_lua("mtu.eval('SOL', {act = 1, lce = 0.04, lmtu = 0.3, fv_inverse = 'x'})", msg, sizeof msg));
+  CHECK(!run_lua("mtu.eval('SOL', {act = 1, lce = 0.04, lmtu = 0.3, fv_inverse = 'x'})", msg,
+                 sizeof msg));
   CHECK(strstr(msg, "fv_inverse") != NULL);
   CHECK(!run_lua("mtu.eval('SOL', {act = 1, lmtu = 0.3})", msg, sizeof msg));
   CHECK(strstr(msg, "lce") != NULL);
   CHECK(!run_lua("mtu.length('GAS', {ankle = 90})", msg, sizeof msg));
   CHECK(strstr(msg, "knee") != NULL);
-  CHECK(run_lua("assert(mtu.eval('SOL', {act=1, lce=0.04, lmtu=0.3, fv_inverse='song',"
-                " pe_mode='subtracted', substeps=2}).F == 0)",
-                msg, sizeof msg));
+  CHECK(
+      run_lua("assert(mtu.eval('SOL', {act=1, lce=0.04, lmtu=0.3, fv_inverse='song',"
+              " pe_mode='subtracted', substeps=2}).F == 0)",
+              msg, sizeof msg));
 }
 
 NMT_TEST(mtu_lua_read_params_c_api) {

@@ -1,11 +1,11 @@
 /* Tests of muscles/spring.c: the seed paper's linear MTU-replacement springs
  * and the robot's cable springs (force, torque sign, energy conservation). */
+#include <math.h>
+#include <stdio.h>
+
 #include "geometry.h"
 #include "spring.h"
 #include "test.h"
-
-#include <math.h>
-#include <stdio.h>
 
 #define DEG (3.14159265358979323846 / 180.0)
 

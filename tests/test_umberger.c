@@ -1,10 +1,10 @@
 /* Tests of muscles/umberger.c: muscle masses (geyer2010.md 9.2) and the
  * Umberger 2003/2010 rates (9.3-9.4) against hand calculations. */
+#include <math.h>
+
 #include "mtu.h"
 #include "test.h"
 #include "umberger.h"
-
-#include <math.h>
 
 NMT_TEST(umberger_masses_and_defaults) {
   /* 9.2: m = F_max/0.25e6 * 1059.7 * l_opt, e.g. SOL 4000/0.25e6 = 0.016 m^2,
