@@ -1,15 +1,312 @@
-/* TEMPORARY: no actuation layer yet; replaced by the muscle integration. */
+/* The actuation layer: each step, sensors -> reflex stimulations -> Hill
+ * MTUs (or replacing springs) -> joint torques; servos driven by a CPG and
+ * cable springs for the robot; Umberger energy after the step. */
 #include "actuation.h"
 
-void nms_actuation_torques(nms_actuation *a, struct nms_sim *s, double tau[NMS_MAX_JOINTS]) {
-  (void)a, (void)s, (void)tau;
+#include <lauxlib.h>
+#include <lua.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "sim.h"
+
+void nms_actuation_default(nms_actuation *a) {
+  memset(a, 0, sizeof *a);
+  a->muscles = 1;
+  a->reflex = 1;
+  nmn_gains_default(&a->gains);
+  a->predicate_ref = LUA_NOREF;
+  for (int l = 0; l < 2; l++)
+    for (int m = 0; m < NMM_MUSCLE_COUNT; m++) {
+      nms_mtu_def *d = &a->mtu[l][m];
+      d->present = 1;
+      d->mode = NMS_MTU_HILL;
+      nmm_mtu_default_params((nmm_muscle)m, &d->p);
+      nmm_geometry_default((nmm_muscle)m, &d->g);
+      nmm_umberger_default_params((nmm_muscle)m, &d->up);
+      nmm_spring_default_paper((nmm_muscle)m, &d->k, &d->l0);
+      d->engage = NMS_ENGAGE_PAPER;
+      d->after_steps = 0;
+    }
+  for (int i = 0; i < 8; i++) a->servo[i].joint = -1;
 }
-void nms_actuation_after_step(nms_actuation *a, struct nms_sim *s) { (void)a, (void)s; }
-void nms_actuation_bind(nms_actuation *a, struct nms_sim *s) { (void)a, (void)s; }
-int nms_actuation_columns(const nms_actuation *a, const char **names, int max) {
-  (void)a, (void)names, (void)max;
+
+/* joint angles of a leg in muscle-layer order (ankle, knee, hip) */
+static void leg_angles(const nms_actuation *a, const nms_kin *k, int leg, double phi[3]) {
+  for (int j = 0; j < 3; j++) {
+    int sj = a->joint_of[leg][j];
+    phi[j] = sj >= 0 ? k->joint_angle[sj] : M_PI;
+  }
+}
+
+static void leg_contacts(const nms_model *m, const nms_state *st, int leg, int *any, int *heel,
+                         int *ball, double *fy) {
+  *any = *heel = *ball = 0;
+  *fy = 0;
+  for (int c = 0; c < m->ncontact; c++) {
+    if (m->contact[c].leg != leg) continue;
+    int t = st->contact[c].in_contact;
+    if (t) {
+      *any = 1;
+      if (m->contact[c].heel) *heel = 1;
+      else *ball = 1;
+    }
+    *fy += st->contact[c].f[1];
+  }
+}
+
+void nms_actuation_bind(nms_actuation *a, nms_sim *s) {
+  const nms_model *m = nms_sim_model(s);
+  nms_state *st = nms_sim_state_mut(s);
+  nms_act_state *as = &st->act;
+  const nms_kin *k = nms_sim_kin(s);
+  memset(as, 0, sizeof *as);
+  a->dt = m->dt;
+  a->hat_segment = m->fall.hat_segment;
+  for (int l = 0; l < 2; l++)
+    for (int j = 0; j < 3; j++) a->joint_of[l][j] = m->leg_joint[l][j];
+  double F_max[7], l_opt[7];
+  for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
+    F_max[mu] = a->mtu[0][mu].p.F_max;
+    l_opt[mu] = a->mtu[0][mu].p.l_opt;
+  }
+  double hat_mass = a->hat_segment >= 0 ? m->seg[a->hat_segment].mass : m->total_mass;
+  nmn_reflex_init(&as->reflex, &a->gains, F_max, l_opt, m->total_mass * m->gravity,
+                  hat_mass * m->gravity, m->dt);
+  for (int l = 0; l < 2; l++) {
+    double phi[3];
+    leg_angles(a, k, l, phi);
+    for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
+      nms_mtu_def *d = &a->mtu[l][mu];
+      d->mass = nmm_muscle_mass(d->p.F_max, d->p.l_opt, &d->up);
+      double lm = nmm_geometry_length(&d->g, d->p.l_opt + d->p.l_slack, phi);
+      as->lmtu[l][mu] = lm;
+      /* Geyer [SL]: A = preA = 0.01, tendon exactly slack */
+      nmm_mtu_init_state(&d->p, lm, NMN_STIM_MIN, &as->mtu[l][mu]);
+      as->ev[l][mu] = nmm_mtu_evaluate(&d->p, as->mtu[l][mu].act, as->mtu[l][mu].lce, lm);
+      as->stim[l][mu] = NMN_STIM_MIN;
+    }
+    int any, heel, ball;
+    double fy;
+    leg_contacts(m, st, l, &any, &heel, &ball, &fy);
+    as->was_contact[l] = any;
+  }
+  if (a->cpg) nmn_cpg_init(&as->cpg, &a->cpg_params, NULL);
+  /* column names */
+  static const char *side[2] = {"l", "r"};
+  int n = 0;
+  for (int l = 0; a->muscles && l < 2; l++)
+    for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
+      if (!a->mtu[l][mu].present) continue;
+      const char *nm = nmm_muscle_name((nmm_muscle)mu);
+      const char *fmt[] = {"F_%s_%s_N", "act_%s_%s", "stim_%s_%s", "lmtu_%s_%s_m", "lce_%s_%s_m",
+                           "vce_%s_%s_mps", "metab_%s_%s_W", "spring_on_%s_%s"};
+      for (int f = 0; f < 8 && n < NMS_MAX_COLS_ACT; f++) {
+        snprintf(a->colbuf[n], sizeof a->colbuf[n], fmt[f], nm, side[l]);
+        a->cols[n] = a->colbuf[n];
+        n++;
+      }
+    }
+  const char *extra[] = {"metab_W", "metab_J", "stance_l", "stance_r", "dsup_l", "dsup_r"};
+  for (int i = 0; a->muscles && i < 6; i++) {
+    snprintf(a->colbuf[n], sizeof a->colbuf[n], "%s", extra[i]);
+    a->cols[n] = a->colbuf[n];
+    n++;
+  }
+  for (int c = 0; c < a->ncable && n + 1 < NMS_MAX_COLS_ACT; c++) {
+    snprintf(a->colbuf[n], sizeof a->colbuf[n], "F_%s_%s_N", a->cable[c].name, side[a->cable[c].leg]);
+    a->cols[n] = a->colbuf[n];
+    n++;
+  }
+  for (int i = 0; i < a->nservo && n < NMS_MAX_COLS_ACT; i++) {
+    snprintf(a->colbuf[n], sizeof a->colbuf[n], "target_%s_deg", m->joint[a->servo[i].joint].name);
+    a->cols[n] = a->colbuf[n];
+    n++;
+  }
+  a->ncols = n;
+}
+
+static int call_predicate(nms_actuation *a, nms_sim *s, int leg, int muscle, int *out) {
+  lua_State *L = a->lua;
+  lua_rawgeti(L, LUA_REGISTRYINDEX, a->predicate_ref);
+  lua_pushstring(L, leg ? "r" : "l");
+  lua_pushstring(L, nmm_muscle_name((nmm_muscle)muscle));
+  if (lua_pcall(L, 2, 1, 0) != LUA_OK) {
+    char why[96];
+    snprintf(why, sizeof why, "spring engagement predicate: %s", lua_tostring(L, -1));
+    lua_pop(L, 1);
+    nms_sim_abort(s, why);
+    return -1;
+  }
+  *out = lua_toboolean(L, -1);
+  lua_pop(L, 1);
   return 0;
 }
-void nms_actuation_sample(const nms_actuation *a, const struct nms_sim *s, double *out) {
-  (void)a, (void)s, (void)out;
+
+/* the human: reflexes -> MTUs/springs -> torques */
+static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINTS]) {
+  const nms_model *m = nms_sim_model(s);
+  nms_state *st = nms_sim_state_mut(s);
+  nms_act_state *as = &st->act;
+  const nms_kin *k = nms_sim_kin(s);
+  double stim[2][7];
+  if (a->reflex) {
+    nmn_sensors sn;
+    memset(&sn, 0, sizeof sn);
+    for (int l = 0; l < 2; l++) {
+      int any, heel, ball;
+      leg_contacts(m, st, l, &any, &heel, &ball, &sn.load[l]);
+      if (sn.load[l] < 0) sn.load[l] = 0;
+      sn.contact[l] = any;
+      for (int mu = 0; mu < 7; mu++) {
+        sn.F[l][mu] = as->force[l][mu];
+        sn.lce[l][mu] = as->mtu[l][mu].lce;
+      }
+      int kj = a->joint_of[l][1];
+      sn.phi_knee[l] = kj >= 0 ? k->joint_angle[kj] : M_PI;
+      sn.dphi_knee[l] = kj >= 0 ? k->joint_rate[kj] : 0;
+    }
+    /* trunk lean theta = 90 deg - alpha_HAT, forward positive (geyer2010.md 1) */
+    int h = a->hat_segment >= 0 ? a->hat_segment : 0;
+    sn.theta = M_PI / 2 - k->seg_angle[h];
+    sn.dtheta = -k->seg_omega[h];
+    nmn_reflex_step(&as->reflex, &a->gains, &sn, stim);
+  } else {
+    for (int l = 0; l < 2; l++)
+      for (int mu = 0; mu < 7; mu++) stim[l][mu] = NMN_STIM_MIN;
+  }
+  for (int l = 0; l < 2; l++) {
+    double phi[3], tl[3] = {0, 0, 0};
+    leg_angles(a, k, l, phi);
+    int any, heel, ball;
+    double fy;
+    leg_contacts(m, st, l, &any, &heel, &ball, &fy);
+    for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
+      nms_mtu_def *d = &a->mtu[l][mu];
+      if (!d->present) continue;
+      double u = d->stim_fixed ? d->stim_value : stim[l][mu];
+      as->stim[l][mu] = u;
+      double lm = nmm_geometry_length(&d->g, d->p.l_opt + d->p.l_slack, phi);
+      as->lmtu[l][mu] = lm;
+      double F = 0;
+      if (d->mode == NMS_MTU_SPRING && !as->replaced[l][mu] && as->touchdowns >= d->after_steps)
+        as->replaced[l][mu] = 1;
+      if (d->mode == NMS_MTU_REMOVED) {
+        F = 0;
+        as->metab[l][mu] = 0;
+      } else if (as->replaced[l][mu]) {
+        /* the paper: loads while heel and ball are down, off at once when the foot lifts */
+        int on = as->spring_on[l][mu];
+        if (d->engage == NMS_ENGAGE_ALWAYS) on = 1;
+        else if (d->engage == NMS_ENGAGE_PAPER) on = any ? (on || (heel && ball)) : 0;
+        else if (call_predicate(a, s, l, mu, &on)) return;
+        as->spring_on[l][mu] = on;
+        F = on ? nmm_linear_spring_force(d->k, d->l0, lm) : 0;
+        as->metab[l][mu] = 0; /* a spring costs nothing */
+      } else {
+        nmm_mtu_eval ev = nmm_mtu_step(&d->p, &as->mtu[l][mu], u, lm, a->dt);
+        as->ev[l][mu] = ev;
+        F = ev.F;
+        nmm_energy_rates er = nmm_umberger_rate(&d->up, &d->p, u, as->mtu[l][mu].act,
+                                                as->mtu[l][mu].lce, ev.vce, ev.Fce, ev.fl);
+        as->metab[l][mu] = er.total;
+      }
+      as->force[l][mu] = F;
+      nmm_geometry_torques(&d->g, phi, F, tl);
+    }
+    for (int j = 0; j < 3; j++)
+      if (a->joint_of[l][j] >= 0) tau[a->joint_of[l][j]] += tl[j];
+  }
+}
+
+/* the robot: a position servo per actuated joint (rate-limited P loop into
+ * a torque-limited rate loop, like a hobby servo), and cable springs */
+static void robot_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINTS]) {
+  const nms_kin *k = nms_sim_kin(s);
+  nms_act_state *as = &nms_sim_state_mut(s)->act;
+  double out[NMN_CPG_MAX] = {0};
+  if (a->cpg) nmn_cpg_step(&as->cpg, &a->cpg_params, a->dt, out);
+  for (int i = 0; i < a->nservo; i++) {
+    const nms_servo_def *sv = &a->servo[i];
+    double target = sv->cpg_output >= 0 ? out[sv->cpg_output] : sv->target;
+    as->servo_target[i] = target;
+    double w = sv->kp * (target - k->joint_angle[sv->joint]);
+    if (w > sv->omega_max) w = sv->omega_max;
+    if (w < -sv->omega_max) w = -sv->omega_max;
+    double t = sv->kv * (w - k->joint_rate[sv->joint]);
+    if (t > sv->tau_max) t = sv->tau_max;
+    if (t < -sv->tau_max) t = -sv->tau_max;
+    tau[sv->joint] += t;
+  }
+  for (int c = 0; c < a->ncable; c++) {
+    const nms_cable_def *cd = &a->cable[c];
+    double phi[3], tl[3] = {0, 0, 0};
+    leg_angles(a, k, cd->leg, phi);
+    double F = nmm_cable_force(&cd->c, phi);
+    as->cable_force[c] = F;
+    nmm_cable_torques(&cd->c, phi, F, tl);
+    for (int j = 0; j < 3; j++)
+      if (a->joint_of[cd->leg][j] >= 0) tau[a->joint_of[cd->leg][j]] += tl[j];
+  }
+}
+
+void nms_actuation_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINTS]) {
+  if (a->muscles) muscle_torques(a, s, tau);
+  if (a->nservo || a->ncable) robot_torques(a, s, tau);
+}
+
+void nms_actuation_after_step(nms_actuation *a, nms_sim *s) {
+  const nms_model *m = nms_sim_model(s);
+  nms_state *st = nms_sim_state_mut(s);
+  nms_act_state *as = &st->act;
+  double p = 0;
+  for (int l = 0; l < 2; l++)
+    for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++)
+      if (a->mtu[l][mu].present) p += as->metab[l][mu];
+  as->metab_W = p;
+  as->metab_J += p * a->dt;
+  for (int l = 0; l < 2; l++) {
+    int any, heel, ball;
+    double fy;
+    leg_contacts(m, st, l, &any, &heel, &ball, &fy);
+    if (any && !as->was_contact[l]) as->touchdowns++;
+    as->was_contact[l] = any;
+  }
+}
+
+int nms_actuation_columns(const nms_actuation *a, const char **names, int max) {
+  int n = a->ncols < max ? a->ncols : max;
+  for (int i = 0; i < n; i++) names[i] = a->cols[i];
+  return n;
+}
+
+void nms_actuation_sample(const nms_actuation *a, const nms_sim *s, double *out) {
+  const nms_act_state *as = &nms_sim_state(s)->act;
+  const nms_model *m = nms_sim_model(s);
+  int n = 0;
+  for (int l = 0; a->muscles && l < 2; l++)
+    for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
+      if (!a->mtu[l][mu].present) continue;
+      int hill = !as->replaced[l][mu] && a->mtu[l][mu].mode != NMS_MTU_REMOVED;
+      out[n++] = as->force[l][mu];
+      out[n++] = hill ? as->mtu[l][mu].act : 0;
+      out[n++] = as->stim[l][mu];
+      out[n++] = as->lmtu[l][mu];
+      out[n++] = hill ? as->mtu[l][mu].lce : 0;
+      out[n++] = hill ? as->ev[l][mu].vce : 0;
+      out[n++] = as->metab[l][mu];
+      out[n++] = as->replaced[l][mu] ? as->spring_on[l][mu] : 0;
+    }
+  if (a->muscles) {
+    out[n++] = as->metab_W;
+    out[n++] = as->metab_J;
+    out[n++] = nmn_reflex_stance(&as->reflex, 0);
+    out[n++] = nmn_reflex_stance(&as->reflex, 1);
+    out[n++] = nmn_reflex_dsup(&as->reflex, 0);
+    out[n++] = nmn_reflex_dsup(&as->reflex, 1);
+  }
+  for (int c = 0; c < a->ncable; c++) out[n++] = as->cable_force[c];
+  for (int i = 0; i < a->nservo; i++) out[n++] = as->servo_target[i] * 180 / M_PI;
+  (void)m;
 }

@@ -10,13 +10,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-/* Modules written in other files; weak so that a build without one of them
- * still links (its nms.<name> is then absent). */
-#pragma weak nms_open_mtu
-#pragma weak nms_open_reflex
-#pragma weak nms_open_render
-#pragma weak nms_open_parallel
-#pragma weak nms_open_actuation
 
 static int file_exists(const char *p) {
   struct stat st;
@@ -84,7 +77,6 @@ int nms_host_dostring(lua_State *L, const char *code, const char *name) {
 }
 
 static void open_module(lua_State *L, int nms, const char *name, lua_CFunction f) {
-  if (!f) return;
   lua_pushcfunction(L, f);
   lua_call(L, 0, 1);
   lua_setfield(L, nms, name);

@@ -588,6 +588,7 @@ static int l_set_actuation(lua_State *L) {
   lsim *s = check_lsim(L, 1);
   if (s->recording) return luaL_error(L, "attach muscles before sim:record()");
   nms_actuation *a = lua_isnil(L, 2) ? NULL : *(nms_actuation **)luaL_checkudata(L, 2, "nms.actuation");
+  if (!lua_isnil(L, 2) && !a) return luaL_argerror(L, 2, "actuation was freed");
   lua_getiuservalue(L, 1, 1);
   lua_pushvalue(L, 2);
   lua_setfield(L, -2, "act"); /* keeps it alive as long as the sim */

@@ -320,11 +320,15 @@ void nms_sim_destroy(nms_sim *s) {
 const nms_model *nms_sim_model(const nms_sim *s) { return &s->m; }
 const nms_state *nms_sim_state(const nms_sim *s) { return &s->st; }
 const nms_kin *nms_sim_kin(const nms_sim *s) { return &s->kin; }
+nms_state *nms_sim_state_mut(nms_sim *s) { return &s->st; }
 double nms_sim_time(const nms_sim *s) { return (double)s->st.step * s->m.dt; }
 void nms_sim_set_torque(nms_sim *s, int joint, double torque) {
   s->st.ext_torque[joint] = torque;
 }
-void nms_sim_set_actuation(nms_sim *s, struct nms_actuation *a) { s->act = a; }
+void nms_sim_set_actuation(nms_sim *s, struct nms_actuation *a) {
+  s->act = a;
+  memset(&s->st.act, 0, sizeof s->st.act);
+}
 struct nms_actuation *nms_sim_actuation(const nms_sim *s) { return s->act; }
 double nms_sim_joint_torque(const nms_sim *s, int j) { return s->st.joint_torque[j]; }
 double nms_sim_limit_torque(const nms_sim *s, int j) { return s->st.limit_torque[j]; }
@@ -486,6 +490,10 @@ static void end_run(nms_sim *s, int status, const char *why) {
   s->st.status = status;
   s->st.fall_step = s->st.step;
   snprintf(s->st.fall_reason, sizeof s->st.fall_reason, "%s", why);
+}
+
+void nms_sim_abort(nms_sim *s, const char *why) {
+  if (s->st.status == NMS_RUNNING) end_run(s, NMS_DIVERGED, why);
 }
 
 static int finite_state(const nms_sim *s) {

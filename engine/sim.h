@@ -34,6 +34,10 @@ void nms_sim_destroy(nms_sim *s);
 
 const nms_model *nms_sim_model(const nms_sim *s);
 const nms_state *nms_sim_state(const nms_sim *s);
+/* Mutable state, for the actuation layer and restore-like tools. */
+nms_state *nms_sim_state_mut(nms_sim *s);
+/* Ends the run with a reason (the actuation layer's errors). */
+void nms_sim_abort(nms_sim *s, const char *why);
 const nms_kin *nms_sim_kin(const nms_sim *s);
 double nms_sim_time(const nms_sim *s); /* step * dt, s */
 

@@ -1,0 +1,48 @@
+-- Attaching the muscle layer to a sim: the scene's `actuation` table merged
+-- with a script's options, checked in C (engine/lua_actuation.c).
+local M = {}
+
+-- A gain set: a table, a name in scenes/gains/ ("seed_ref"), or a path.
+function M.gains(g)
+  if g == nil then g = "seed_ref" end
+  if type(g) == "table" then return g end
+  local path = g
+  if not g:find("/") and not g:find("%.lua$") then path = nms.home .. "/scenes/gains/" .. g .. ".lua" end
+  local chunk, err = loadfile(path)
+  if not chunk then error(err, 2) end
+  local t = chunk()
+  if type(t) ~= "table" then error(path .. ": a gain-set file must return a table", 2) end
+  return t
+end
+
+-- M.attach(sim, {gains = ..., muscles = {GAS = {mode = "spring", ...}}, ...}) -> actuation
+function M.attach(sim, opts)
+  opts = opts or {}
+  local scene = nms.scene_of(sim) or {}
+  local cfg = nms.merge(scene.actuation or {}, opts)
+  if cfg.muscles == nil then cfg.muscles = {} end
+  if cfg.muscles ~= false then cfg.gains = M.gains(cfg.gains) end
+  local act = nms.actuation.new(sim, cfg)
+  sim:set_actuation(act)
+  return act
+end
+
+-- The paper's spring replacement of a muscle (NMS-1: GAS, NMS-2: SOL):
+-- F = k (l_mtu - l0)+ while heel and ball are down, after the third step.
+function M.spring(name, k, l0, opts)
+  opts = opts or {}
+  local defaults = { GAS = { 60e3, 0.440 }, SOL = { 200e3, 0.290 } }
+  local d = defaults[name] or {}
+  return {
+    mode = "spring", k = k or d[1], l0 = l0 or d[2],
+    engage = opts.engage or "paper", after_steps = opts.after_steps or 3,
+  }
+end
+
+-- sim:muscle(name, side) and friends, as methods
+local methods = nms.core.sim_methods
+function methods.muscle(sim, name, side) return nms.actuation.muscle(sim, name, side) end
+function methods.energy(sim) return nms.actuation.energy(sim) end
+function methods.set_stim(sim, name, side, v) return nms.actuation.set_stim(sim, name, side, v) end
+
+return M
