@@ -1,0 +1,554 @@
+/* nms.render: snapshots, figure PNGs, filmstrips, draw lists and hashes.
+ *
+ *   snapshot(sim, path [, opts])        PNG of the sim's current state -> path, hash
+ *   figure_png(fig, path [, opts])      PNG of a figure table -> path, hash
+ *   filmstrip(figs, path [, opts])      overlaid or side-by-side figures -> path, hash
+ *   drawlist(fig [, opts])              the null-backend draw list as a table
+ *   render_hash(fig [, opts])           hex hash of the rendered RGBA pixels
+ *   pixels_hash(path)                   hex hash of a PNG's RGBA pixels, w, h
+ *   info()                              {vendor=, renderer=, platform=}
+ *   bench_fps([w, h, frames])           nmr_bench_fps (PNG encoding excluded)
+ *   mkdirs(path)                        mkdir -p
+ *
+ * opts: width (640), height (480), follow (true: camera on the figure's
+ * camera centre; false: x fixed at 0), center {x, y} (fixed camera), scale
+ * (m per image height), title (overrides the figure's), font (path).
+ * filmstrip opts add mode ("overlay"|"side"), spread (m, overlay: shift figure
+ * i by i*spread), muscles (false), grf (false). */
+#include "lua_render.h"
+
+#include <lauxlib.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "render.h"
+
+/* Provided by the engine (engine/sim.h, engine/lua_host.h). Declared weak so
+ * that render/ links before the engine defines them; snapshot() then raises
+ * an error instead of the link failing. */
+struct nms_sim;
+struct nms_sim *nms_lua_checksim(lua_State *L, int idx) __attribute__((weak));
+int nms_sim_fill_figure(const struct nms_sim *sim, nmv_figure *fig) __attribute__((weak));
+
+#define STATE_KEY "nms.render.state"
+#define MAX_STRIP 64
+
+/* the per-Lua-state renderer, a userdata in the registry */
+typedef struct render_state {
+  nmr_context *ctx;
+  unsigned char *px;
+  size_t pxcap;
+  nmv_drawlist dl;
+  nmv_figure figs[2]; /* scratch: [0] current, [1] spare */
+} render_state;
+
+static int state_gc(lua_State *L) {
+  render_state *st = luaL_checkudata(L, 1, STATE_KEY);
+  nmr_close(st->ctx);
+  st->ctx = NULL;
+  free(st->px);
+  st->px = NULL;
+  return 0;
+}
+
+static render_state *get_state(lua_State *L) {
+  render_state *st;
+  if (lua_getfield(L, LUA_REGISTRYINDEX, STATE_KEY) == LUA_TUSERDATA) { /* [st] */
+    st = lua_touserdata(L, -1);
+    lua_pop(L, 1); /* [] */
+    return st;
+  }
+  lua_pop(L, 1);
+  st = lua_newuserdatauv(L, sizeof *st, 0); /* [st] */
+  memset(st, 0, sizeof *st);
+  if (luaL_newmetatable(L, STATE_KEY)) { /* [st, mt] */
+    lua_pushcfunction(L, state_gc);
+    lua_setfield(L, -2, "__gc");
+  }
+  lua_setmetatable(L, -2);                       /* [st] */
+  lua_setfield(L, LUA_REGISTRYINDEX, STATE_KEY); /* [] */
+  return st;
+}
+
+/* the context at w x h, opened on first use */
+static nmr_context *get_ctx(lua_State *L, render_state *st, int w, int h) {
+  char err[512];
+  if (!st->ctx) {
+    st->ctx = nmr_open(w, h, err, sizeof err);
+    if (!st->ctx) luaL_error(L, "%s", err);
+  } else if (nmr_resize(st->ctx, w, h, err, sizeof err)) {
+    luaL_error(L, "%s", err);
+  }
+  return st->ctx;
+}
+
+/* ---- figure tables ---- */
+
+static double opt_num(lua_State *L, int t, const char *key, double def, const char *where) {
+  double v = def;
+  int ty = lua_getfield(L, t, key);
+  if (ty == LUA_TNUMBER) v = lua_tonumber(L, -1);
+  else if (ty == LUA_TBOOLEAN) v = lua_toboolean(L, -1);
+  else if (ty != LUA_TNIL) luaL_error(L, "%s.%s: expected a number, got %s", where, key, luaL_typename(L, -1));
+  lua_pop(L, 1);
+  return v;
+}
+
+/* the {x, y} at stack top into p; pops it. The error names where[.sub][[k]]. */
+static void pop_point(lua_State *L, double p[2], const char *where, const char *sub, int k) {
+  int ok = lua_istable(L, -1);
+  for (int i = 0; ok && i < 2; i++) {
+    lua_geti(L, -1, i + 1);
+    ok = lua_isnumber(L, -1);
+    p[i] = lua_tonumber(L, -1);
+    lua_pop(L, 1);
+  }
+  if (!ok) {
+    if (k > 0)
+      luaL_error(L, "%s%s%s[%d]: expected {x, y}", where, sub ? "." : "", sub ? sub : "", k);
+    luaL_error(L, "%s%s%s: expected {x, y}", where, sub ? "." : "", sub ? sub : "");
+  }
+  lua_pop(L, 1);
+}
+
+static void field_point(lua_State *L, int t, const char *key, double p[2], const char *where) {
+  lua_getfield(L, t, key);
+  pop_point(L, p, where, key, 0);
+}
+
+/* pushes list field key of table t; returns its length (capped), 0 if absent */
+static int open_list(lua_State *L, int t, const char *key, int cap) {
+  int ty = lua_getfield(L, t, key);
+  if (ty == LUA_TNIL) return 0;
+  if (ty != LUA_TTABLE) luaL_error(L, "figure.%s: expected a list, got %s", key, luaL_typename(L, -1));
+  int n = (int)luaL_len(L, -1);
+  return n < cap ? n : cap;
+}
+
+static int kind_of(lua_State *L, int t, const char *where) {
+  static const char *const names[] = {"muscle", "spring", "cable", NULL};
+  int ty = lua_getfield(L, t, "kind"), k = NMV_MUSCLE;
+  if (ty == LUA_TSTRING) {
+    const char *s = lua_tostring(L, -1);
+    for (k = 0; names[k] && strcmp(names[k], s); k++) {}
+    if (!names[k]) luaL_error(L, "%s.kind: '%s' is not muscle, spring or cable", where, s);
+  } else if (ty == LUA_TNUMBER) {
+    k = (int)lua_tointeger(L, -1);
+    if (k < 0 || k > 2) luaL_error(L, "%s.kind: %d outside 0..2", where, k);
+  } else if (ty != LUA_TNIL) {
+    luaL_error(L, "%s.kind: expected a number or a string", where);
+  }
+  lua_pop(L, 1);
+  return k;
+}
+
+int nmv_figure_from_lua(lua_State *L, int idx, nmv_figure *f) {
+  char w[96];
+  int t = lua_absindex(L, idx), top = lua_gettop(L);
+  luaL_checktype(L, t, LUA_TTABLE);
+  nmv_figure_clear(f);
+  f->time = opt_num(L, t, "time", 0.0, "figure");
+  if (lua_getfield(L, t, "title") == LUA_TSTRING) nmv_figure_set_title(f, lua_tostring(L, -1));
+  lua_pop(L, 1);
+
+  int n = open_list(L, t, "segments", NMV_MAX_SEGMENTS); /* [segs] */
+  for (int i = 0; i < n; i++) {
+    snprintf(w, sizeof w, "figure.segments[%d]", i + 1);
+    if (lua_geti(L, -1, i + 1) != LUA_TTABLE) luaL_error(L, "%s: expected a table", w);
+    int e = lua_gettop(L);
+    double a[2], b[2];
+    field_point(L, e, "a", a, w);
+    field_point(L, e, "b", b, w);
+    nmv_figure_add_segment(f, a[0], a[1], b[0], b[1], (int)opt_num(L, e, "side", 2, w),
+                           opt_num(L, e, "thickness", 0.04, w));
+    lua_pop(L, 1);
+  }
+  lua_settop(L, top);
+
+  n = open_list(L, t, "joints", NMV_MAX_JOINTS);
+  for (int i = 0; i < n; i++) {
+    snprintf(w, sizeof w, "figure.joints[%d]", i + 1);
+    if (lua_geti(L, -1, i + 1) != LUA_TTABLE) luaL_error(L, "%s: expected a table", w);
+    int e = lua_gettop(L);
+    double p[2];
+    field_point(L, e, "p", p, w);
+    nmv_figure_add_joint(f, p[0], p[1], opt_num(L, e, "r", 0.025, w),
+                         (int)opt_num(L, e, "side", 2, w));
+    lua_pop(L, 1);
+  }
+  lua_settop(L, top);
+
+  n = open_list(L, t, "muscles", NMV_MAX_MUSCLES);
+  for (int i = 0; i < n; i++) {
+    snprintf(w, sizeof w, "figure.muscles[%d]", i + 1);
+    if (lua_geti(L, -1, i + 1) != LUA_TTABLE) luaL_error(L, "%s: expected a table", w);
+    int e = lua_gettop(L);
+    double pts[2 * NMV_MUSCLE_POINTS];
+    if (lua_getfield(L, e, "points") != LUA_TTABLE) luaL_error(L, "%s.points: expected a list", w);
+    int np = (int)luaL_len(L, -1);
+    if (np < 2 || np > NMV_MUSCLE_POINTS)
+      luaL_error(L, "%s.points: %d points, expected 2..%d", w, np, NMV_MUSCLE_POINTS);
+    for (int k = 0; k < np; k++) {
+      lua_geti(L, -1, k + 1);
+      pop_point(L, pts + 2 * k, w, "points", k + 1);
+    }
+    lua_pop(L, 1);
+    nmv_figure_add_muscle(f, pts, np, opt_num(L, e, "act", 0.0, w), kind_of(L, e, w),
+                          (int)opt_num(L, e, "side", 2, w));
+    lua_pop(L, 1);
+  }
+  lua_settop(L, top);
+
+  n = open_list(L, t, "contacts", NMV_MAX_CONTACTS);
+  for (int i = 0; i < n; i++) {
+    snprintf(w, sizeof w, "figure.contacts[%d]", i + 1);
+    if (lua_geti(L, -1, i + 1) != LUA_TTABLE) luaL_error(L, "%s: expected a table", w);
+    int e = lua_gettop(L);
+    double p[2], fo[2] = {0, 0};
+    field_point(L, e, "p", p, w);
+    if (lua_getfield(L, e, "f") != LUA_TNIL) {
+      pop_point(L, fo, w, "f", 0);
+    } else {
+      lua_pop(L, 1);
+    }
+    nmv_figure_add_contact(f, p[0], p[1], fo[0], fo[1]);
+    lua_pop(L, 1);
+  }
+  lua_settop(L, top);
+
+  n = open_list(L, t, "ground", NMV_MAX_GROUND);
+  for (int i = 0; i < n; i++) {
+    double p[2];
+    lua_geti(L, -1, i + 1);
+    pop_point(L, p, "figure", "ground", i + 1);
+    nmv_figure_add_ground(f, p[0], p[1]);
+  }
+  lua_settop(L, top);
+
+  int ty = lua_getfield(L, t, "treadmill");
+  if (ty == LUA_TTABLE) {
+    f->treadmill = 1;
+    f->belt_speed = opt_num(L, -1, "speed", 0.0, "figure.treadmill");
+    f->belt_phase = opt_num(L, -1, "phase", 0.0, "figure.treadmill");
+  } else if (ty == LUA_TBOOLEAN) {
+    f->treadmill = lua_toboolean(L, -1);
+  } else if (ty != LUA_TNIL) {
+    luaL_error(L, "figure.treadmill: expected a table {speed=, phase=}");
+  }
+  lua_settop(L, top);
+
+  if (lua_getfield(L, t, "camera") == LUA_TTABLE) {
+    int c = lua_gettop(L);
+    if (lua_getfield(L, c, "center") != LUA_TNIL) pop_point(L, f->camera.center, "figure.camera", "center", 0);
+    else lua_pop(L, 1);
+    f->camera.m_per_height = opt_num(L, c, "scale", 2.0, "figure.camera");
+  }
+  lua_settop(L, top);
+  return 0;
+}
+
+/* ---- options ---- */
+
+typedef struct opts {
+  int w, h;
+  int follow, has_center, has_scale;
+  double center[2], scale;
+  const char *title, *font, *mode;
+  double spread;
+  int muscles, grf;
+} opts;
+
+static void read_opts(lua_State *L, int idx, opts *o, int w, int h) {
+  memset(o, 0, sizeof *o);
+  o->w = w, o->h = h, o->follow = 1, o->mode = "overlay";
+  if (lua_isnoneornil(L, idx)) return;
+  luaL_checktype(L, idx, LUA_TTABLE);
+  int t = lua_absindex(L, idx);
+  o->w = (int)opt_num(L, t, "width", w, "opts");
+  o->h = (int)opt_num(L, t, "height", h, "opts");
+  if (o->w < 1 || o->w > 8192) luaL_error(L, "opts.width: %d outside 1..8192", o->w);
+  if (o->h < 1 || o->h > 8192) luaL_error(L, "opts.height: %d outside 1..8192", o->h);
+  if (lua_getfield(L, t, "follow") != LUA_TNIL) o->follow = lua_toboolean(L, -1);
+  lua_pop(L, 1);
+  if (lua_getfield(L, t, "center") != LUA_TNIL) {
+    pop_point(L, o->center, "opts", "center", 0);
+    o->has_center = 1;
+  } else {
+    lua_pop(L, 1);
+  }
+  o->scale = opt_num(L, t, "scale", 0.0, "opts");
+  o->has_scale = o->scale > 0;
+  if (lua_getfield(L, t, "title") == LUA_TSTRING) o->title = lua_tostring(L, -1);
+  lua_pop(L, 1); /* the string stays alive in opts table */
+  if (lua_getfield(L, t, "font") == LUA_TSTRING) o->font = lua_tostring(L, -1);
+  lua_pop(L, 1);
+  if (lua_getfield(L, t, "mode") == LUA_TSTRING) o->mode = lua_tostring(L, -1);
+  lua_pop(L, 1);
+  o->spread = opt_num(L, t, "spread", 0.0, "opts");
+  o->muscles = (int)opt_num(L, t, "muscles", 0, "opts");
+  o->grf = (int)opt_num(L, t, "grf", 0, "opts");
+}
+
+/* the view of one figure through the options' camera */
+static nmv_view make_view(const opts *o, const nmv_figure *f) {
+  nmv_view v = nmv_default_view();
+  v.use_figure_camera = 0;
+  v.camera = f->camera;
+  if (!o->follow) v.camera.center[0] = 0.0;
+  if (o->has_center) v.camera.center[0] = o->center[0], v.camera.center[1] = o->center[1];
+  if (o->has_scale) v.camera.m_per_height = o->scale;
+  return v;
+}
+
+/* ---- render and output ---- */
+
+static unsigned char *render_dl(lua_State *L, render_state *st, const opts *o) {
+  char err[512];
+  nmr_context *ctx = get_ctx(L, st, st->dl.width, st->dl.height);
+  if (o->font && nmr_set_font(ctx, o->font, err, sizeof err)) luaL_error(L, "%s", err);
+  size_t need = (size_t)st->dl.width * st->dl.height * 4;
+  if (need > st->pxcap) {
+    unsigned char *p = realloc(st->px, need);
+    if (!p) luaL_error(L, "render: out of memory for %dx%d pixels", st->dl.width, st->dl.height);
+    st->px = p, st->pxcap = need;
+  }
+  if (nmr_draw(ctx, &st->dl, err, sizeof err) || nmr_read_pixels(ctx, st->px, err, sizeof err))
+    luaL_error(L, "%s", err);
+  return st->px;
+}
+
+/* renders st->dl; writes path if not NULL; pushes path (or nothing) and hash */
+static int finish(lua_State *L, render_state *st, const opts *o, const char *path) {
+  char err[512], hex[17];
+  unsigned char *px = render_dl(L, st, o);
+  size_t n = (size_t)st->dl.width * st->dl.height * 4;
+  nmr_hash_hex(px, n, hex);
+  if (!path) {
+    lua_pushstring(L, hex);
+    return 1;
+  }
+  if (nmr_write_png(path, px, st->dl.width, st->dl.height, err, sizeof err))
+    luaL_error(L, "%s", err);
+  lua_pushstring(L, path);
+  lua_pushstring(L, hex);
+  return 2;
+}
+
+static void build_one(lua_State *L, render_state *st, nmv_figure *f, const opts *o) {
+  if (o->title) nmv_figure_set_title(f, o->title);
+  nmv_view v = make_view(o, f);
+  nmv_drawlist_reset(&st->dl, o->w, o->h);
+  if (nmv_build(&st->dl, f, &v))
+    fprintf(stderr, "nms: render: draw list full, %d primitives dropped\n", st->dl.overflow);
+  (void)L;
+}
+
+static int l_snapshot(lua_State *L) {
+  render_state *st = get_state(L);
+  if (!nms_lua_checksim || !nms_sim_fill_figure)
+    return luaL_error(L, "render.snapshot: this build's engine has no nms_sim_fill_figure");
+  struct nms_sim *sim = nms_lua_checksim(L, 1);
+  const char *path = luaL_checkstring(L, 2);
+  opts o;
+  read_opts(L, 3, &o, 640, 480);
+  if (nms_sim_fill_figure(sim, &st->figs[0]))
+    return luaL_error(L, "render.snapshot: the sim could not describe its figure");
+  build_one(L, st, &st->figs[0], &o);
+  return finish(L, st, &o, path);
+}
+
+static int l_figure_png(lua_State *L) {
+  render_state *st = get_state(L);
+  const char *path = luaL_checkstring(L, 2);
+  opts o;
+  nmv_figure_from_lua(L, 1, &st->figs[0]);
+  read_opts(L, 3, &o, 640, 480);
+  build_one(L, st, &st->figs[0], &o);
+  return finish(L, st, &o, path);
+}
+
+static int l_render_hash(lua_State *L) {
+  render_state *st = get_state(L);
+  opts o;
+  nmv_figure_from_lua(L, 1, &st->figs[0]);
+  read_opts(L, 2, &o, 640, 480);
+  build_one(L, st, &st->figs[0], &o);
+  return finish(L, st, &o, NULL);
+}
+
+static void set_num(lua_State *L, const char *k, double v) {
+  lua_pushnumber(L, v);
+  lua_setfield(L, -2, k);
+}
+
+static int l_drawlist(lua_State *L) {
+  render_state *st = get_state(L);
+  opts o;
+  nmv_figure_from_lua(L, 1, &st->figs[0]);
+  read_opts(L, 2, &o, 640, 480);
+  build_one(L, st, &st->figs[0], &o);
+  const nmv_drawlist *dl = &st->dl;
+  lua_createtable(L, 0, 4); /* [dl] */
+  set_num(L, "width", dl->width);
+  set_num(L, "height", dl->height);
+  set_num(L, "overflow", dl->overflow);
+  lua_createtable(L, dl->nprims, 0); /* [dl, prims] */
+  for (int i = 0; i < dl->nprims; i++) {
+    const nmv_prim *p = &dl->prims[i];
+    lua_createtable(L, 0, 16); /* [dl, prims, p] */
+    lua_pushstring(L, nmv_prim_type_name(p->type));
+    lua_setfield(L, -2, "type");
+    lua_pushstring(L, nmv_tag_name(p->tag));
+    lua_setfield(L, -2, "tag");
+    if (p->index >= 0) set_num(L, "index", p->index + 1); /* 1-based like the figure lists */
+    static const char *const xy[3][2] = {{"x1", "y1"}, {"x2", "y2"}, {"x3", "y3"}};
+    int np = p->type == NMV_PRIM_TRI ? 3 : p->type == NMV_PRIM_LINE ? 2 : 1;
+    for (int k = 0; k < np; k++) {
+      set_num(L, xy[k][0], p->p[k][0]);
+      set_num(L, xy[k][1], p->p[k][1]);
+    }
+    set_num(L, "size", p->size);
+    set_num(L, "r", p->rgba[0]);
+    set_num(L, "g", p->rgba[1]);
+    set_num(L, "b", p->rgba[2]);
+    set_num(L, "a", p->rgba[3]);
+    if (p->type == NMV_PRIM_TEXT) {
+      lua_pushstring(L, p->text);
+      lua_setfield(L, -2, "text");
+      set_num(L, "align", p->align);
+    }
+    lua_seti(L, -2, i + 1); /* [dl, prims] */
+  }
+  lua_setfield(L, -2, "prims"); /* [dl] */
+  return 1;
+}
+
+/* bounding box of segments and joints of figures f[0..n-1], shifted by i*spread */
+static void bbox(const nmv_figure *f, int n, double spread, double lo[2], double hi[2]) {
+  lo[0] = lo[1] = 1e30, hi[0] = hi[1] = -1e30;
+  for (int i = 0; i < n; i++)
+    for (int s = 0; s < f[i].nsegments; s++)
+      for (int e = 0; e < 2; e++) {
+        const double *p = e ? f[i].segments[s].b : f[i].segments[s].a;
+        double x = p[0] + i * spread;
+        if (x < lo[0]) lo[0] = x;
+        if (x > hi[0]) hi[0] = x;
+        if (p[1] < lo[1]) lo[1] = p[1];
+        if (p[1] > hi[1]) hi[1] = p[1];
+      }
+  if (lo[0] > hi[0]) lo[0] = lo[1] = 0, hi[0] = hi[1] = 1;
+  if (lo[1] > 0) lo[1] = 0; /* keep the ground in view */
+}
+
+static int l_filmstrip(lua_State *L) {
+  render_state *st = get_state(L);
+  luaL_checktype(L, 1, LUA_TTABLE);
+  const char *path = luaL_checkstring(L, 2);
+  int n = (int)luaL_len(L, 1);
+  if (n < 1) return luaL_argerror(L, 1, "expected a non-empty list of figure tables");
+  if (n > MAX_STRIP) return luaL_error(L, "render.filmstrip: %d figures, at most %d", n, MAX_STRIP);
+  nmv_figure *figs = lua_newuserdatauv(L, sizeof *figs * (size_t)n, 0); /* freed by the GC */
+  for (int i = 0; i < n; i++) {
+    lua_geti(L, 1, i + 1);
+    nmv_figure_from_lua(L, -1, &figs[i]);
+    lua_pop(L, 1);
+  }
+  opts o;
+  int side = 0;
+  read_opts(L, 3, &o, 640, 480);
+  if (!strcmp(o.mode, "side")) side = 1;
+  else if (strcmp(o.mode, "overlay")) return luaL_error(L, "opts.mode: '%s' is not overlay or side", o.mode);
+  if (side && lua_isnoneornil(L, 3)) o.w = 160 * n < 4096 ? 160 * n : 4096, o.h = 400;
+  if (side && lua_istable(L, 3)) {
+    lua_getfield(L, 3, "width");
+    if (lua_isnil(L, -1)) o.w = 160 * n < 4096 ? 160 * n : 4096;
+    lua_pop(L, 1);
+  }
+  if (o.title) nmv_figure_set_title(&figs[0], o.title);
+  nmv_drawlist_reset(&st->dl, o.w, o.h);
+
+  double lo[2], hi[2];
+  bbox(figs, n, side ? 0.0 : o.spread, lo, hi);
+  for (int i = 0; i < n; i++) {
+    nmv_view v = make_view(&o, &figs[i]);
+    v.draw_muscles = o.muscles, v.draw_grf = o.grf;
+    if (side) {
+      /* panel i: its own camera x (following the figure), shared height */
+      int x0 = (int)((long)o.w * i / n), x1 = (int)((long)o.w * (i + 1) / n);
+      v.rect = (nmv_rect){x0, 0, x1 - x0, o.h};
+      if (!o.has_scale) v.camera.m_per_height = (hi[1] - lo[1]) * 1.15 + 0.1;
+      if (!o.has_center) v.camera.center[1] = 0.5 * (lo[1] + hi[1]);
+      v.draw_text = i == 0 ? NMV_TEXT_TITLE | NMV_TEXT_CLOCK : NMV_TEXT_CLOCK;
+    } else {
+      /* one view over all figures; earlier ones paler, ground and text once */
+      if (!o.has_scale) {
+        double mh = (hi[1] - lo[1]) * 1.15 + 0.1, mw = ((hi[0] - lo[0]) * 1.1 + 0.3) * o.h / o.w;
+        v.camera.m_per_height = mh > mw ? mh : mw;
+      }
+      if (!o.has_center) {
+        v.camera.center[0] = 0.5 * (lo[0] + hi[0]);
+        v.camera.center[1] = 0.5 * (lo[1] + hi[1]);
+      }
+      v.camera.center[0] -= i * o.spread;
+      v.draw_ground = i == 0;
+      v.draw_text = i == n - 1 ? NMV_TEXT_TITLE : 0;
+      if (i == n - 1) nmv_figure_set_title(&figs[i], figs[0].title);
+      v.tint = n > 1 ? 0.65f * (float)(n - 1 - i) / (float)(n - 1) : 0.0f;
+    }
+    if (nmv_build(&st->dl, &figs[i], &v))
+      fprintf(stderr, "nms: render: filmstrip draw list full\n");
+  }
+  return finish(L, st, &o, path);
+}
+
+static int l_pixels_hash(lua_State *L) {
+  const char *path = luaL_checkstring(L, 1);
+  unsigned char *px;
+  int w, h;
+  char err[512], hex[17];
+  if (nmr_read_png(path, &px, &w, &h, err, sizeof err)) return luaL_error(L, "%s", err);
+  nmr_hash_hex(px, (size_t)w * h * 4, hex);
+  free(px);
+  lua_pushstring(L, hex);
+  lua_pushinteger(L, w);
+  lua_pushinteger(L, h);
+  return 3;
+}
+
+static int l_info(lua_State *L) {
+  render_state *st = get_state(L);
+  nmr_context *ctx = get_ctx(L, st, st->ctx ? nmr_width(st->ctx) : 64,
+                             st->ctx ? nmr_height(st->ctx) : 64);
+  lua_createtable(L, 0, 3);
+  lua_pushstring(L, nmr_vendor(ctx));
+  lua_setfield(L, -2, "vendor");
+  lua_pushstring(L, nmr_renderer(ctx));
+  lua_setfield(L, -2, "renderer");
+  lua_pushstring(L, nmr_platform(ctx));
+  lua_setfield(L, -2, "platform");
+  return 1;
+}
+
+static int l_bench_fps(lua_State *L) {
+  int w = (int)luaL_optinteger(L, 1, 640), h = (int)luaL_optinteger(L, 2, 480);
+  int frames = (int)luaL_optinteger(L, 3, 200);
+  lua_pushnumber(L, nmr_bench_fps(w, h, frames));
+  return 1;
+}
+
+static int l_mkdirs(lua_State *L) {
+  char err[512];
+  if (nmr_mkdirs(luaL_checkstring(L, 1), err, sizeof err)) return luaL_error(L, "%s", err);
+  return 0;
+}
+
+int nms_open_render(lua_State *L) {
+  static const luaL_Reg fns[] = {
+      {"snapshot", l_snapshot},       {"figure_png", l_figure_png},
+      {"filmstrip", l_filmstrip},     {"drawlist", l_drawlist},
+      {"render_hash", l_render_hash}, {"pixels_hash", l_pixels_hash},
+      {"info", l_info},               {"bench_fps", l_bench_fps},
+      {"mkdirs", l_mkdirs},           {NULL, NULL}};
+  luaL_newlib(L, fns); /* [render] */
+  return 1;
+}

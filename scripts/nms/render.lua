@@ -1,0 +1,159 @@
+-- nms.render_lua = require("nms.render"): recording, video and filmstrips on
+-- top of the C module nms.render (render/lua_render.c), whose functions this
+-- table also exposes (render.figure_png, render.snapshot, ...).
+--
+--   rec = render.record(sim, {dir=, every_ms=33.3, width=640, height=480,
+--                             follow=true, scale=, center=, enabled=true})
+--       writes dir/frame_00000.png (the current state) and then one frame
+--       every every_ms of simulated time; rec.frames counts them. enabled=false
+--       (e.g. from -D frames=0) makes it a no-op.
+--   render.video(dir, {mp4=true, gif=false, fps=30, out=}) -> {mp4=, gif=} or
+--       nil when ffmpeg is missing (said once; the PNGs stay).
+--   figs = render.collect(sim, {every_ms=100, count=}) -> a list that fills
+--       with sim:figure() tables as the sim runs.
+--   render.filmstrip_from_samples(figs, path, {mode="overlay"|"side",
+--       count=, spread=, width=, height=}) -> path, hash
+local M = {}
+
+local function C()
+  local c = rawget(_G, "nms") and nms.render
+  if type(c) ~= "table" or not c.figure_png then
+    error("nms.render: this build has no renderer (render/lua_render.c)", 3)
+  end
+  return c
+end
+
+-- the C functions show through: M.figure_png, M.snapshot, M.info, ...
+setmetatable(M, { __index = function(_, k)
+  local c = rawget(_G, "nms") and nms.render
+  return type(c) == "table" and c[k] or nil
+end })
+
+local function out_dir()
+  return (rawget(_G, "nms") and nms.out_dir) or "out"
+end
+
+local function steps_every(sim, every_ms, what)
+  if type(every_ms) ~= "number" or every_ms <= 0 then
+    error(("%s: every_ms must be a positive number (got %s)"):format(what, tostring(every_ms)), 3)
+  end
+  return math.max(1, math.floor(every_ms / 1000 / sim:dt() + 0.5))
+end
+
+function M.record(sim, opts)
+  opts = opts or {}
+  local rec = { dir = opts.dir or (out_dir() .. "/frames"), frames = 0 }
+  if opts.enabled == false then return rec end
+  local c = C()
+  rec.every_steps = steps_every(sim, opts.every_ms or 1000 / 30, "render.record")
+  c.mkdirs(rec.dir)
+  local ropts = {
+    width = opts.width or 640, height = opts.height or 480,
+    follow = opts.follow ~= false, scale = opts.scale, center = opts.center,
+    title = opts.title,
+  }
+  local function shoot(s)
+    local fig = s:figure()
+    if not ropts.follow and not ropts.center then
+      -- a fixed camera: where the first frame's camera was
+      local cam = fig.camera and fig.camera.center or { 0, 1 }
+      ropts.center = { cam[1], cam[2] }
+    end
+    c.figure_png(fig, ("%s/frame_%05d.png"):format(rec.dir, rec.frames), ropts)
+    rec.frames = rec.frames + 1
+  end
+  shoot(sim)
+  sim:on_step(shoot, rec.every_steps)
+  if opts.log ~= false and c.info then
+    local ok, info = pcall(c.info)
+    if ok and not M._logged then
+      M._logged = true
+      print(("nms: frames to %s every %d steps (%s, EGL %s)"):format(
+        rec.dir, rec.every_steps, info.renderer, info.platform))
+    end
+  end
+  return rec
+end
+
+function M.collect(sim, opts)
+  opts = opts or {}
+  local figs = {}
+  local n = steps_every(sim, opts.every_ms or 100, "render.collect")
+  sim:on_step(function(s)
+    if not opts.count or #figs < opts.count then figs[#figs + 1] = s:figure() end
+  end, n)
+  return figs
+end
+
+-- shell quoting for paths handed to ffmpeg
+local function q(s) return "'" .. (tostring(s):gsub("'", "'\\''")) .. "'" end
+
+local ffmpeg_present, ffmpeg_warned
+local function has_ffmpeg()
+  if ffmpeg_present == nil then
+    ffmpeg_present = os.execute("command -v ffmpeg >/dev/null 2>&1") == true
+  end
+  return ffmpeg_present
+end
+
+-- runs ffmpeg into "<out>.tmp" and renames it into place
+local function ffmpeg(args, out, fmt)
+  local tmp = out .. ".tmp"
+  local cmd = ("ffmpeg -y -loglevel error %s -f %s %s 2>&1"):format(args, fmt, q(tmp))
+  local p = io.popen(cmd)
+  local msg = p:read("a")
+  local ok = p:close()
+  if not ok then
+    os.remove(tmp)
+    error(("render.video: ffmpeg failed for %s: %s"):format(out, msg), 3)
+  end
+  assert(os.rename(tmp, out))
+  return out
+end
+
+function M.video(dir, opts)
+  opts = opts or {}
+  local fps = opts.fps or 30
+  if not has_ffmpeg() then
+    if not ffmpeg_warned then
+      ffmpeg_warned = true
+      print(("nms: ffmpeg not found; kept the PNG frames in %s"):format(dir))
+    end
+    return nil, "ffmpeg not found"
+  end
+  local input = ("-framerate %s -i %s"):format(fps, q(dir .. "/frame_%05d.png"))
+  local base = opts.out or dir
+  local made = {}
+  if opts.mp4 ~= false then
+    -- even sizes for yuv420p
+    made.mp4 = ffmpeg(input .. " -c:v libx264 -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2'",
+                      base .. ".mp4", "mp4")
+  end
+  if opts.gif then
+    local gfps = opts.gif_fps or math.min(fps, 15)
+    made.gif = ffmpeg(input .. (" -vf 'fps=%s,split[a][b];[a]palettegen[p];[b][p]paletteuse'"):format(gfps),
+                      base .. ".gif", "gif")
+  end
+  return made
+end
+
+function M.filmstrip_from_samples(figs, path, opts)
+  opts = opts or {}
+  if type(figs) ~= "table" or #figs == 0 then
+    error("render.filmstrip_from_samples: expected a non-empty list of figures", 2)
+  end
+  local pick = figs
+  if opts.count and opts.count < #figs then
+    -- evenly spaced, first and last included
+    pick = {}
+    for i = 0, opts.count - 1 do
+      local k = opts.count > 1 and math.floor(1 + i * (#figs - 1) / (opts.count - 1) + 0.5) or 1
+      pick[#pick + 1] = figs[k]
+    end
+  end
+  local copy = {}
+  for k, v in pairs(opts) do if k ~= "count" then copy[k] = v end end
+  return C().filmstrip(pick, path, copy)
+end
+
+return M
