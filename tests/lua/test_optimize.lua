@@ -232,7 +232,9 @@ check("stall: stops after stall_generations without improvement", res.stopped ==
 res = optimize { cost = sphere, params = vec_params(5, -5, 5), method = "cmaes", budget = 100, seed = 1, log = false,
   isolate = false }
 check("budget: never exceeded", res.stopped == "budget" and res.evals <= 100 and res.evals > 100 - 8, res.evals)
-local csv = (nms.out_dir or "/tmp") .. "/history_test.csv"
+local out_dir = nms.out_dir or "/tmp"
+os.execute("mkdir -p '" .. out_dir .. "'")
+local csv = out_dir .. "/history_test.csv"
 optimize.write_history_csv(csv, res.history)
 local fh = io.open(csv)
 local header = fh:read("l")
