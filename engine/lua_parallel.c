@@ -76,9 +76,13 @@ static void enc_bytes(lua_State *L, par_buf *b, const void *src, size_t n) {
   b->len += n;
 }
 
-static void enc_tag(lua_State *L, par_buf *b, char tag) { enc_bytes(L, b, &tag, 1); }
+static void enc_tag(lua_State *L, par_buf *b, char tag) {
+  enc_bytes(L, b, &tag, 1);
+}
 
-static void enc_u64(lua_State *L, par_buf *b, uint64_t v) { enc_bytes(L, b, &v, sizeof v); }
+static void enc_u64(lua_State *L, par_buf *b, uint64_t v) {
+  enc_bytes(L, b, &v, sizeof v);
+}
 
 static void enc_string(lua_State *L, par_buf *b, const char *s, size_t n) {
   enc_tag(L, b, 's');
@@ -89,10 +93,14 @@ static void enc_string(lua_State *L, par_buf *b, const char *s, size_t n) {
 /* key order for the non-array part: numbers < strings < booleans */
 static int key_rank(lua_State *L, int i) {
   switch (lua_type(L, i)) {
-  case LUA_TNUMBER: return 0;
-  case LUA_TSTRING: return 1;
-  case LUA_TBOOLEAN: return 2;
-  default: return 3;
+    case LUA_TNUMBER:
+      return 0;
+    case LUA_TSTRING:
+      return 1;
+    case LUA_TBOOLEAN:
+      return 2;
+    default:
+      return 3;
   }
 }
 
@@ -113,7 +121,8 @@ static void enc_value(lua_State *L, par_buf *b, int idx, int depth);
 
 /* encodes the table at idx: array part in order, then the sorted rest */
 static void enc_table(lua_State *L, par_buf *b, int idx, int depth) {
-  if (depth >= PAR_MAX_DEPTH) luaL_error(L, "parallel: result nested deeper than %d (a cycle?)", PAR_MAX_DEPTH);
+  if (depth >= PAR_MAX_DEPTH)
+    luaL_error(L, "parallel: result nested deeper than %d (a cycle?)", PAR_MAX_DEPTH);
   luaL_checkstack(L, 8, "parallel: result too deep");
   lua_Integer narr = (lua_Integer)lua_rawlen(L, idx);
   /* collect the keys outside 1..narr into a list */
@@ -171,27 +180,34 @@ static void enc_table(lua_State *L, par_buf *b, int idx, int depth) {
 
 static void enc_value(lua_State *L, par_buf *b, int idx, int depth) {
   switch (lua_type(L, idx)) {
-  case LUA_TNIL: enc_tag(L, b, 'z'); break;
-  case LUA_TBOOLEAN: enc_tag(L, b, lua_toboolean(L, idx) ? 't' : 'f'); break;
-  case LUA_TNUMBER:
-    if (lua_isinteger(L, idx)) {
-      lua_Integer v = lua_tointeger(L, idx);
-      enc_tag(L, b, 'i');
-      enc_bytes(L, b, &v, sizeof v);
-    } else {
-      lua_Number v = lua_tonumber(L, idx);
-      enc_tag(L, b, 'd');
-      enc_bytes(L, b, &v, sizeof v);
+    case LUA_TNIL:
+      enc_tag(L, b, 'z');
+      break;
+    case LUA_TBOOLEAN:
+      enc_tag(L, b, lua_toboolean(L, idx) ? 't' : 'f');
+      break;
+    case LUA_TNUMBER:
+      if (lua_isinteger(L, idx)) {
+        lua_Integer v = lua_tointeger(L, idx);
+        enc_tag(L, b, 'i');
+        enc_bytes(L, b, &v, sizeof v);
+      } else {
+        lua_Number v = lua_tonumber(L, idx);
+        enc_tag(L, b, 'd');
+        enc_bytes(L, b, &v, sizeof v);
+      }
+      break;
+    case LUA_TSTRING: {
+      size_t n;
+      const char *s = lua_tolstring(L, idx, &n);
+      enc_string(L, b, s, n);
+      break;
     }
-    break;
-  case LUA_TSTRING: {
-    size_t n;
-    const char *s = lua_tolstring(L, idx, &n);
-    enc_string(L, b, s, n);
-    break;
-  }
-  case LUA_TTABLE: enc_table(L, b, idx, depth); break;
-  default: luaL_error(L, "parallel: cannot send a value of type %s", luaL_typename(L, idx));
+    case LUA_TTABLE:
+      enc_table(L, b, idx, depth);
+      break;
+    default:
+      luaL_error(L, "parallel: cannot send a value of type %s", luaL_typename(L, idx));
   }
 }
 
@@ -214,41 +230,48 @@ static int dec_value(lua_State *L, par_reader *r, int depth) {
   if (depth > PAR_MAX_DEPTH + 1 || rd_bytes(r, &tag, 1)) return -1;
   if (!lua_checkstack(L, 4)) return -1;
   switch (tag) {
-  case 'z': lua_pushnil(L); return 0;
-  case 't': lua_pushboolean(L, 1); return 0;
-  case 'f': lua_pushboolean(L, 0); return 0;
-  case 'i': {
-    lua_Integer v;
-    if (rd_bytes(r, &v, sizeof v)) return -1;
-    lua_pushinteger(L, v);
-    return 0;
-  }
-  case 'd': {
-    lua_Number v;
-    if (rd_bytes(r, &v, sizeof v)) return -1;
-    lua_pushnumber(L, v);
-    return 0;
-  }
-  case 's': {
-    uint64_t n;
-    if (rd_bytes(r, &n, sizeof n) || r->len - r->pos < n) return -1;
-    lua_pushlstring(L, r->p + r->pos, (size_t)n);
-    r->pos += (size_t)n;
-    return 0;
-  }
-  case 'T': {
-    uint64_t n;
-    if (rd_bytes(r, &n, sizeof n) || n > r->len) return -1;
-    lua_newtable(L); /* [t] */
-    for (uint64_t i = 0; i < n; i++) {
-      if (dec_value(L, r, depth + 1)) return -1; /* [t, k] */
-      if (dec_value(L, r, depth + 1)) return -1; /* [t, k, v] */
-      if (lua_isnil(L, -2)) return -1;
-      lua_rawset(L, -3); /* [t] */
+    case 'z':
+      lua_pushnil(L);
+      return 0;
+    case 't':
+      lua_pushboolean(L, 1);
+      return 0;
+    case 'f':
+      lua_pushboolean(L, 0);
+      return 0;
+    case 'i': {
+      lua_Integer v;
+      if (rd_bytes(r, &v, sizeof v)) return -1;
+      lua_pushinteger(L, v);
+      return 0;
     }
-    return 0;
-  }
-  default: return -1;
+    case 'd': {
+      lua_Number v;
+      if (rd_bytes(r, &v, sizeof v)) return -1;
+      lua_pushnumber(L, v);
+      return 0;
+    }
+    case 's': {
+      uint64_t n;
+      if (rd_bytes(r, &n, sizeof n) || r->len - r->pos < n) return -1;
+      lua_pushlstring(L, r->p + r->pos, (size_t)n);
+      r->pos += (size_t)n;
+      return 0;
+    }
+    case 'T': {
+      uint64_t n;
+      if (rd_bytes(r, &n, sizeof n) || n > r->len) return -1;
+      lua_newtable(L); /* [t] */
+      for (uint64_t i = 0; i < n; i++) {
+        if (dec_value(L, r, depth + 1)) return -1; /* [t, k] */
+        if (dec_value(L, r, depth + 1)) return -1; /* [t, k, v] */
+        if (lua_isnil(L, -2)) return -1;
+        lua_rawset(L, -3); /* [t] */
+      }
+      return 0;
+    }
+    default:
+      return -1;
   }
 }
 
@@ -459,7 +482,8 @@ static void slot_finish(lua_State *L, par_slot *s, int status, double timeout_s,
 }
 
 /* forks one child for items[item]; returns 0 or -1 with errno */
-static int slot_start(lua_State *L, par_job *job, par_slot *s, int fn, int items, lua_Integer item) {
+static int slot_start(lua_State *L, par_job *job, par_slot *s, int fn, int items,
+                      lua_Integer item) {
   int p[2];
   if (pipe(p) < 0) return -1;
   pid_t parent = getpid();
@@ -512,7 +536,8 @@ static int par_map(lua_State *L) {
       workers = (int)lua_tointeger(L, -1);
     }
     if (lua_getfield(L, 3, "timeout_s") != LUA_TNIL) {
-      if (!lua_isnumber(L, -1)) return luaL_argerror(L, 3, "field 'timeout_s' must be a number (s)");
+      if (!lua_isnumber(L, -1))
+        return luaL_argerror(L, 3, "field 'timeout_s' must be a number (s)");
       timeout_s = lua_tonumber(L, -1);
     }
     lua_getfield(L, 3, "inline");
@@ -554,7 +579,7 @@ static int par_map(lua_State *L) {
   job->nslots = workers;
   for (int k = 0; k < workers; k++) job->slots[k].fd = -1;
   struct pollfd *pfd = lua_newuserdatauv(L, sizeof *pfd * (size_t)workers, 0); /* [.., job, pfd] */
-  int *pslot = lua_newuserdatauv(L, sizeof *pslot * (size_t)workers, 0);       /* [.., job, pfd, ps] */
+  int *pslot = lua_newuserdatauv(L, sizeof *pslot * (size_t)workers, 0); /* [.., job, pfd, ps] */
 
   lua_Integer next = 1, done = 0;
   while (done < n) {
@@ -648,15 +673,18 @@ static int par_pid(lua_State *L) {
 }
 
 int nms_open_parallel(lua_State *L) {
-  static const luaL_Reg fns[] = {
-      {"map", par_map}, {"cpu_count", par_cpu_count}, {"now", par_now}, {"pid", par_pid}, {NULL, NULL}};
+  static const luaL_Reg fns[] = {{"map", par_map},
+                                 {"cpu_count", par_cpu_count},
+                                 {"now", par_now},
+                                 {"pid", par_pid},
+                                 {NULL, NULL}};
   if (luaL_newmetatable(L, PAR_JOB_META)) { /* [mt] */
     lua_pushcfunction(L, job_cleanup);
     lua_setfield(L, -2, "__gc");
     lua_pushcfunction(L, job_cleanup);
     lua_setfield(L, -2, "__close");
   }
-  lua_pop(L, 1); /* [] */
+  lua_pop(L, 1);       /* [] */
   luaL_newlib(L, fns); /* [parallel] */
   return 1;
 }
