@@ -48,6 +48,7 @@ typedef struct nms_contact_def {
 } nms_contact_def;
 
 enum { NMS_GROUND_GEYER = 0, NMS_GROUND_ODE = 1 };
+enum { NMS_JOINTS_HINGE = 0, NMS_JOINTS_POINT = 1 };
 enum { NMS_INTEGRATE_IMPLICIT = 0, NMS_INTEGRATE_EXPLICIT = 1 };
 
 typedef struct nms_ground_def {
@@ -87,6 +88,7 @@ typedef struct nms_model {
   char source[256];   /* scene file, for messages */
   double dt, gravity;
   int planar_joints;  /* 1: a Plane2D joint on every body */
+  int joint_rows;     /* NMS_JOINTS_HINGE (5 rows) or NMS_JOINTS_POINT (3 rows + projection) */
   int nseg, njoint, ncontact;
   nms_segment_def seg[NMS_MAX_SEGMENTS];
   nms_joint_def joint[NMS_MAX_JOINTS];

@@ -420,6 +420,10 @@ void nms_scene_read(lua_State *L, int idx, const char *source, nms_model *m) {
   m->dt = nms_field_number(L, idx, "dt", "dt", 0.0005, 1e-6, 0.01, 0);
   m->gravity = nms_field_number(L, idx, "gravity", "gravity", 9.81, 0, 100, 0);
   m->planar_joints = nms_field_bool(L, idx, "planar_joints", "planar_joints", 1);
+  const char *jr = nms_field_string(L, idx, "joint_rows", "joint_rows", "hinge");
+  if (!strcmp(jr, "hinge")) m->joint_rows = NMS_JOINTS_HINGE;
+  else if (!strcmp(jr, "point")) m->joint_rows = NMS_JOINTS_POINT;
+  else nms_scene_error(L, "joint_rows", "must be \"hinge\" or \"point\" (got \"%s\")", jr);
   read_segments(L, idx, m);
   read_joints(L, idx, m);
   read_contacts(L, idx, m);

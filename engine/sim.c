@@ -278,12 +278,22 @@ nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen) {
   }
   for (int j = 0; j < m->njoint; j++) {
     const nms_joint_def *jd = &m->joint[j];
-    dJointID h = dJointCreateHinge(s->world, 0);
-    dJointAttach(h, s->body[jd->a], s->body[jd->b]);
     double pw[2];
     rot(alpha[jd->a], m->seg[jd->a].points[jd->pa].p, pw);
-    dJointSetHingeAnchor(h, origin[jd->a][0] + pw[0], origin[jd->a][1] + pw[1], 0);
-    dJointSetHingeAxis(h, 0, 0, 1);
+    double ax = origin[jd->a][0] + pw[0], ay = origin[jd->a][1] + pw[1];
+    dJointID h;
+    if (m->joint_rows == NMS_JOINTS_POINT) {
+      /* a pin: 3 position rows; the planar projection removes the rotations
+       * out of the plane that a hinge's two extra rows would */
+      h = dJointCreateBall(s->world, 0);
+      dJointAttach(h, s->body[jd->a], s->body[jd->b]);
+      dJointSetBallAnchor(h, ax, ay, 0);
+    } else {
+      h = dJointCreateHinge(s->world, 0);
+      dJointAttach(h, s->body[jd->a], s->body[jd->b]);
+      dJointSetHingeAnchor(h, ax, ay, 0);
+      dJointSetHingeAxis(h, 0, 0, 1);
+    }
     s->hinge[j] = h;
   }
   nms_geyer_ground_default(m->total_mass, m->gravity, &s->geyer);

@@ -209,17 +209,37 @@ void nmm_mtu_init_state(const nmm_mtu_params *p, double lmtu, double act0, nmm_m
 /* One backward-Euler step of l_ce at fixed activation act: solves
  * x = lce0 + h v_ce(act, x, lmtu) inside its guaranteed bracket (see the top). */
 static double implicit_lce(const nmm_mtu_params *p, double act, double lce0, double lmtu,
-                           double h) {
+                           double h, nmm_mtu_eval *ev_out, int *have_ev) {
+  *have_ev = 0;
   double V = p->v_max * p->l_opt;
   double vc = p->v_clamp > 1.0 ? p->v_clamp : 1.0;
-  double tol = 1e-13 * p->l_opt;
+  double tol = 1e-10 * p->l_opt;
 
-  /* bracket: r(a) <= 0 <= r(b), r(x) = x - lce0 - h v_ce(x) */
-  double a = lce0 - h * V, b = lce0 + h * vc * V;
-  double ra = a - lce0 - h * nmm_mtu_evaluate(p, act, a, lmtu).vce;
-  double rb = b - lce0 - h * nmm_mtu_evaluate(p, act, b, lmtu).vce;
-  if (ra >= 0.0) return a;
-  if (rb <= 0.0) return b;
+  /* bracket: r(a) <= 0 <= r(b), r(x) = x - lce0 - h v_ce(x). Start from the
+   * tight pair {lce0, explicit Euler guess}: near quasi-static operation the
+   * root lies between them, so a few evaluations suffice; otherwise widen to
+   * the guaranteed bracket [lce0 - h V, lce0 + h v_clamp V]. */
+  double a, b, ra, rb;
+  double r0 = -h * nmm_mtu_evaluate(p, act, lce0, lmtu).vce; /* r(lce0) */
+  if (r0 == 0.0) return lce0;
+  double x1 = lce0 - r0, r1 = x1 - lce0 - h * nmm_mtu_evaluate(p, act, x1, lmtu).vce;
+  if (r1 == 0.0) return x1;
+  if ((r0 < 0.0) != (r1 < 0.0)) {
+    if (r0 < 0.0) a = lce0, ra = r0, b = x1, rb = r1;
+    else a = x1, ra = r1, b = lce0, rb = r0;
+  } else if (r0 < 0.0) {
+    /* root above both */
+    a = lce0 > x1 ? lce0 : x1, ra = lce0 > x1 ? r0 : r1;
+    b = lce0 + h * vc * V;
+    rb = b - lce0 - h * nmm_mtu_evaluate(p, act, b, lmtu).vce;
+    if (rb <= 0.0) return b;
+  } else {
+    /* root below both */
+    b = lce0 < x1 ? lce0 : x1, rb = lce0 < x1 ? r0 : r1;
+    a = lce0 - h * V;
+    ra = a - lce0 - h * nmm_mtu_evaluate(p, act, a, lmtu).vce;
+    if (ra >= 0.0) return a;
+  }
 
   /* regula falsi with the Illinois modification */
   int side = 0;
@@ -227,7 +247,10 @@ static double implicit_lce(const nmm_mtu_params *p, double act, double lce0, dou
   for (int it = 0; it < 200; it++) {
     x = (a * rb - b * ra) / (rb - ra);
     if (!(x > a && x < b)) x = 0.5 * (a + b); /* round-off guard */
-    double r = x - lce0 - h * nmm_mtu_evaluate(p, act, x, lmtu).vce;
+    nmm_mtu_eval ev = nmm_mtu_evaluate(p, act, x, lmtu);
+    double r = x - lce0 - h * ev.vce;
+    *ev_out = ev;
+    *have_ev = 1;
     if (r == 0.0) return x;
     if (r < 0.0) {
       a = x;
@@ -250,11 +273,14 @@ nmm_mtu_eval nmm_mtu_step(const nmm_mtu_params *p, nmm_mtu_state *s, double stim
   int n = p->substeps > 0 ? p->substeps : 1;
   double h = dt / n;
   double decay = exp(-h / p->tau);
+  nmm_mtu_eval ev;
+  int have = 0;
   for (int i = 0; i < n; i++) {
     /* activation: exact for constant stimulation (geyer2010.md 5.5) */
     s->act = stim + (s->act - stim) * decay;
     /* CE length: backward Euler with the new activation */
-    s->lce = implicit_lce(p, s->act, s->lce, lmtu, h);
+    s->lce = implicit_lce(p, s->act, s->lce, lmtu, h, &ev, &have);
   }
-  return nmm_mtu_evaluate(p, s->act, s->lce, lmtu);
+  /* the solver's last evaluation is at the returned length: reuse it */
+  return have ? ev : nmm_mtu_evaluate(p, s->act, s->lce, lmtu);
 }
