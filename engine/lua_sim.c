@@ -6,7 +6,9 @@
 #include <stdlib.h>
 #include <errno.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <time.h>
 
 #include "actuation.h"
 #include "lua_host.h"
@@ -583,6 +585,30 @@ static int l_mkdir(lua_State *L) {
   return 0;
 }
 
+/* nms.core.maxrss_mb() -> peak resident memory of this process, MB */
+static int l_maxrss(lua_State *L) {
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  lua_pushnumber(L, (double)ru.ru_maxrss / 1024.0);
+  return 1;
+}
+
+/* nms.core.cpu_time() -> process CPU seconds (one core's work, not wall time) */
+static int l_cpu_time(lua_State *L) {
+  struct timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  lua_pushnumber(L, (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec);
+  return 1;
+}
+
+/* nms.core.wall_time() -> monotonic seconds */
+static int l_wall_time(lua_State *L) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  lua_pushnumber(L, (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec);
+  return 1;
+}
+
 /* attach an actuation userdata (engine/lua_actuation.c) to this sim */
 static int l_set_actuation(lua_State *L) {
   lsim *s = check_lsim(L, 1);
@@ -639,6 +665,12 @@ int nms_open_sim(lua_State *L) {
   lua_setfield(L, -2, "write_file");
   lua_pushcfunction(L, l_mkdir);
   lua_setfield(L, -2, "mkdir");
+  lua_pushcfunction(L, l_maxrss);
+  lua_setfield(L, -2, "maxrss_mb");
+  lua_pushcfunction(L, l_cpu_time);
+  lua_setfield(L, -2, "cpu_time");
+  lua_pushcfunction(L, l_wall_time);
+  lua_setfield(L, -2, "wall_time");
   /* the sim's methods, so Lua can extend them (nms.sim_methods) */
   luaL_getmetatable(L, SIM_MT);
   lua_getfield(L, -1, "__index");

@@ -150,13 +150,23 @@ function nms.at_exit(failed)
 end
 
 -- optional Lua modules (present once written)
-for _, name in ipairs({ "render", "plot", "metrics", "optimize", "muscles", "gait" }) do
+for _, name in ipairs({ "render", "plot", "gait", "optimize", "muscles", "walker" }) do
   local ok, mod = pcall(require, "nms." .. name)
   if ok then
     nms[name .. "_lua"] = mod
   elseif not tostring(mod):find("module 'nms." .. name .. "' not found", 1, true) then
     error(mod, 0)
   end
+end
+
+-- the public names of the Lua modules
+nms.optimize = nms.optimize_lua
+nms.gait = nms.gait_lua
+nms.walker = nms.walker_lua
+nms.muscles = nms.muscles_lua
+for _, name in ipairs({ "cost", "rng", "serialize" }) do
+  local ok, mod = pcall(require, "nms." .. name)
+  if ok then nms[name] = mod end
 end
 
 return nms

@@ -1,0 +1,18 @@
+-- NMS-ref: the Geyer & Herr 2010 reflex walker with the seed paper's gains,
+-- from the initial state of geyer2010.md 2.4 at 1.3 m/s.
+--   nms run scripts/nms_ref.lua [-D duration=10] [-D frames=0|1] [-D gains=seed_ref]
+--                               [-D dt=0.0005] [-D step=6]
+local W = nms.walker_lua
+local summary = W.run({
+  gains = nms.param("gains", "seed_ref"),
+  duration = nms.param("duration", 10),
+  dt = nms.params.dt,
+  frames = nms.param("frames", false),
+  step = nms.param("step", 6),
+})
+local st = summary.walked and "walked" or ("fell at " .. tostring(summary.fall_time_s) .. " s: " .. tostring(summary.fall_reason))
+print(("NMS-ref: %s, %.1f s simulated, state hash %s"):format(st, summary.sim_time_s, summary.state_hash))
+if summary.analysed_stride ~= nms.json.null then
+  print(W.report(summary, "ref"))
+end
+print("outputs in " .. nms.out_dir .. "/")

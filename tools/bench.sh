@@ -1,0 +1,8 @@
+#!/bin/sh
+# make bench: prints "name: value" lines (figures measured in this run).
+B=${1:-build}
+"$B/nms" run scripts/bench.lua -D what=passive -o out/bench
+"$B/nms" run scripts/bench.lua -D what=nms_ref -o out/bench
+"$B/nms" run scripts/bench.lua -D what=render -o out/bench
+[ -f scripts/bench_optimize.lua ] && "$B/nms" run scripts/bench_optimize.lua -D eval=walker -o out/bench
+exit 0
