@@ -57,7 +57,9 @@ void nms_geyer_latch(const nms_geyer_ground *g, nms_contact_state *c, int touchi
   }
   c->steps++;
   int slow = fabs(v) < g->v_lim;
-  int over = fabs(ft) > g->mu_stick * fn;
+  /* an implicit contact row caps |F_t| at exactly mu_stick F_n: reaching the
+   * cap (to round-off) is the stiction limit being exceeded */
+  int over = fn > 0 && fabs(ft) >= g->mu_stick * fn * (1 - 1e-9);
   if (c->mode == NMS_SLIDING && slow && !c->was_slow) {
     c->mode = NMS_STICKING;
     c->anchor = s;
