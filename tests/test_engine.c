@@ -1,0 +1,303 @@
+/* Tests of the engine core (engine/sim.h, engine/scene.h) on models built
+ * from scenes/human.lua with a private lua_State: Geyer's angle conventions
+ * against the initial-state table of geyer2010.md 2.4, joint rates,
+ * save/restore/re-step bit-equality, determinism across sims, and scene
+ * errors that name the file and the field. Run from the repository root. */
+#include <lauxlib.h>
+#include <lualib.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "scene.h"
+#include "sim.h"
+#include "test.h"
+
+static const double DEG = M_PI / 180;
+#define HUMAN "scenes/human.lua"
+
+static int read_scene(lua_State *L) {
+  nms_model *m = lua_touserdata(L, 2);
+  nms_scene_read(L, 1, HUMAN, m);
+  return 0;
+}
+
+/* Runs `edit` (Lua statements on the scene table `s`) on scenes/human.lua
+ * and reads the result into m. Returns 0, or -1 with the message in err. */
+static int load_human(const char *edit, nms_model *m, char *err, int errlen) {
+  char code[2048];
+  snprintf(code, sizeof code,
+           "nms = { home = '.' }\n"
+           "local s = dofile('" HUMAN "')\n"
+           "%s\n"
+           "return s",
+           edit ? edit : "");
+  lua_State *L = luaL_newstate();
+  luaL_openlibs(L);
+  int rc = 0;
+  if (luaL_dostring(L, code) != 0) {
+    snprintf(err, (size_t)errlen, "chunk: %s", lua_tostring(L, -1));
+    rc = -1;
+  } else {
+    lua_pushcfunction(L, read_scene);
+    lua_insert(L, -2);
+    lua_pushlightuserdata(L, m);
+    if (lua_pcall(L, 2, 0, 0) != 0) {
+      snprintf(err, (size_t)errlen, "%s", lua_tostring(L, -1));
+      rc = -1;
+    }
+  }
+  lua_close(L);
+  return rc;
+}
+
+static nms_sim *human_sim(const char *edit) {
+  static nms_model m;
+  char err[512];
+  if (load_human(edit, &m, err, sizeof err)) {
+    nmt_fail(__FILE__, __LINE__, "scene: %s", err);
+    return NULL;
+  }
+  nms_sim *s = nms_sim_create(&m, err, sizeof err);
+  if (!s) nmt_fail(__FILE__, __LINE__, "sim: %s", err);
+  return s;
+}
+
+/* world position of a named point */
+static void point(const nms_sim *s, const char *seg, const char *pt, double out[2]) {
+  const nms_model *m = nms_sim_model(s);
+  int i = nms_model_find_segment(m, seg);
+  int p = i >= 0 ? nms_model_find_point(m, i, pt) : -1;
+  if (p < 0) {
+    nmt_fail(__FILE__, __LINE__, "no point %s.%s", seg, pt);
+    out[0] = out[1] = NAN;
+    return;
+  }
+  nms_sim_point(s, i, m->seg[i].points[p].p, out, NULL);
+}
+
+#define CHECK_POINT(s, seg, pt, x, y)        \
+  do {                                       \
+    double p_[2];                            \
+    point(s, seg, pt, p_);                   \
+    CHECK_NEAR(p_[0], x, 1e-4);              \
+    CHECK_NEAR(p_[1], y, 1e-4);              \
+  } while (0)
+
+NMT_TEST(engine_initial_state_matches_geyer_table) {
+  nms_sim *s = human_sim(NULL);
+  if (!s) return;
+  const nms_model *m = nms_sim_model(s);
+  const nms_kin *k = nms_sim_kin(s);
+  /* geyer2010.md 2.4 "Derived initial geometry" */
+  CHECK_POINT(s, "foot_l", "ball", 0, 0);
+  CHECK_POINT(s, "foot_l", "heel", -0.200, 0);
+  CHECK_POINT(s, "foot_l", "ankle", -0.160, 0);
+  CHECK_POINT(s, "shank_l", "knee", -0.1164, 0.4981);
+  CHECK_POINT(s, "thigh_l", "hip", -0.1164, 0.9981);
+  CHECK_POINT(s, "thigh_r", "hip", -0.1164, 0.9981);
+  CHECK_POINT(s, "hat", "hip", -0.1164, 0.9981);
+  CHECK_POINT(s, "shank_r", "knee", 0.1704, 0.5885);
+  CHECK_POINT(s, "shank_r", "ankle", 0.4204, 0.1555);
+  CHECK_POINT(s, "foot_r", "heel", 0.3857, 0.1355);
+  CHECK_POINT(s, "foot_r", "ball", 0.5589, 0.2355);
+  int hat = nms_model_find_segment(m, "hat");
+  CHECK_NEAR(k->seg_pos[hat][0], -0.0859, 1e-4);
+  CHECK_NEAR(k->seg_pos[hat][1], 1.3468, 1e-4);
+  CHECK_NEAR(k->com[0], -0.0594, 1e-4);
+  CHECK_NEAR(k->com[1], 1.1079, 1e-4);
+  CHECK_NEAR(m->total_mass, 80, 1e-12); /* geyer2010.md 2.1 */
+  /* world angles: left shank 85, left thigh 90, HAT 85, right thigh 125,
+   * right shank 120 deg; left foot flat, right foot 30 deg toes-up */
+  static const struct {
+    const char *seg;
+    double deg;
+  } alpha[] = {{"shank_l", 85}, {"thigh_l", 90}, {"hat", 85},   {"thigh_r", 125},
+               {"shank_r", 120}, {"foot_l", 0},  {"foot_r", 30}};
+  for (size_t i = 0; i < sizeof alpha / sizeof alpha[0]; i++)
+    CHECK_NEAR(k->seg_angle[nms_model_find_segment(m, alpha[i].seg)], alpha[i].deg * DEG, 1e-9);
+  /* the body starts moving forward at 1.3 m/s (2.4) */
+  CHECK_NEAR(k->com_vel[0], 1.3, 1e-12);
+  CHECK_NEAR(k->com_vel[1], 0, 1e-12);
+  nms_sim_destroy(s);
+}
+
+NMT_TEST(engine_initial_joint_angles_read_back) {
+  nms_sim *s = human_sim(NULL);
+  if (!s) return;
+  const nms_model *m = nms_sim_model(s);
+  const nms_kin *k = nms_sim_kin(s);
+  /* the scene's 2.4 angles, recomputed from body orientations (CONVENTIONS.md) */
+  static const struct {
+    const char *joint;
+    double deg;
+  } want[] = {{"ankle_l", 85}, {"knee_l", 175}, {"hip_l", 175},
+              {"ankle_r", 90}, {"knee_r", 175}, {"hip_r", 140}};
+  for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+    int j = nms_model_find_joint(m, want[i].joint);
+    CHECK(j >= 0);
+    if (j >= 0) CHECK_NEAR(k->joint_angle[j], want[i].deg * DEG, 1e-9);
+  }
+  /* joint index order per leg: 0 ankle, 1 knee, 2 hip */
+  CHECK(m->leg_joint[0][0] == nms_model_find_joint(m, "ankle_l"));
+  CHECK(m->leg_joint[0][1] == nms_model_find_joint(m, "knee_l"));
+  CHECK(m->leg_joint[1][2] == nms_model_find_joint(m, "hip_r"));
+  /* the definitions: ankle = a_shank - a_foot, knee = pi + a_shank - a_thigh,
+   * hip = pi + a_hat - a_thigh */
+  int sh = nms_model_find_segment(m, "shank_r"), th = nms_model_find_segment(m, "thigh_r");
+  int ft = nms_model_find_segment(m, "foot_r"), hat = nms_model_find_segment(m, "hat");
+  CHECK_NEAR(k->joint_angle[nms_model_find_joint(m, "ankle_r")], k->seg_angle[sh] - k->seg_angle[ft],
+             1e-12);
+  CHECK_NEAR(k->joint_angle[nms_model_find_joint(m, "knee_r")],
+             M_PI + k->seg_angle[sh] - k->seg_angle[th], 1e-12);
+  CHECK_NEAR(k->joint_angle[nms_model_find_joint(m, "hip_r")],
+             M_PI + k->seg_angle[hat] - k->seg_angle[th], 1e-12);
+  nms_sim_destroy(s);
+}
+
+NMT_TEST(engine_joint_rates_from_body_omegas) {
+  nms_sim *s = human_sim(NULL);
+  if (!s) return;
+  const nms_model *m = nms_sim_model(s);
+  static nms_snapshot snap;
+  nms_sim_save(s, &snap);
+  /* known angular velocities, distinct per body */
+  double w[NMS_MAX_SEGMENTS];
+  for (int i = 0; i < m->nseg; i++) {
+    w[i] = 0.37 * (i + 1) - 1.1 * (i % 3);
+    snap.body[i].avel[2] = w[i];
+  }
+  nms_sim_restore(s, &snap);
+  const nms_kin *k = nms_sim_kin(s);
+  for (int j = 0; j < m->njoint; j++) {
+    const nms_joint_def *jd = &m->joint[j];
+    /* phi' = w_a - w_b */
+    CHECK_NEAR(k->joint_rate[j], w[jd->a] - w[jd->b], 1e-12);
+  }
+  /* e.g. knee_l: shank_l (a) minus thigh_l (b) */
+  int kl = nms_model_find_joint(m, "knee_l");
+  CHECK_NEAR(k->joint_rate[kl], w[nms_model_find_segment(m, "shank_l")] -
+                                    w[nms_model_find_segment(m, "thigh_l")], 1e-12);
+  nms_sim_destroy(s);
+}
+
+NMT_TEST(engine_positive_torque_increases_angle) {
+  /* CONVENTIONS.md: a joint torque M > 0 tends to increase the angle. No
+   * gravity, no motion, the body in the air: only the applied torque acts. */
+  static const char *joints[] = {"ankle_l", "knee_l", "hip_l", "ankle_r", "knee_r", "hip_r"};
+  for (int sign = -1; sign <= 1; sign += 2)
+    for (size_t i = 0; i < sizeof joints / sizeof joints[0]; i++) {
+      nms_sim *s = human_sim("s.gravity = 0; s.initial.vx = 0; s.initial.pos = {0, 1}");
+      if (!s) return;
+      int j = nms_model_find_joint(nms_sim_model(s), joints[i]);
+      double phi0 = nms_sim_kin(s)->joint_angle[j];
+      nms_sim_set_torque(s, j, sign * 5.0);
+      for (int n = 0; n < 20; n++) nms_sim_step(s);
+      double dphi = nms_sim_kin(s)->joint_angle[j] - phi0;
+      if (!(sign * dphi > 1e-6))
+        nmt_fail(__FILE__, __LINE__, "%s: torque %+d N m changed the angle by %g rad", joints[i],
+                 sign * 5, dphi);
+      /* the total is the script's torque plus the soft limit's (knee starts at its 175 deg stop) */
+      CHECK_NEAR(nms_sim_joint_torque(s, j) - nms_sim_limit_torque(s, j), sign * 5.0, 1e-12);
+      nms_sim_destroy(s);
+    }
+}
+
+static void step_n(nms_sim *s, int n) {
+  for (int i = 0; i < n; i++) {
+    /* a changing script torque, so the stepped state is not trivial */
+    nms_sim_set_torque(s, 1, 20 * sin(0.01 * (double)nms_sim_state(s)->step));
+    nms_sim_step(s);
+  }
+}
+
+NMT_TEST(engine_save_restore_restep_bit_identical) {
+  nms_sim *s = human_sim(NULL);
+  if (!s) return;
+  static nms_snapshot at, a, b;
+  step_n(s, 150); /* into stance: contacts and latches are live */
+  nms_sim_save(s, &at);
+  step_n(s, 200);
+  nms_sim_save(s, &a);
+  uint64_t ha = nms_sim_hash(s);
+  nms_sim_restore(s, &at);
+  step_n(s, 200);
+  nms_sim_save(s, &b);
+  uint64_t hb = nms_sim_hash(s);
+  CHECK(memcmp(&a, &b, sizeof a) == 0);
+  CHECK(ha == hb);
+  CHECK(a.state.step == 350);
+  /* and the state did move */
+  CHECK(memcmp(&at, &a, sizeof a) != 0);
+  /* the smallest case: restore then save gives back the saved bytes (and hash) */
+  nms_sim_restore(s, &at);
+  static nms_snapshot c;
+  nms_sim_save(s, &c);
+  CHECK(memcmp(&at, &c, sizeof c) == 0);
+  for (int i = 0; i < nms_sim_model(s)->nseg; i++)
+    for (int q = 0; q < 4; q++)
+      if (at.body[i].quat[q] != c.body[i].quat[q])
+        nmt_fail(__FILE__, __LINE__, "restore changed body %d quat[%d]: %.17g -> %.17g", i, q,
+                 at.body[i].quat[q], c.body[i].quat[q]);
+  nms_sim_destroy(s);
+}
+
+NMT_TEST(engine_two_sims_same_hash) {
+  nms_sim *s1 = human_sim(NULL), *s2 = human_sim(NULL);
+  if (!s1 || !s2) return;
+  CHECK(nms_sim_hash(s1) == nms_sim_hash(s2));
+  step_n(s1, 300);
+  step_n(s2, 300);
+  CHECK(nms_sim_hash(s1) == nms_sim_hash(s2));
+  /* interleaved stepping (ODE's global state shared) changes nothing */
+  for (int i = 0; i < 100; i++) {
+    step_n(s1, 1);
+    step_n(s2, 1);
+  }
+  CHECK(nms_sim_hash(s1) == nms_sim_hash(s2));
+  /* a different input gives a different hash */
+  nms_sim_set_torque(s2, 0, 1.0);
+  nms_sim_step(s1);
+  nms_sim_step(s2);
+  CHECK(nms_sim_hash(s1) != nms_sim_hash(s2));
+  nms_sim_destroy(s1);
+  nms_sim_destroy(s2);
+}
+
+/* ---- scene errors name the file and the field ---- */
+
+static void expect_error(int line, const char *edit, const char *field, const char *what) {
+  static nms_model m;
+  char err[512];
+  if (!load_human(edit, &m, err, sizeof err)) {
+    nmt_fail(__FILE__, line, "'%s' was accepted", edit);
+    return;
+  }
+  if (!strstr(err, HUMAN ":") || !strstr(err, field) || (what && !strstr(err, what)))
+    nmt_fail(__FILE__, line, "'%s': message \"%s\" should name " HUMAN ", %s%s%s", edit, err,
+             field, what ? " and say " : "", what ? what : "");
+}
+
+NMT_TEST(engine_scene_errors_name_file_and_field) {
+  expect_error(__LINE__, "s.segments[2].mass = -1", "segments[2].mass:", "-1");
+  expect_error(__LINE__, "s.segments[1].mass = 0", "segments[1].mass:", NULL);
+  expect_error(__LINE__, "s.joints[1].b = 'tail'", "joints[1].b:", "unknown segment 'tail'");
+  expect_error(__LINE__, "s.joints[4].a = 'tail'", "joints[4].a:", "'tail'");
+  expect_error(__LINE__, "s.segments[1].inertia = 0/0", "segments[1].inertia:", "finite");
+  expect_error(__LINE__, "s.segments[3].com = {0/0, 0}", "segments[3].com", "finite");
+  expect_error(__LINE__, "s.initial.vx = 0/0", "initial.vx:", "finite");
+  expect_error(__LINE__, "s.segments[3].length = nil", "segments[3].length:", "missing");
+  expect_error(__LINE__, "s.initial.joints_deg.knee_l = nil", "initial.joints_deg.knee_l:",
+               "missing");
+  expect_error(__LINE__, "s.segments[2].name = nil", "segments[2].name:", "missing");
+  expect_error(__LINE__, "s.segments[2].mass = 'heavy'", "segments[2].mass:", "number");
+  expect_error(__LINE__, "s.contacts[1].point = 'toe'", "contacts[1].point:", "'toe'");
+  expect_error(__LINE__, "s.ground.model = 'ice'", "ground.model:", "ice");
+  expect_error(__LINE__, "s.initial.joints_deg.elbow = 90", "initial.joints_deg", "'elbow'");
+  /* and the untouched scene loads */
+  static nms_model m;
+  char err[512];
+  int rc = load_human(NULL, &m, err, sizeof err);
+  if (rc) nmt_fail(__FILE__, __LINE__, "%s", err);
+  CHECK(rc == 0 && m.nseg == 7 && m.njoint == 6 && m.ncontact == 4);
+}
