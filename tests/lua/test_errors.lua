@@ -1,0 +1,92 @@
+-- Bad input gets a clear error and a non-zero exit: small broken scripts
+-- written to the output folder and run through the real nms binary.
+local T = require("nms.test")
+
+local _, exe = T.sh("readlink /proc/$PPID/exe")
+local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local dir = nms.out_dir
+nms.mkdir(dir)
+
+local function script(name, text)
+  local path = dir .. "/" .. name
+  local f = assert(io.open(path, "w"))
+  f:write(text)
+  f:close()
+  return path
+end
+
+-- runs a script; returns exit code and output
+local function run(path, extra)
+  return T.sh(("%s run %s -o %s/%s.out %s"):format(bin, path, dir, path:match("([^/]+)%.lua$"),
+                                                    extra or ""))
+end
+
+local function expect(name, rc, out, ...)
+  T.check(name .. ": non-zero exit", rc ~= 0, "exit " .. tostring(rc) .. "\n" .. out)
+  for _, want in ipairs({ ... }) do
+    T.check(name .. ": says " .. want, out:find(want, 1, true) ~= nil, out)
+  end
+end
+
+-- a syntax error names file:line
+local p = script("syntax.lua", "local x = 1\nlocal y = = 2\n")
+local rc, out = run(p)
+expect("syntax error", rc, out, "syntax.lua:2:")
+
+-- a runtime error names file:line and prints a traceback
+p = script("runtime.lua", "local t = nil\nlocal function f() return t.x end\nprint(f())\n")
+rc, out = run(p)
+expect("runtime error", rc, out, "runtime.lua:2:", "stack traceback")
+
+-- a scene with a negative mass names the scene file and the field
+local scene = script("bad_scene.lua",
+  "local s = dofile(nms.home .. '/scenes/human.lua')\ns.segments[2].mass = -1\nreturn s\n")
+p = script("negative_mass.lua", ("nms.load(%q)\n"):format(scene))
+rc, out = run(p)
+expect("negative mass", rc, out, "bad_scene.lua: segments[2].mass:", "-1")
+
+-- an unknown muscle is named
+p = script("unknown_muscle.lua",
+  "local sim = nms.load('human')\nnms.muscles_lua.attach(sim, {muscles = {FOO = {}}})\n")
+rc, out = run(p)
+expect("unknown muscle", rc, out, "'FOO'", "unknown_muscle.lua:2:")
+
+-- a negative spring stiffness names muscles.GAS.k
+p = script("negative_k.lua",
+  "local sim = nms.load('human')\n"
+  .. "nms.muscles_lua.attach(sim, {muscles = {GAS = {mode = 'spring', k = -5}}})\n")
+rc, out = run(p)
+expect("negative stiffness", rc, out, "muscles.GAS.k")
+
+-- -D without '=' is refused
+p = script("ok.lua", "print('ran')\n")
+rc, out = run(p, "-D duration")
+T.check("-D without '=': non-zero exit", rc ~= 0, "exit " .. tostring(rc) .. "\n" .. out)
+T.check("-D without '=': the script did not run", not out:find("ran", 1, true), out)
+rc, out = run(p, "-D duration=3")
+T.check("-D key=value: runs", rc == 0 and out:find("ran", 1, true) ~= nil, out)
+
+-- an output written before a crash stays intact
+p = script("crash_after_write.lua",
+  "local sim = nms.load('human')\nsim:record()\nsim:run(0.05)\nnms.write_outputs(sim)\n"
+  .. "sim:run(0.05)\nerror('boom after writing')\n")
+rc, out = run(p)
+expect("crash after writing", rc, out, "boom after writing", "crash_after_write.lua:6:")
+local okj, s = pcall(nms.read_json, dir .. "/crash_after_write.out/summary.json")
+T.check("earlier summary.json is still valid JSON", okj and type(s) == "table", tostring(s))
+if okj then
+  T.near("earlier summary.json has the state at write time", s.sim_time_s, 0.05, 1e-9)
+end
+local f = io.open(dir .. "/crash_after_write.out/timeseries.csv")
+local rows = 0
+if f then
+  f:read("l")
+  for line in f:lines() do
+    rows = rows + 1
+  end
+  f:close()
+end
+T.check("earlier timeseries.csv is whole", rows == 101, tostring(rows) .. " rows")
+local _, ls = T.sh("ls -a " .. dir .. "/crash_after_write.out")
+T.check("no temporary files left behind", not ls:find("tmp", 1, true), ls)
+T.finish()
