@@ -35,9 +35,9 @@ void nmv_drawlist_reset(nmv_drawlist *dl, int width, int height) {
   dl->clips[0] = (nmv_rect){0, 0, width, height};
 }
 
-static const char *const tag_names[NMV_TAG_COUNT] = {
-    "background", "ground", "belt", "segment", "joint", "muscle",
-    "spring",     "cable",  "contact", "grf",  "text"};
+static const char *const tag_names[NMV_TAG_COUNT] = {"background", "ground", "belt",   "segment",
+                                                     "joint",      "muscle", "spring", "cable",
+                                                     "contact",    "grf",    "text"};
 static const char *const type_names[] = {"line", "circle", "tri", "text"};
 
 const char *nmv_tag_name(int tag) {
@@ -61,8 +61,8 @@ static void set_rgb(float c[4], float r, float g, float b) {
 
 void nmv_activation_color(double a, float rgba[4]) {
   /* piecewise-linear ramp: rest (pale blue-grey) -> 0.5 orange -> 1 red */
-  static const float stops[3][3] = {{0.62f, 0.66f, 0.78f}, {0.96f, 0.55f, 0.15f},
-                                    {0.80f, 0.05f, 0.05f}};
+  static const float stops[3][3] = {
+      {0.62f, 0.66f, 0.78f}, {0.96f, 0.55f, 0.15f}, {0.80f, 0.05f, 0.05f}};
   if (!(a > 0.0)) a = 0.0; /* also catches NaN */
   if (a > 1.0) a = 1.0;
   int i = a < 0.5 ? 0 : 1;
@@ -73,14 +73,19 @@ void nmv_activation_color(double a, float rgba[4]) {
 
 void nmv_side_color(int side, float rgba[4]) {
   switch (side) {
-    case NMV_LEFT: set_rgb(rgba, 0.20f, 0.40f, 0.80f); break;
-    case NMV_RIGHT: set_rgb(rgba, 0.80f, 0.25f, 0.20f); break;
-    default: set_rgb(rgba, 0.25f, 0.25f, 0.28f); break;
+    case NMV_LEFT:
+      set_rgb(rgba, 0.20f, 0.40f, 0.80f);
+      break;
+    case NMV_RIGHT:
+      set_rgb(rgba, 0.80f, 0.25f, 0.20f);
+      break;
+    default:
+      set_rgb(rgba, 0.25f, 0.25f, 0.28f);
+      break;
   }
 }
 
-static void make_xform(const nmv_drawlist *dl, const nmv_figure *fig, const nmv_view *v,
-                       xform *t) {
+static void make_xform(const nmv_drawlist *dl, const nmv_figure *fig, const nmv_view *v, xform *t) {
   nmv_rect r = v->rect;
   if (r.w <= 0 || r.h <= 0) r = (nmv_rect){0, 0, dl->width, dl->height};
   nmv_camera cam = v->use_figure_camera ? fig->camera : v->camera;
@@ -92,8 +97,8 @@ static void make_xform(const nmv_drawlist *dl, const nmv_figure *fig, const nmv_
   t->clip = 0;
 }
 
-void nmv_world_to_pixel(const nmv_drawlist *dl, const nmv_figure *fig,
-                        const nmv_view *view, double x, double y, float out[2]) {
+void nmv_world_to_pixel(const nmv_drawlist *dl, const nmv_figure *fig, const nmv_view *view,
+                        double x, double y, float out[2]) {
   xform t;
   make_xform(dl, fig, view, &t);
   out[0] = (float)(t.ox + x * t.k);
@@ -107,8 +112,7 @@ typedef struct builder {
   xform t;
 } builder;
 
-static nmv_prim *push(builder *b, int type, int tag, int index, const float rgba[4],
-                      float size) {
+static nmv_prim *push(builder *b, int type, int tag, int index, const float rgba[4], float size) {
   nmv_drawlist *dl = b->dl;
   if (dl->nprims >= NMV_MAX_PRIMS) {
     dl->overflow++;
@@ -131,16 +135,16 @@ static void px(const builder *b, double x, double y, float out[2]) {
   out[1] = (float)(b->t.oy - y * b->t.k);
 }
 
-static void line_px(builder *b, int tag, int index, const float c[4], float w,
-                    const float p0[2], const float p1[2]) {
+static void line_px(builder *b, int tag, int index, const float c[4], float w, const float p0[2],
+                    const float p1[2]) {
   nmv_prim *p = push(b, NMV_PRIM_LINE, tag, index, c, w);
   if (!p) return;
   memcpy(p->p[0], p0, sizeof p->p[0]);
   memcpy(p->p[1], p1, sizeof p->p[1]);
 }
 
-static void line_w(builder *b, int tag, int index, const float c[4], float w, double x0,
-                   double y0, double x1, double y1) {
+static void line_w(builder *b, int tag, int index, const float c[4], float w, double x0, double y0,
+                   double x1, double y1) {
   float p0[2], p1[2];
   px(b, x0, y0, p0);
   px(b, x1, y1, p1);
@@ -171,7 +175,9 @@ static void text_px(builder *b, const char *s, float x, float y, float size, int
   snprintf(p->text, sizeof p->text, "%s", s);
 }
 
-static float fmaxf_(float a, float b) { return a > b ? a : b; }
+static float fmaxf_(float a, float b) {
+  return a > b ? a : b;
+}
 
 /* ground height at world x along the polyline (flat beyond its ends) */
 static double ground_y(const double (*g)[2], int n, double x) {
@@ -297,8 +303,7 @@ static void along(const nmv_muscle *m, double s, double p[2], double nrm[2]) {
 
 /* A spring: straight leads of 10 % at each end and NMV_ZIGZAG_TEETH teeth in
  * between, NMV_ZIGZAG_LINES lines in all. */
-static void build_zigzag(builder *b, const nmv_muscle *m, int index, const float c[4],
-                         float w) {
+static void build_zigzag(builder *b, const nmv_muscle *m, int index, const float c[4], float w) {
   double total = 0.0;
   for (int i = 0; i + 1 < m->npoints; i++)
     total += hypot(m->p[i + 1][0] - m->p[i][0], m->p[i + 1][1] - m->p[i][1]);
@@ -309,10 +314,14 @@ static void build_zigzag(builder *b, const nmv_muscle *m, int index, const float
   along(m, 0.0, prev, nrm);
   for (int k = 0; k <= nv + 2; k++) {
     double s, off = 0.0;
-    if (k == 0) s = 0.1 * total;
-    else if (k <= nv) s = total * (0.1 + 0.8 * (k - 0.5) / nv), off = (k % 2 ? amp : -amp);
-    else if (k == nv + 1) s = 0.9 * total;
-    else s = total;
+    if (k == 0)
+      s = 0.1 * total;
+    else if (k <= nv)
+      s = total * (0.1 + 0.8 * (k - 0.5) / nv), off = (k % 2 ? amp : -amp);
+    else if (k == nv + 1)
+      s = 0.9 * total;
+    else
+      s = total;
     along(m, s, p, nrm);
     p[0] += off * nrm[0], p[1] += off * nrm[1];
     line_w(b, NMV_TAG_SPRING, index, c, w, prev[0], prev[1], p[0], p[1]);

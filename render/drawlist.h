@@ -15,7 +15,7 @@
 #define NMV_MAX_PRIMS 4096
 #define NMV_MAX_CLIPS 32
 #define NMV_TEXT_LEN 64
-#define NMV_ZIGZAG_TEETH 6          /* teeth per spring, whatever its length */
+#define NMV_ZIGZAG_TEETH 6 /* teeth per spring, whatever its length */
 #define NMV_ZIGZAG_LINES (2 * NMV_ZIGZAG_TEETH + 3)
 #define NMV_GRF_M_PER_N (1.0 / 1000.0) /* GRF arrows: 1 m per 1000 N */
 
@@ -61,10 +61,10 @@ typedef struct nmv_rect {
 } nmv_rect;
 
 typedef struct nmv_drawlist {
-  int width, height;   /* image size, px */
+  int width, height; /* image size, px */
   float background[4];
   int nprims;
-  int overflow;        /* primitives dropped because the list was full */
+  int overflow; /* primitives dropped because the list was full */
   int nclips;
   nmv_rect clips[NMV_MAX_CLIPS];
   nmv_prim prims[NMV_MAX_PRIMS];
@@ -72,15 +72,15 @@ typedef struct nmv_drawlist {
 
 /* How to draw one figure into a rectangle of the image. */
 typedef struct nmv_view {
-  nmv_rect rect;        /* viewport in pixels; w or h <= 0 = the whole image */
-  nmv_camera camera;    /* m_per_height <= 0: use the figure's camera */
-  int use_figure_camera;/* 1: take the camera from the figure */
-  int draw_ground;      /* ground, belt */
-  int draw_muscles;     /* muscles and springs */
-  int draw_grf;         /* contacts and force arrows */
-  int draw_text;        /* NMV_TEXT_* bits: title, clock, belt speed */
-  float alpha;          /* multiplies every colour's alpha (filmstrip ghosts) */
-  float tint;           /* 0..1, mixes segment colours toward white (ghosts) */
+  nmv_rect rect;         /* viewport in pixels; w or h <= 0 = the whole image */
+  nmv_camera camera;     /* m_per_height <= 0: use the figure's camera */
+  int use_figure_camera; /* 1: take the camera from the figure */
+  int draw_ground;       /* ground, belt */
+  int draw_muscles;      /* muscles and springs */
+  int draw_grf;          /* contacts and force arrows */
+  int draw_text;         /* NMV_TEXT_* bits: title, clock, belt speed */
+  float alpha;           /* multiplies every colour's alpha (filmstrip ghosts) */
+  float tint;            /* 0..1, mixes segment colours toward white (ghosts) */
 } nmv_view;
 
 /* The default view: whole image, figure camera, everything drawn, alpha 1. */
@@ -102,8 +102,8 @@ void nmv_activation_color(double a, float rgba[4]);
 void nmv_side_color(int side, float rgba[4]);
 
 /* World to pixel through a view of the drawlist's image (as in nmv_build). */
-void nmv_world_to_pixel(const nmv_drawlist *dl, const nmv_figure *fig,
-                        const nmv_view *view, double x, double y, float out[2]);
+void nmv_world_to_pixel(const nmv_drawlist *dl, const nmv_figure *fig, const nmv_view *view,
+                        double x, double y, float out[2]);
 
 /* Name of a tag or a primitive type ("segment", "line", ...). */
 const char *nmv_tag_name(int tag);

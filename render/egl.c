@@ -11,14 +11,27 @@
 
 static const char *egl_error_name(EGLint e) {
   switch (e) {
-#define E(x) case x: return #x
-    E(EGL_SUCCESS); E(EGL_NOT_INITIALIZED); E(EGL_BAD_ACCESS); E(EGL_BAD_ALLOC);
-    E(EGL_BAD_ATTRIBUTE); E(EGL_BAD_CONFIG); E(EGL_BAD_CONTEXT);
-    E(EGL_BAD_CURRENT_SURFACE); E(EGL_BAD_DISPLAY); E(EGL_BAD_MATCH);
-    E(EGL_BAD_NATIVE_PIXMAP); E(EGL_BAD_NATIVE_WINDOW); E(EGL_BAD_PARAMETER);
-    E(EGL_BAD_SURFACE); E(EGL_CONTEXT_LOST);
+#define E(x) \
+  case x:    \
+    return #x
+    E(EGL_SUCCESS);
+    E(EGL_NOT_INITIALIZED);
+    E(EGL_BAD_ACCESS);
+    E(EGL_BAD_ALLOC);
+    E(EGL_BAD_ATTRIBUTE);
+    E(EGL_BAD_CONFIG);
+    E(EGL_BAD_CONTEXT);
+    E(EGL_BAD_CURRENT_SURFACE);
+    E(EGL_BAD_DISPLAY);
+    E(EGL_BAD_MATCH);
+    E(EGL_BAD_NATIVE_PIXMAP);
+    E(EGL_BAD_NATIVE_WINDOW);
+    E(EGL_BAD_PARAMETER);
+    E(EGL_BAD_SURFACE);
+    E(EGL_CONTEXT_LOST);
 #undef E
-    default: return "unknown EGL error";
+    default:
+      return "unknown EGL error";
   }
 }
 
@@ -72,10 +85,17 @@ static EGLDisplay open_display(nmr_context *c, const char **step) {
 
 nmr_context *nmr_open(int w, int h, char *err, size_t errlen) {
   /* EGL_SURFACE_TYPE 0: any config, we render into an FBO and need no surface */
-  static const EGLint config_attr[] = {EGL_SURFACE_TYPE, 0,
-                                       EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT,
-                                       EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-                                       EGL_BLUE_SIZE, 8, EGL_NONE};
+  static const EGLint config_attr[] = {EGL_SURFACE_TYPE,
+                                       0,
+                                       EGL_RENDERABLE_TYPE,
+                                       EGL_OPENGL_ES2_BIT,
+                                       EGL_RED_SIZE,
+                                       8,
+                                       EGL_GREEN_SIZE,
+                                       8,
+                                       EGL_BLUE_SIZE,
+                                       8,
+                                       EGL_NONE};
   static const EGLint context_attr[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
   const char *step = "calloc";
   EGLConfig config;
@@ -109,8 +129,7 @@ nmr_context *nmr_open(int w, int h, char *err, size_t errlen) {
 
   /* GL objects; a GL failure is reported with its own text */
   step = "GL setup";
-  if (nmr_gl_init(c, glerr, sizeof glerr) || nmr_gl_resize(c, w, h, glerr, sizeof glerr))
-    goto fail;
+  if (nmr_gl_init(c, glerr, sizeof glerr) || nmr_gl_resize(c, w, h, glerr, sizeof glerr)) goto fail;
   return c;
 
 fail:
@@ -137,17 +156,28 @@ void nmr_close(nmr_context *c) {
       eglDestroyContext(c->display, c->context);
     }
     eglTerminate(c->display);
+    eglReleaseThread(); /* frees this thread's EGL state (else a leak report) */
   }
   nmr_text_close(c->text);
   free(c->verts);
   free(c);
 }
 
-const char *nmr_platform(const nmr_context *c) { return c->platform; }
-const char *nmr_vendor(const nmr_context *c) { return c->vendor; }
-const char *nmr_renderer(const nmr_context *c) { return c->renderer; }
-int nmr_width(const nmr_context *c) { return c->w; }
-int nmr_height(const nmr_context *c) { return c->h; }
+const char *nmr_platform(const nmr_context *c) {
+  return c->platform;
+}
+const char *nmr_vendor(const nmr_context *c) {
+  return c->vendor;
+}
+const char *nmr_renderer(const nmr_context *c) {
+  return c->renderer;
+}
+int nmr_width(const nmr_context *c) {
+  return c->w;
+}
+int nmr_height(const nmr_context *c) {
+  return c->h;
+}
 
 void nmr_log_info(nmr_context *c, FILE *out) {
   if (c->logged) return;

@@ -9,8 +9,8 @@ void nmv_figure_clear(nmv_figure *f) {
   f->camera.m_per_height = 2.0;
 }
 
-int nmv_figure_add_segment(nmv_figure *f, double ax, double ay, double bx, double by,
-                           int side, double thickness) {
+int nmv_figure_add_segment(nmv_figure *f, double ax, double ay, double bx, double by, int side,
+                           double thickness) {
   if (f->nsegments >= NMV_MAX_SEGMENTS) return -1;
   nmv_segment *s = &f->segments[f->nsegments];
   s->a[0] = ax, s->a[1] = ay, s->b[0] = bx, s->b[1] = by;
@@ -28,8 +28,8 @@ int nmv_figure_add_joint(nmv_figure *f, double x, double y, double radius, int s
   return f->njoints++;
 }
 
-int nmv_figure_add_muscle(nmv_figure *f, const double *pts, int n, double activation,
-                          int kind, int side) {
+int nmv_figure_add_muscle(nmv_figure *f, const double *pts, int n, double activation, int kind,
+                          int side) {
   if (f->nmuscles >= NMV_MAX_MUSCLES || n < 2 || n > NMV_MUSCLE_POINTS) return -1;
   nmv_muscle *m = &f->muscles[f->nmuscles];
   m->npoints = n;
@@ -66,9 +66,8 @@ void nmv_figure_set_title(nmv_figure *f, const char *title) {
 void nmv_figure_example(nmv_figure *f) {
   static const double hip[2] = {0.0, 0.95}, head[2] = {0.03, 1.75};
   /* knee, ankle, heel, toe for left (0, swing) and right (1, stance) */
-  static const double leg[2][4][2] = {
-      {{0.20, 0.55}, {-0.05, 0.22}, {-0.10, 0.20}, {0.08, 0.12}},
-      {{0.05, 0.50}, {0.00, 0.08}, {-0.05, 0.00}, {0.16, 0.00}}};
+  static const double leg[2][4][2] = {{{0.20, 0.55}, {-0.05, 0.22}, {-0.10, 0.20}, {0.08, 0.12}},
+                                      {{0.05, 0.50}, {0.00, 0.08}, {-0.05, 0.00}, {0.16, 0.00}}};
   nmv_figure_clear(f);
   nmv_figure_set_title(f, "example");
   f->time = 1.5;
@@ -90,16 +89,16 @@ void nmv_figure_example(nmv_figure *f) {
     double mx = 0.5 * (p[0][0] + p[1][0]), my = 0.5 * (p[0][1] + p[1][1]);
     double tx = 0.5 * (hip[0] + p[0][0]), ty = 0.5 * (hip[1] + p[0][1]);
     const double sol[] = {mx - 0.02, my, p[2][0], p[2][1] + 0.02};
-    const double ta[] = {mx + 0.03, my + 0.05, p[1][0] + 0.05, p[1][1] + 0.01,
-                         p[3][0] - 0.05, p[3][1] + 0.02};
+    const double ta[] = {mx + 0.03,      my + 0.05,      p[1][0] + 0.05,
+                         p[1][1] + 0.01, p[3][0] - 0.05, p[3][1] + 0.02};
     const double gas[] = {p[0][0] - 0.03, p[0][1] + 0.05, p[2][0] - 0.01, p[2][1] + 0.03};
-    const double vas[] = {tx + 0.03, ty, p[0][0] + 0.05, p[0][1] + 0.02, p[0][0] + 0.02,
+    const double vas[] = {tx + 0.03,     ty, p[0][0] + 0.05, p[0][1] + 0.02, p[0][0] + 0.02,
                           p[0][1] - 0.06};
     const double ham[] = {hip[0] - 0.06, hip[1] + 0.02, p[0][0] - 0.04, p[0][1] - 0.03};
     const double glu[] = {hip[0] - 0.08, hip[1] + 0.08, tx - 0.03, ty};
-    const double hfl[] = {hip[0] + 0.07, hip[1] + 0.10, hip[0] + 0.05, hip[1] - 0.03,
-                          tx + 0.02, ty + 0.05};
-    const double act[7] = {s ? 0.8 : 0.05, s ? 0.1 : 0.6, s ? 0.5 : 0.02, s ? 0.7 : 0.05,
+    const double hfl[] = {hip[0] + 0.07, hip[1] + 0.10, hip[0] + 0.05,
+                          hip[1] - 0.03, tx + 0.02,     ty + 0.05};
+    const double act[7] = {s ? 0.8 : 0.05, s ? 0.1 : 0.6,  s ? 0.5 : 0.02, s ? 0.7 : 0.05,
                            s ? 0.3 : 0.2,  s ? 0.4 : 0.01, s ? 0.02 : 0.9};
     nmv_figure_add_muscle(f, sol, 2, act[0], NMV_MUSCLE, s);
     nmv_figure_add_muscle(f, ta, 3, act[1], NMV_MUSCLE, s);

@@ -78,8 +78,8 @@ typedef struct nmv_contact {
 } nmv_contact;
 
 typedef struct nmv_camera {
-  double center[2];     /* m, world point at the image centre */
-  double m_per_height;  /* m of world per image height; <= 0 means 2.0 */
+  double center[2];    /* m, world point at the image centre */
+  double m_per_height; /* m of world per image height; <= 0 means 2.0 */
 } nmv_camera;
 
 typedef struct nmv_figure {
@@ -89,10 +89,10 @@ typedef struct nmv_figure {
   nmv_muscle muscles[NMV_MAX_MUSCLES];
   nmv_contact contacts[NMV_MAX_CONTACTS];
   double ground[NMV_MAX_GROUND][2];
-  int treadmill;        /* 1: draw a belt with moving ticks */
-  double belt_speed;    /* m/s, printed */
-  double belt_phase;    /* m the belt has travelled; moves the ticks */
-  double time;          /* s */
+  int treadmill;     /* 1: draw a belt with moving ticks */
+  double belt_speed; /* m/s, printed */
+  double belt_phase; /* m the belt has travelled; moves the ticks */
+  double time;       /* s */
   char title[NMV_TITLE_LEN];
   nmv_camera camera;
 } nmv_figure;
@@ -103,12 +103,12 @@ void nmv_figure_clear(nmv_figure *f);
 
 /* The add functions append one item and return its index, or -1 when the
  * fixed-capacity list is full (the item is dropped). */
-int nmv_figure_add_segment(nmv_figure *f, double ax, double ay, double bx, double by,
-                           int side, double thickness);
+int nmv_figure_add_segment(nmv_figure *f, double ax, double ay, double bx, double by, int side,
+                           double thickness);
 int nmv_figure_add_joint(nmv_figure *f, double x, double y, double radius, int side);
 /* pts holds n (2..NMV_MUSCLE_POINTS) x,y pairs; returns -1 if n is out of range. */
-int nmv_figure_add_muscle(nmv_figure *f, const double *pts, int n, double activation,
-                          int kind, int side);
+int nmv_figure_add_muscle(nmv_figure *f, const double *pts, int n, double activation, int kind,
+                          int side);
 int nmv_figure_add_contact(nmv_figure *f, double x, double y, double fx, double fy);
 int nmv_figure_add_ground(nmv_figure *f, double x, double y);
 /* Copies at most NMV_TITLE_LEN-1 bytes of title (NULL = empty). */

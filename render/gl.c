@@ -47,13 +47,20 @@ static const char *const fs_src =
 
 static const char *gl_error_name(GLenum e) {
   switch (e) {
-    case GL_NO_ERROR: return "GL_NO_ERROR";
-    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
-    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
-    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
-    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
-    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
-    default: return "unknown GL error";
+    case GL_NO_ERROR:
+      return "GL_NO_ERROR";
+    case GL_INVALID_ENUM:
+      return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE:
+      return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION:
+      return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION:
+      return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY:
+      return "GL_OUT_OF_MEMORY";
+    default:
+      return "unknown GL error";
   }
 }
 
@@ -142,8 +149,7 @@ int nmr_gl_resize(nmr_context *c, int w, int h, char *err, size_t errlen) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
   glBindFramebuffer(GL_FRAMEBUFFER, c->fbo);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, c->color_tex,
-                         0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, c->color_tex, 0);
   glBindTexture(GL_TEXTURE_2D, c->atlas_tex);
   GLenum st = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (st != GL_FRAMEBUFFER_COMPLETE) {
@@ -175,8 +181,8 @@ static int reserve(nmr_context *c, size_t more) {
   return 0;
 }
 
-static void vert(nmr_context *c, float x, float y, const float *rgba, float d, float hw,
-                 float u, float v) {
+static void vert(nmr_context *c, float x, float y, const float *rgba, float d, float hw, float u,
+                 float v) {
   float *p = c->verts + c->nverts++ * NV;
   p[0] = x, p[1] = y;
   p[2] = rgba[0], p[3] = rgba[1], p[4] = rgba[2], p[5] = rgba[3];
@@ -246,8 +252,8 @@ static int emit_text(nmr_context *c, const nmv_prim *p) {
   nmr_glyph_quad q[NMV_TEXT_LEN];
   if (!c->text_tried) load_font(c);
   if (!c->text) return 0;
-  int n = nmr_text_layout(c->text, p->text, p->size, p->p[0][0], p->p[0][1], p->align, q,
-                          NMV_TEXT_LEN);
+  int n =
+      nmr_text_layout(c->text, p->text, p->size, p->p[0][0], p->p[0][1], p->align, q, NMV_TEXT_LEN);
   if (reserve(c, (size_t)n * 6)) return -1;
   for (int i = 0; i < n; i++) {
     const nmr_glyph_quad *g = &q[i];
@@ -286,10 +292,18 @@ int nmr_draw(nmr_context *c, const nmv_drawlist *dl, char *err, size_t errlen) {
     }
     int rc = 0;
     switch (p->type) {
-      case NMV_PRIM_LINE: rc = emit_line(c, p); break;
-      case NMV_PRIM_CIRCLE: rc = emit_circle(c, p); break;
-      case NMV_PRIM_TRI: rc = emit_tri(c, p); break;
-      case NMV_PRIM_TEXT: rc = emit_text(c, p); break;
+      case NMV_PRIM_LINE:
+        rc = emit_line(c, p);
+        break;
+      case NMV_PRIM_CIRCLE:
+        rc = emit_circle(c, p);
+        break;
+      case NMV_PRIM_TRI:
+        rc = emit_tri(c, p);
+        break;
+      case NMV_PRIM_TEXT:
+        rc = emit_text(c, p);
+        break;
     }
     if (rc) {
       if (err) snprintf(err, errlen, "render: out of memory for %zu vertices", c->nverts);

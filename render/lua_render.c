@@ -87,9 +87,12 @@ static nmr_context *get_ctx(lua_State *L, render_state *st, int w, int h) {
 static double opt_num(lua_State *L, int t, const char *key, double def, const char *where) {
   double v = def;
   int ty = lua_getfield(L, t, key);
-  if (ty == LUA_TNUMBER) v = lua_tonumber(L, -1);
-  else if (ty == LUA_TBOOLEAN) v = lua_toboolean(L, -1);
-  else if (ty != LUA_TNIL) luaL_error(L, "%s.%s: expected a number, got %s", where, key, luaL_typename(L, -1));
+  if (ty == LUA_TNUMBER)
+    v = lua_tonumber(L, -1);
+  else if (ty == LUA_TBOOLEAN)
+    v = lua_toboolean(L, -1);
+  else if (ty != LUA_TNIL)
+    luaL_error(L, "%s.%s: expected a number, got %s", where, key, luaL_typename(L, -1));
   lua_pop(L, 1);
   return v;
 }
@@ -120,7 +123,8 @@ static void field_point(lua_State *L, int t, const char *key, double p[2], const
 static int open_list(lua_State *L, int t, const char *key, int cap) {
   int ty = lua_getfield(L, t, key);
   if (ty == LUA_TNIL) return 0;
-  if (ty != LUA_TTABLE) luaL_error(L, "figure.%s: expected a list, got %s", key, luaL_typename(L, -1));
+  if (ty != LUA_TTABLE)
+    luaL_error(L, "figure.%s: expected a list, got %s", key, luaL_typename(L, -1));
   int n = (int)luaL_len(L, -1);
   return n < cap ? n : cap;
 }
@@ -130,7 +134,8 @@ static int kind_of(lua_State *L, int t, const char *where) {
   int ty = lua_getfield(L, t, "kind"), k = NMV_MUSCLE;
   if (ty == LUA_TSTRING) {
     const char *s = lua_tostring(L, -1);
-    for (k = 0; names[k] && strcmp(names[k], s); k++) {}
+    for (k = 0; names[k] && strcmp(names[k], s); k++) {
+    }
     if (!names[k]) luaL_error(L, "%s.kind: '%s' is not muscle, spring or cable", where, s);
   } else if (ty == LUA_TNUMBER) {
     k = (int)lua_tointeger(L, -1);
@@ -239,8 +244,10 @@ int nmv_figure_from_lua(lua_State *L, int idx, nmv_figure *f) {
 
   if (lua_getfield(L, t, "camera") == LUA_TTABLE) {
     int c = lua_gettop(L);
-    if (lua_getfield(L, c, "center") != LUA_TNIL) pop_point(L, f->camera.center, "figure.camera", "center", 0);
-    else lua_pop(L, 1);
+    if (lua_getfield(L, c, "center") != LUA_TNIL)
+      pop_point(L, f->camera.center, "figure.camera", "center", 0);
+    else
+      lua_pop(L, 1);
     f->camera.m_per_height = opt_num(L, c, "scale", 2.0, "figure.camera");
   }
   lua_settop(L, top);
@@ -456,8 +463,10 @@ static int l_filmstrip(lua_State *L) {
   opts o;
   int side = 0;
   read_opts(L, 3, &o, 640, 480);
-  if (!strcmp(o.mode, "side")) side = 1;
-  else if (strcmp(o.mode, "overlay")) return luaL_error(L, "opts.mode: '%s' is not overlay or side", o.mode);
+  if (!strcmp(o.mode, "side"))
+    side = 1;
+  else if (strcmp(o.mode, "overlay"))
+    return luaL_error(L, "opts.mode: '%s' is not overlay or side", o.mode);
   if (side && lua_isnoneornil(L, 3)) o.w = 160 * n < 4096 ? 160 * n : 4096, o.h = 400;
   if (side && lua_istable(L, 3)) {
     lua_getfield(L, 3, "width");
@@ -517,8 +526,8 @@ static int l_pixels_hash(lua_State *L) {
 
 static int l_info(lua_State *L) {
   render_state *st = get_state(L);
-  nmr_context *ctx = get_ctx(L, st, st->ctx ? nmr_width(st->ctx) : 64,
-                             st->ctx ? nmr_height(st->ctx) : 64);
+  nmr_context *ctx =
+      get_ctx(L, st, st->ctx ? nmr_width(st->ctx) : 64, st->ctx ? nmr_height(st->ctx) : 64);
   lua_createtable(L, 0, 3);
   lua_pushstring(L, nmr_vendor(ctx));
   lua_setfield(L, -2, "vendor");
@@ -543,12 +552,16 @@ static int l_mkdirs(lua_State *L) {
 }
 
 int nms_open_render(lua_State *L) {
-  static const luaL_Reg fns[] = {
-      {"snapshot", l_snapshot},       {"figure_png", l_figure_png},
-      {"filmstrip", l_filmstrip},     {"drawlist", l_drawlist},
-      {"render_hash", l_render_hash}, {"pixels_hash", l_pixels_hash},
-      {"info", l_info},               {"bench_fps", l_bench_fps},
-      {"mkdirs", l_mkdirs},           {NULL, NULL}};
+  static const luaL_Reg fns[] = {{"snapshot", l_snapshot},
+                                 {"figure_png", l_figure_png},
+                                 {"filmstrip", l_filmstrip},
+                                 {"drawlist", l_drawlist},
+                                 {"render_hash", l_render_hash},
+                                 {"pixels_hash", l_pixels_hash},
+                                 {"info", l_info},
+                                 {"bench_fps", l_bench_fps},
+                                 {"mkdirs", l_mkdirs},
+                                 {NULL, NULL}};
   luaL_newlib(L, fns); /* [render] */
   return 1;
 }

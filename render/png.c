@@ -30,16 +30,14 @@ int nmr_write_png(const char *path, const unsigned char *rgba, int w, int h, cha
     return -1;
   }
   if (rename(tmp, path)) {
-    if (err) snprintf(err, errlen, "png: cannot rename %s to %s: %s", tmp, path,
-                      strerror(errno));
+    if (err) snprintf(err, errlen, "png: cannot rename %s to %s: %s", tmp, path, strerror(errno));
     remove(tmp);
     return -1;
   }
   return 0;
 }
 
-int nmr_read_png(const char *path, unsigned char **rgba, int *w, int *h, char *err,
-                 size_t errlen) {
+int nmr_read_png(const char *path, unsigned char **rgba, int *w, int *h, char *err, size_t errlen) {
   png_image img;
   memset(&img, 0, sizeof img);
   img.version = PNG_IMAGE_VERSION;
@@ -51,8 +49,8 @@ int nmr_read_png(const char *path, unsigned char **rgba, int *w, int *h, char *e
   img.format = PNG_FORMAT_RGBA;
   unsigned char *buf = malloc(PNG_IMAGE_SIZE(img));
   if (!buf || !png_image_finish_read(&img, NULL, buf, 0, NULL)) {
-    if (err) snprintf(err, errlen, "png: cannot decode %s: %s", path,
-                      buf ? img.message : "out of memory");
+    if (err)
+      snprintf(err, errlen, "png: cannot decode %s: %s", path, buf ? img.message : "out of memory");
     free(buf);
     png_image_free(&img);
     return -1;

@@ -55,8 +55,7 @@ int nmr_read_pixels(nmr_context *ctx, unsigned char *rgba, char *err, size_t err
 int nmr_write_png(const char *path, const unsigned char *rgba, int w, int h, char *err,
                   size_t errlen);
 /* Reads a PNG as 8-bit RGBA into *rgba (malloc'd, caller frees). */
-int nmr_read_png(const char *path, unsigned char **rgba, int *w, int *h, char *err,
-                 size_t errlen);
+int nmr_read_png(const char *path, unsigned char **rgba, int *w, int *h, char *err, size_t errlen);
 
 /* 64-bit FNV-1a of n bytes, and as 16 lowercase hex digits (hex[17]). */
 uint64_t nmr_hash_bytes(const unsigned char *p, size_t n);
@@ -66,8 +65,8 @@ void nmr_hash_hex(const unsigned char *p, size_t n, char hex[17]);
  * exact). Returns the number of differing pixels. If any differ and dir is not
  * NULL, writes dir/<name>_expected.png, _actual.png and _diff.png (red where
  * they differ, the expected image faded elsewhere), creating dir. */
-long nmr_compare_images(const unsigned char *expected, const unsigned char *actual, int w,
-                        int h, int tol, const char *dir, const char *name);
+long nmr_compare_images(const unsigned char *expected, const unsigned char *actual, int w, int h,
+                        int tol, const char *dir, const char *name);
 
 /* Creates a directory and its parents (mode 0777 & umask); 0 if it exists. */
 int nmr_mkdirs(const char *path, char *err, size_t errlen);

@@ -22,8 +22,8 @@ typedef struct glyph {
 } glyph;
 
 typedef struct size_set {
-  int px;     /* pixel height, 0 = free slot */
-  int ok;     /* 1 if every glyph fitted */
+  int px; /* pixel height, 0 = free slot */
+  int ok; /* 1 if every glyph fitted */
   glyph g[NGLYPH];
 } size_set;
 
@@ -101,8 +101,8 @@ static size_set *rasterise(nmr_text *t, int px) {
       continue;
     }
     for (int y = 0; y < h; y++)
-      memcpy(&t->atlas[(t->shelf_y + y) * NMR_ATLAS_SIZE + t->shelf_x],
-             bm->buffer + y * bm->pitch, (size_t)w);
+      memcpy(&t->atlas[(t->shelf_y + y) * NMR_ATLAS_SIZE + t->shelf_x], bm->buffer + y * bm->pitch,
+             (size_t)w);
     g->x = (short)t->shelf_x, g->y = (short)t->shelf_y, g->w = (short)w, g->h = (short)h;
     t->shelf_x += w + 1;
     if (h > t->shelf_h) t->shelf_h = h;
@@ -126,8 +126,10 @@ int nmr_text_layout(nmr_text *t, const char *str, float size, float x, float y, 
   for (const char *p = str; *p; p++)
     if (*p >= FIRST && *p <= LAST) width += s->g[*p - FIRST].adv;
   long pen = lroundf(x), base = lroundf(y);
-  if (align == NMV_ALIGN_RIGHT) pen -= width;
-  else if (align == NMV_ALIGN_CENTRE) pen -= width / 2;
+  if (align == NMV_ALIGN_RIGHT)
+    pen -= width;
+  else if (align == NMV_ALIGN_CENTRE)
+    pen -= width / 2;
 
   int n = 0;
   const float inv = 1.0f / NMR_ATLAS_SIZE;

@@ -127,8 +127,8 @@ NMT_TEST(render_activation_colours) {
   CHECK_NEAR(c5[1], 0.55, 1e-6);
   CHECK_NEAR(c1[0], 0.80, 1e-6);
   CHECK_NEAR(c1[1], 0.05, 1e-6);
-  CHECK(c1[0] > c1[2] + 0.7); /* red dominates */
-  CHECK(c0[2] > c0[0]);       /* blue dominates at rest */
+  CHECK(c1[0] > c1[2] + 0.7);                                      /* red dominates */
+  CHECK(c0[2] > c0[0]);                                            /* blue dominates at rest */
   CHECK(!memcmp(cn, c0, sizeof c0) && !memcmp(cm, c0, sizeof c0)); /* NaN, < 0 -> rest */
   CHECK(!memcmp(c2, c1, sizeof c1));                               /* > 1 -> full */
   /* a muscle's primitive carries its activation colour */
@@ -289,7 +289,8 @@ NMT_TEST(render_egl_pixels_where_segments_are) {
     nmv_side_color(NMV_LEFT, blue);
     /* shank middle (320, 360) is the right-side colour, exactly */
     const unsigned char *s = px + (360 * W + 320) * 4;
-    CHECK(abs(s[0] - (int)lroundf(red[0] * 255)) <= 1 && abs(s[2] - (int)lroundf(red[2] * 255)) <= 1);
+    CHECK(abs(s[0] - (int)lroundf(red[0] * 255)) <= 1 &&
+          abs(s[2] - (int)lroundf(red[2] * 255)) <= 1);
     /* every foot row near its centre line is foot-coloured under x = 400 */
     for (int y = 450; y <= 462; y++) {
       const unsigned char *q = px + (y * W + 400) * 4;
