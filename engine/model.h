@@ -99,7 +99,8 @@ typedef struct nms_model {
   nms_initial_def init;
   double total_mass;
   int leg_joint[2][3]; /* joint index per leg and kind (ankle, knee, hip), -1 if none */
-  double joint_child_inertia[NMS_MAX_JOINTS]; /* b's inertia about the pivot */
+  double joint_child_inertia[NMS_MAX_JOINTS]; /* reduced inertia of a and b about the pivot */
+  double joint_center[NMS_MAX_JOINTS]; /* angles are read in [c - pi, c + pi) */
 } nms_model;
 
 int nms_model_find_segment(const nms_model *m, const char *name);

@@ -70,16 +70,25 @@ static double wrap_pi(double a) {
   return a;
 }
 
-static double wrap_2pi(double a) {
-  a = fmod(a, 2 * M_PI);
+/* into [c - pi, c + pi): a joint's angle is read in a window centred on its
+ * range, so a knee folded past 0 deg reads negative, not 359 deg */
+static double wrap_around(double a, double c) {
+  a = fmod(a - c + M_PI, 2 * M_PI);
   if (a < 0) a += 2 * M_PI;
-  return a;
+  return a + c - M_PI;
 }
 
 /* a point of segment i relative to its CoM, segment frame */
 static void rel_com(const nms_segment_def *sd, const double p[2], double out[2]) {
   out[0] = p[0] - sd->com[0];
   out[1] = p[1] - sd->com[1];
+}
+
+/* the one place a planar angle becomes an ODE orientation (ODE normalises
+ * the quaternion it is given, so the same angle always gives the same bits) */
+static void set_planar_angle(dBodyID b, double a) {
+  dQuaternion q = {cos(a / 2), 0, 0, sin(a / 2)};
+  dBodySetQuaternion(b, q);
 }
 
 /* ---- kinematics ---- */
@@ -111,7 +120,7 @@ static void update_kin(nms_sim *s) {
   k->com_vel[1] = mvy / m->total_mass;
   for (int j = 0; j < m->njoint; j++) {
     const nms_joint_def *jd = &m->joint[j];
-    k->joint_angle[j] = wrap_2pi(jd->offset + k->seg_angle[jd->a] - k->seg_angle[jd->b]);
+    k->joint_angle[j] = wrap_around(jd->offset + k->seg_angle[jd->a] - k->seg_angle[jd->b], m->joint_center[j]);
     k->joint_rate[j] = k->seg_omega[jd->a] - k->seg_omega[jd->b];
   }
   for (int c = 0; c < m->ncontact; c++) {
@@ -265,8 +274,8 @@ nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen) {
     double c[2];
     rot(alpha[i], sd->com, c);
     dBodySetPosition(b, origin[i][0] + c[0], origin[i][1] + c[1], 0);
-    dQuaternion q = {cos(alpha[i] / 2), 0, 0, sin(alpha[i] / 2)};
-    dBodySetQuaternion(b, q);
+    set_planar_angle(b, alpha[i]);
+    s->st.body_angle[i] = alpha[i];
     dBodySetLinearVel(b, m->init.vx, m->init.vy, 0);
     dBodySetAutoDisableFlag(b, 0);
     dBodySetGyroscopicMode(b, 0);
@@ -384,12 +393,16 @@ static void geyer_contacts(nms_sim *s) {
   for (int c = 0; c < m->ncontact; c++) {
     nms_contact_state *cs = &s->st.contact[c];
     s->contact_joint[c] = 0;
-    if (!cs->in_contact) continue;
     const double *p = s->kin.contact_pos[c], *v = s->kin.contact_vel[c];
     double depth, n[2], t[2], sc;
     nms_ground_probe(&m->ground, p, &depth, n, t, &sc);
-    if (depth < 0) depth = 0;
     double vn = v[0] * n[0] + v[1] * n[1];           /* + = leaving the ground */
+    int implicit = m->ground.integration != NMS_INTEGRATE_EXPLICIT;
+    /* explicit forces act only in contact; implicit rows also for points
+     * within reach of the ground this step (speculative contact: the solver
+     * gives them zero force unless they arrive), so a point resting at the
+     * surface does not chatter in and out of contact from step to step */
+    if (!cs->in_contact && (!implicit || depth < -(0.001 + fabs(vn) * h))) continue;
     double vt = v[0] * t[0] + v[1] * t[1] + vb;       /* relative to the belt (moving -x) */
     double dx = sc - cs->anchor;
     dBodyID body = s->body[m->contact[c].segment];
@@ -411,7 +424,7 @@ static void geyer_contacts(nms_sim *s) {
     ct.geom.normal[1] = n[1];
     ct.geom.depth = depth;
     double erp, cfm;
-    double cy = g->k_y * depth / g->v_y_max; /* Geyer's damping at this depth */
+    double cy = g->k_y * (depth > 0 ? depth : 0) / g->v_y_max; /* Geyer's damping at this depth */
     nms_soft_erp_cfm(g->k_y, cy, h, &erp, &cfm);
     ct.surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1 | dContactFDir1 |
                       dContactMu2 | dContactMotion1;
@@ -420,7 +433,7 @@ static void geyer_contacts(nms_sim *s) {
     ct.surface.mu2 = 0;
     ct.fdir1[0] = t[0];
     ct.fdir1[1] = t[1];
-    if (cs->mode == NMS_STICKING) {
+    if (cs->in_contact && cs->mode == NMS_STICKING) {
       /* F_t = -k_x (dx + h v) - c_x v (implicit spring-damper to the anchor) */
       double cx = g->k_x * fabs(dx) / g->v_x_max;
       double kk = h * g->k_x + cx;
@@ -488,9 +501,9 @@ static void project_planar(nms_sim *s) {
     const dReal *v = dBodyGetLinearVel(b);
     const dReal *w = dBodyGetAngularVel(b);
     double a = 2 * atan2(q[3], q[0]);
-    dQuaternion qq = {cos(a / 2), 0, 0, sin(a / 2)};
+    s->st.body_angle[i] = a;
+    set_planar_angle(b, a);
     dBodySetPosition(b, p[0], p[1], 0);
-    dBodySetQuaternion(b, qq);
     dBodySetLinearVel(b, v[0], v[1], 0);
     dBodySetAngularVel(b, 0, 0, w[2]);
   }
@@ -608,6 +621,7 @@ void nms_sim_save(const nms_sim *s, nms_snapshot *out) {
     memcpy(b->quat, dBodyGetQuaternion(s->body[i]), sizeof b->quat);
     memcpy(b->vel, dBodyGetLinearVel(s->body[i]), sizeof b->vel);
     memcpy(b->avel, dBodyGetAngularVel(s->body[i]), sizeof b->avel);
+    b->angle = s->st.body_angle[i];
   }
 }
 
@@ -616,7 +630,7 @@ void nms_sim_restore(nms_sim *s, const nms_snapshot *in) {
   for (int i = 0; i < s->m.nseg; i++) {
     const nms_body_state *b = &in->body[i];
     dBodySetPosition(s->body[i], b->pos[0], b->pos[1], b->pos[2]);
-    dBodySetQuaternion(s->body[i], b->quat);
+    set_planar_angle(s->body[i], b->angle);
     dBodySetLinearVel(s->body[i], b->vel[0], b->vel[1], b->vel[2]);
     dBodySetAngularVel(s->body[i], b->avel[0], b->avel[1], b->avel[2]);
     dBodySetForce(s->body[i], 0, 0, 0);

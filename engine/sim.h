@@ -20,7 +20,7 @@ typedef struct nms_kin {
   double seg_vel[NMS_MAX_SEGMENTS][2];   /* CoM velocity, m/s */
   double seg_angle[NMS_MAX_SEGMENTS];    /* alpha, rad, CCW from +x, unwrapped to (-pi, pi] */
   double seg_omega[NMS_MAX_SEGMENTS];    /* rad/s */
-  double joint_angle[NMS_MAX_JOINTS];    /* Geyer inner angle in [0, 2 pi) */
+  double joint_angle[NMS_MAX_JOINTS];    /* Geyer inner angle, rad, in [c - pi, c + pi) around the joint range centre */
   double joint_rate[NMS_MAX_JOINTS];     /* rad/s */
   double com[2], com_vel[2];
   double contact_pos[NMS_MAX_CONTACTS][2];

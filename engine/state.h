@@ -10,8 +10,12 @@
 #include "contact.h"
 #include "model.h"
 
+/* A body as ODE holds it, plus its planar angle: the angle, not ODE's
+ * re-normalised quaternion, is what restore puts back, so that a restored
+ * body is bit-identical to the one that was saved. */
 typedef struct nms_body_state {
   double pos[3], quat[4], vel[3], avel[3];
+  double angle; /* rad, the angle project_planar last set */
 } nms_body_state;
 
 enum { NMS_RUNNING = 0, NMS_FELL = 1, NMS_DIVERGED = 2 };
@@ -22,6 +26,7 @@ typedef struct nms_state {
   double ext_torque[NMS_MAX_JOINTS];            /* from scripts, N m */
   double limit_torque[NMS_MAX_JOINTS];          /* soft limits, last step, N m */
   double joint_torque[NMS_MAX_JOINTS];          /* total applied, last step, N m */
+  double body_angle[NMS_MAX_SEGMENTS];         /* planar angle set after the last step, rad */
   double belt_pos;                              /* belt travel, m (drawing, anchors) */
   int status;                                   /* NMS_RUNNING, NMS_FELL, NMS_DIVERGED */
   int64_t fall_step;                            /* step at which the run ended */

@@ -23,12 +23,8 @@
 
 #include "render.h"
 
-/* Provided by the engine (engine/sim.h, engine/lua_host.h). Declared weak so
- * that render/ links before the engine defines them; snapshot() then raises
- * an error instead of the link failing. */
-struct nms_sim;
-struct nms_sim *nms_lua_checksim(lua_State *L, int idx) __attribute__((weak));
-int nms_sim_fill_figure(const struct nms_sim *sim, nmv_figure *fig) __attribute__((weak));
+#include "lua_host.h" /* nms_lua_checksim */
+#include "sim.h"      /* nms_sim_fill_figure */
 
 #define STATE_KEY "nms.render.state"
 #define MAX_STRIP 64
@@ -352,8 +348,6 @@ static void build_one(lua_State *L, render_state *st, nmv_figure *f, const opts 
 
 static int l_snapshot(lua_State *L) {
   render_state *st = get_state(L);
-  if (!nms_lua_checksim || !nms_sim_fill_figure)
-    return luaL_error(L, "render.snapshot: this build's engine has no nms_sim_fill_figure");
   struct nms_sim *sim = nms_lua_checksim(L, 1);
   const char *path = luaL_checkstring(L, 2);
   opts o;

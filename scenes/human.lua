@@ -45,6 +45,11 @@ return {
   name = "human",
   dt = 0.0005,   -- s; see README "Step size" for the halving study
   gravity = 9.81,
+  -- pin joints (3 ODE rows each) plus an exact projection onto the sagittal
+  -- plane after every step; joint_rows = "hinge" with planar_joints = true
+  -- (5 rows + a Plane2D joint per body) gives the same gait at 1.7x the cost
+  joint_rows = "point",
+  planar_joints = false,
   segments = segments,
   joints = joints,
   contacts = {

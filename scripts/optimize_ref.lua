@@ -17,11 +17,31 @@ nms.mkdir(dir)
 local NAMES = { "k_phi", "G_HAMHFL", "G_GAS", "G_TA", "G_VAS", "G_SOLTA", "G_SOL", "G_HFL", "G_HAM", "G_GLU" }
 local info = {}
 for _, g in ipairs(nms.reflex.info()) do info[g.name] = g end
-local start = nms.reflex.defaults() -- Table I: the optimiser starts there
+-- Table I is where the seed started; -D start=seed_ref starts from the seed's result
+local start = nms.param("start", "table1") == "seed_ref" and nms.reflex.resolve(nms.muscles.gains("seed_ref"))
+  or nms.reflex.defaults()
 local params = {}
 for _, n in ipairs(NAMES) do
   local g = assert(info[n], "unknown gain " .. n)
   params[#params + 1] = { name = n, lo = g.lo, hi = g.hi, x0 = start[n] }
+end
+
+-- Cost weights. "seed": the seed's w1..w7 as printed. "tuned" (default): the
+-- same, except w4 (HAT acceleration): with the seed's w4 = 2e4 our a_HAT term
+-- is 39519 for NMS-ref with the seed gains, against the seed's J_cont of 45,
+-- while every other term lands within 2x of the seed's column (E_CoT 181 vs
+-- 239, ACT2 4.2 vs 2.9, GRF_jerk 35 vs 40, T_K 23 vs 15): the seed's a_HAT
+-- must be normalised differently, which the paper does not say. Following the
+-- seed's own tuning rule (weights set so that the contributions of a known
+-- run match the intended ones), w4 is scaled so that run gives 45.
+local weights = nms.param("weights", "tuned")
+local terms = cost.seed_terms()
+if weights == "tuned" then
+  for _, t in ipairs(terms) do
+    if t.name == "HAT_acc" then t.weight = 2e4 * 45 / 39519 end
+  end
+elseif weights ~= "seed" then
+  error("-D weights=" .. tostring(weights) .. ": must be seed or tuned")
 end
 
 -- one evaluation: a 10 s walk that stops early as the seed's does (CoM below
@@ -36,7 +56,7 @@ local function evaluate(x)
   sim:run(duration)
   local rec = sim:series()
   local _, _, t_fall = sim:status()
-  local r = cost.evaluate(rec, { t_max = duration, t_end = t_fall or sim:time(), mass = sim:model().mass })
+  local r = cost.evaluate(rec, { t_max = duration, t_end = t_fall or sim:time(), mass = sim:model().mass, terms = terms })
   local terms = {}
   for _, t in ipairs(r.terms) do terms[t.name] = t.contribution end
   return r.J, { walked = sim:status() == "running", t_end = t_fall or sim:time(), terms = terms }
@@ -55,6 +75,7 @@ local result = optimize({
   checkpoint = dir .. "/checkpoint.lua",
   resume = nms.param("resume", false),
   init = "x0",
+  sigma0 = nms.param("sigma0", 0.15),
 })
 
 -- best_gains.lua: a gain-set file scenario scripts load
