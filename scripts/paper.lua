@@ -1,0 +1,134 @@
+-- The seed paper's experiments in one command (make paper): NMS-ref, NMS-1
+-- (GAS spring), NMS-2 (SOL spring), NMS-3 (both) in parallel, each in its own
+-- folder out/paper/<config>/ (summary.json, timeseries.csv, cycle.csv,
+-- gait_cycle.png, filmstrip.png), then
+--   table.md, table.csv      the Table "Global gait measures and ankle power
+--                            analysis", ours beside the paper's numbers
+--   findings.md, findings.json  the paper's findings, held / did not hold
+--   fig2_gas.png, fig2_sol.png  force-length loops of GAS and SOL (NMS-ref)
+--                            with the NMS-1 / NMS-2 springs in black
+--   fig3_kinematics.png      hip, knee, ankle over the analysed (sixth-step)
+--                            stride, human mean +- SD band
+--   fig4_ankle_power.png     ankle power (W/kg), human band
+--   paper.json               every result and the springs used
+--   build/nms run scripts/paper.lua [-D gains=NAME] [-D springs=paper|fit]
+--       [-D duration=10|60] [-D filmstrip=0|1] [-D frames=0|1] [-D workers=N]
+--       [-D k_GAS= -D l0_GAS= -D k_SOL= -D l0_SOL=]
+-- A configuration that falls is reported (walked = false, fall time and
+-- reason); its findings did not hold; nothing else stops.
+local E = require("nms.experiments")
+local gait = nms.gait_lua
+local plot = nms.plot_lua
+local o = E.options({ filmstrip = true })
+local root = nms.out_dir
+nms.mkdir(root)
+local t0 = E.now()
+
+local springs = E.springs(o)
+print(("paper: gains %s, springs %s, %g s per configuration, springs on after step %d"):format(o.gains,
+  springs.source, o.duration, o.after_steps))
+print(("  GAS spring k %.0f N/mm l0 %.4f m; SOL spring k %.0f N/mm l0 %.4f m (paper 60/0.440, 200/0.290)"):format(
+  springs.GAS.k_N_per_m / 1000, springs.GAS.l0_m, springs.SOL.k_N_per_m / 1000, springs.SOL.l0_m))
+if springs.note then print("  note: " .. springs.note) end
+
+local list, errs = nms.parallel.map(function(c)
+  return E.run(c.key, E.merge(o, { out = root .. "/" .. c.key, springs_table = springs }))
+end, E.CONFIGS, { workers = o.workers, timeout_s = 60 + 20 * o.duration })
+local results = {}
+for i, c in ipairs(E.CONFIGS) do
+  local r = list[i]
+  if type(r) ~= "table" then
+    r = { config = c.key, name = c.name, walked = false, metrics = {}, error = tostring(errs[i]) }
+  end
+  results[c.key] = r
+  print(("  %-7s %-48s %2d steps  %5.1f s wall  hash %s"):format(c.name, E.status(r), r.n_steps or 0,
+    r.wall_s or 0, tostring(r.state_hash)))
+  if r.metrics_error and not r.has_metrics then print("          no metrics: " .. r.metrics_error) end
+end
+local t_runs = E.now() - t0
+
+-- the Table
+local header = ("Gains %s, springs %s (GAS %.0f N/mm / %.4f m, SOL %.0f N/mm / %.4f m), %g s runs, analysed stride: step %d."):format(
+  o.gains, springs.source, springs.GAS.k_N_per_m / 1000, springs.GAS.l0_m, springs.SOL.k_N_per_m / 1000,
+  springs.SOL.l0_m, o.duration, o.step)
+local md = E.table_markdown(results)
+E.write_text(root .. "/table.md", "# Global gait measures and ankle power analysis\n\n" .. header .. "\n\n" .. md)
+E.write_text(root .. "/table.csv", E.table_csv(results))
+
+-- the findings
+local F = E.findings(results)
+E.write_text(root .. "/findings.md", E.findings_markdown(F, header))
+nms.write_json(root .. "/findings.json", { header = header, findings = F, tolerances = E.FINDING_TOL })
+
+-- figures
+local figs, skipped = {}, {}
+local function try(name, fn)
+  local ok, p, why = pcall(fn)
+  if ok and p then figs[#figs + 1] = p else skipped[#skipped + 1] = name .. ": " .. tostring(ok and why or p) end
+end
+local runs = {}
+for _, c in ipairs(E.CONFIGS) do
+  local r = results[c.key]
+  local cyc = r.has_metrics and E.read_cycle(root .. "/" .. c.key) or nil
+  if cyc then
+    runs[#runs + 1] = { key = c.key, label = c.name .. (r.walked and "" or " (fell)"), cycle = cyc,
+      fl = E.file_exists(root .. "/" .. c.key .. "/force_length.csv") and E.read_cycle(root .. "/" .. c.key, "force_length.csv") or nil,
+      side = r.metrics.side, toe_off_pct = r.metrics.toe_off_pct }
+    -- the one-configuration gait-cycle plot of nms.plot (clinical angles, W/kg)
+    try(c.key .. "/gait_cycle.png", function()
+      local sd = r.metrics.side
+      local dst = root .. "/" .. c.key .. "/cycle_plot.csv"
+      local lines = { "gait_cycle_pct,hip_deg,knee_deg,ankle_deg,ankle_power_Wkg" }
+      local mass = 80
+      for i = 1, #cyc.gait_cycle_pct do
+        lines[#lines + 1] = ("%.6g,%.6g,%.6g,%.6g,%.6g"):format(cyc.gait_cycle_pct[i], cyc["hip_angle_" .. sd .. "_deg"][i],
+          cyc["knee_angle_" .. sd .. "_deg"][i], cyc["ankle_angle_" .. sd .. "_deg"][i], cyc["ankle_power_" .. sd .. "_W"][i] / mass)
+      end
+      E.write_text(dst, table.concat(lines, "\n") .. "\n")
+      return plot.gait_cycle({ csv = dst, out = root .. "/" .. c.key .. "/gait_cycle.png", geyer = true,
+        columns = { hip = "hip_deg", knee = "knee_deg", ankle = "ankle_deg", ankle_power = "ankle_power_Wkg" },
+        label = c.name, title = c.name .. ": analysed stride (step " .. o.step .. ") vs human" })
+    end)
+  end
+end
+local function run_of(key) for _, x in ipairs(runs) do if x.key == key then return x end end end
+for _, fl in ipairs({ { "GAS", "nms1", "fig2_gas.png" }, { "SOL", "nms2", "fig2_sol.png" } }) do
+  local mus, key, file = fl[1], fl[2], fl[3]
+  try(file, function()
+    local sr = run_of(key)
+    if sr then sr = E.merge(sr, { label = E.config(key).name .. " spring" }) end
+    return E.plot_force_length({ out = root .. "/" .. file, muscle = mus, ref = run_of("ref"), spring_run = sr,
+      spring = springs[mus], title = ("Fig. 2: %s force-length, analysed stride (up triangle: touch-down, down triangle: toe-off)"):format(mus) })
+  end)
+end
+if #runs > 0 then
+  try("fig3_kinematics.png", function()
+    return E.plot_cycles({ out = root .. "/fig3_kinematics.png", runs = runs, panels = { "hip", "knee", "ankle" },
+      title = "Fig. 3: kinematics, analysed stride (step " .. o.step .. ")" })
+  end)
+  try("fig4_ankle_power.png", function()
+    return E.plot_cycles({ out = root .. "/fig4_ankle_power.png", runs = runs, panels = { "ankle_power" }, height = 420,
+      title = "Fig. 4: ankle power, analysed stride (step " .. o.step .. ")" })
+  end)
+else
+  skipped[#skipped + 1] = "fig3/fig4: no configuration has an analysed stride"
+end
+for _, c in ipairs(E.CONFIGS) do
+  local r = results[c.key]
+  if r.filmstrip then figs[#figs + 1] = r.filmstrip
+  elseif o.filmstrip then skipped[#skipped + 1] = c.key .. "/filmstrip.png: " .. tostring(r.filmstrip_skipped) end
+end
+
+nms.write_json(root .. "/paper.json", { options = E.plain(o), springs = springs, results = results, findings = F,
+  wall_s = E.now() - t0, runs_wall_s = t_runs })
+
+print()
+print("# Global gait measures and ankle power analysis")
+print(header)
+print(md)
+print("The paper's findings:")
+print(E.findings_text(F))
+print()
+print("figures: " .. table.concat(figs, ", "))
+for _, s in ipairs(skipped) do print("skipped " .. s) end
+print(("outputs in %s/ (runs %.1f s, total %.1f s wall)"):format(root, t_runs, E.now() - t0))
