@@ -1,0 +1,253 @@
+-- The seed paper's bipedal robot (EcoWalker-1, Kiss et al. 2022) as data
+-- (shared/model/robot.md; issue 8). Known: 2.22 kg, 0.49 m tall, 0.35 m leg
+-- length (hip to sole), hips and knees position-controlled by an open-loop
+-- CPG at 1.0 Hz, passive ankles with SOL (4.5 N/mm) and GAS (1.4 N/mm) cable
+-- springs on 13 mm pulleys engaging at -22 deg plantar flexion, 0.55 m/s on a
+-- treadmill, planar. Every other number below is a choice of this project,
+-- stated once here with its reason.
+--
+-- Frames and angles as in scenes/human.lua: a segment's x axis runs from its
+-- distal joint to its proximal end (foot: heel -> ball, i.e. forward), its
+-- world angle is Geyer's alpha; joints are Geyer's inner angles (ankle =
+-- a_shank - a_foot, 90 neutral, larger = plantar flexion; knee = 180 +
+-- a_shank - a_thigh, 180 straight; hip = 180 + a_hat - a_thigh, 180 straight,
+-- smaller = flexion).
+local D2R = math.pi / 180
+
+-- ---------------------------------------------------------------- geometry
+local R_C = 0.005          -- m, contact sphere radius at heel and ball: a 5 mm rubber sole pad (the engine's default)
+local ANKLE_H = 0.030      -- m, ankle axis above the sole: room for the 13 mm pulley (26 mm diameter) + 2 mm
+local L_SHANK = 0.160      -- m, ankle -> knee: (0.35 - ANKLE_H) / 2, thigh = shank as in Geyer's model (0.5/0.5 m)
+local L_THIGH = 0.160      -- m, knee -> hip: same reason
+local L_TRUNK = 0.140      -- m, hip -> top of the trunk: 0.49 m height - 0.35 m leg length
+local FOOT_L = 0.100       -- m, heel -> ball contact centres: 0.29 leg lengths (human 0.20 / 0.9 = 0.22);
+                           --    a longer foot widens the support under a passive ankle
+local ANKLE_X = 0.050      -- m, ankle behind the ball: mid-foot (human 0.16 / 0.20 = 80 %). The SOL cable holds the swing
+                           --    foot at >= 22 deg plantar flexion relative to the shank (no dorsiflexor),
+                           --    so the toe hangs down in swing: a 50 mm toe lever (instead of the human-like
+                           --    75 mm) keeps it off the belt (sweep of 0.075/0.06/0.05 m: only <= 0.06 walks)
+local LEG = L_THIGH + L_SHANK + ANKLE_H -- 0.35 m, hip to sole (checked by tests/lua/test_robot.lua)
+
+-- ---------------------------------------------------------------- masses
+-- Total 2.22 kg (seed), most of it in the trunk: two hip servos
+-- (Dynamixel-class, ~0.08 kg each), controller, battery and frame.
+local M_TRUNK = 1.36   -- kg: 2.22 - 2 (M_THIGH + M_SHANK + M_FOOT)
+local M_THIGH = 0.25   -- kg: the knee servo (~0.08 kg, mounted high on the thigh) + frame
+local M_SHANK = 0.12   -- kg: frame, the SOL/GAS springs and cable guides
+local M_FOOT = 0.06    -- kg: a light foot plate with the ankle pulley
+-- centres of mass (local x, m) and inertias about them (kg m^2): slender rods
+-- m l^2 / 12 for thigh and shank, a plate m (l^2 + h^2) / 12 for the foot
+-- (h = ANKLE_H), a box m (h^2 + d^2) / 12 for the trunk (d = 0.10 m deep)
+local C_TRUNK = 0.05   -- m above the hip: servos and battery sit low in the trunk
+local C_THIGH = 0.10   -- m above the knee: the knee servo sits high on the thigh
+local C_SHANK = 0.08   -- m above the ankle: mid-shank (springs spread along it)
+local I_TRUNK = M_TRUNK * (L_TRUNK ^ 2 + 0.10 ^ 2) / 12
+local I_THIGH = M_THIGH * L_THIGH ^ 2 / 12
+local I_SHANK = M_SHANK * L_SHANK ^ 2 / 12
+local I_FOOT = M_FOOT * (FOOT_L ^ 2 + ANKLE_H ^ 2) / 12
+
+local function leg(side)
+  local s = side == "left" and "l" or "r"
+  return {
+    { name = "thigh_" .. s, mass = M_THIGH, inertia = I_THIGH, length = L_THIGH, com = { C_THIGH, 0 },
+      side = side, points = { knee = { 0, 0 }, hip = { L_THIGH, 0 } } },
+    { name = "shank_" .. s, mass = M_SHANK, inertia = I_SHANK, length = L_SHANK, com = { C_SHANK, 0 },
+      side = side, points = { ankle = { 0, 0 }, knee = { L_SHANK, 0 } } },
+    -- foot: ball (toe contact) at the origin, heel FOOT_L behind, the ankle
+    -- ANKLE_X behind the ball and ANKLE_H - R_C above the contact centres
+    { name = "foot_" .. s, mass = M_FOOT, inertia = I_FOOT, length = FOOT_L,
+      com = { -ANKLE_X, 0.5 * (ANKLE_H - R_C) }, side = side, -- under the ankle: the free foot hangs level
+      points = { ball = { 0, 0 }, heel = { -FOOT_L, 0 }, ankle = { -ANKLE_X, ANKLE_H - R_C } } },
+  }
+end
+
+local segments = {
+  { name = "hat", mass = M_TRUNK, inertia = I_TRUNK, length = L_TRUNK, com = { C_TRUNK, 0 },
+    side = "centre", points = { hip = { 0, 0 }, top = { L_TRUNK, 0 }, boom = { C_TRUNK, 0 } } },
+}
+for _, side in ipairs({ "left", "right" }) do
+  for _, seg in ipairs(leg(side)) do segments[#segments + 1] = seg end
+end
+
+-- ---------------------------------------------------------------- joints
+-- Mechanical stops (limits_deg, soft stops of stiffness limits.k):
+--   hip   {90, 220}: 90 deg flexion .. 40 deg extension, outside the CPG's
+--         targets (130 .. 211 deg), silent in walking
+--   knee  {false, 180}: a stop at full extension (no hyperextension); targets 80 .. 172 deg
+--   ankle {60, 135}: 30 deg dorsiflexion .. 45 deg plantar flexion, the
+--         travel of a cable-driven ankle with its pulley
+-- range_deg: leaving it ends the run as a fall (a broken pose).
+local joints = {}
+for _, s in ipairs({ "l", "r" }) do
+  local side = s == "l" and "left" or "right"
+  joints[#joints + 1] = { name = "hip_" .. s, kind = "hip", leg = side,
+    a = "hat", pa = "hip", b = "thigh_" .. s, pb = "hip", offset_deg = 180,
+    limits_deg = { 90, 220 }, range_deg = { 60, 250 } }
+  joints[#joints + 1] = { name = "knee_" .. s, kind = "knee", leg = side,
+    a = "shank_" .. s, pa = "knee", b = "thigh_" .. s, pb = "knee", offset_deg = 180,
+    limits_deg = { false, 180 }, range_deg = { 40, 195 } }
+  joints[#joints + 1] = { name = "ankle_" .. s, kind = "ankle", leg = side,
+    a = "shank_" .. s, pa = "ankle", b = "foot_" .. s, pb = "ankle", offset_deg = 0,
+    limits_deg = { 60, 135 }, range_deg = { 30, 170 } }
+end
+
+-- ---------------------------------------------------------------- boom
+-- The real robot walks on a boom that keeps it in the sagittal plane; the
+-- engine is planar already. BOOM_PITCH adds the boom's pitch constraint
+-- (the robot cannot balance its trunk open-loop on passive ankles): the
+-- engine has no external torque on a segment, so the boom is a "segment" of
+-- negligible mass and huge inertia (a pitch reference that barely turns)
+-- joined to the trunk at its centre of mass by a hinge whose servo holds the
+-- trunk upright: P = kp kv = 50 N m/rad, D = kv = 1 N m s/rad (2.3 deg under
+-- a 2 N m disturbance: a stiff but not rigid boom). It adds no force, only a
+-- pitch torque, and 1e-4 kg.
+local BOOM_PITCH = true
+local BOOM_MASS, BOOM_INERTIA = 1e-4, 1e6 -- kg, kg m^2 (the engine's maximum): 60 s of a 1 N m mean torque turn it 0.1 deg
+if BOOM_PITCH then
+  segments[#segments + 1] = { name = "boom", mass = BOOM_MASS, inertia = BOOM_INERTIA, length = 0.05,
+    com = { 0, 0 }, side = "centre", points = { pivot = { 0, 0 } } }
+  joints[#joints + 1] = { name = "boom", kind = "other", a = "hat", pa = "boom", b = "boom", pb = "pivot",
+    offset_deg = 90 } -- angle = 90 + a_hat - a_boom: 180 with the trunk upright and the boom at 0
+end
+
+-- ---------------------------------------------------------------- CPG
+-- Patterns: Fourier series (6 harmonics) of the NMS-ref hip and knee angles
+-- over one stride, phase 0 = left heel strike, fitted by
+-- scripts/fit_robot_cpg.lua (source: NMS-ref, gains seed_ref, 10 s run, mean
+-- of 6 left strides after 3 s, stride 1.057 s; NMS-3 does not exist yet).
+-- Time-normalised to the robot's 1.0 Hz (the oscillator's phase replaces time).
+-- Scaling to the robot: `amp` multiplies the harmonic part (HIP_AMP, KNEE_AMP),
+-- `offset_deg` is the human mean plus a shift (HIP_SHIFT, KNEE_SHIFT).
+local NMS_HIP = { offset_deg = 161.755, a = { -21.297, 9.115, 0.174, 1.765, -0.012, 0.132 },
+                  b = { 5.000, 0.128, -2.247, 0.510, -0.902, 0.473 } }
+local NMS_KNEE = { offset_deg = 153.981, a = { -0.232, 20.059, 0.736, 2.641, 0.011, 0.173 },
+                   b = { 24.574, -8.205, -5.324, -0.977, -2.119, 0.299 } }
+local HIP_AMP = 1.5     -- x the human hip excursion (~125 .. 200 deg): the robot's stride (0.55 m = 1.57 leg
+                        --    lengths) is relatively longer than NMS-ref's (1.37 leg lengths), and more swing
+                        --    hip flexion lifts the plantar-flexed swing foot; 1.5 gives 0.55 m/s (sweep 1.2 .. 1.5)
+local KNEE_AMP = 1.3    -- x the human knee excursion: swing flexion to ~90 deg for toe clearance
+local HIP_SHIFT = 0.0   -- deg added to the NMS hip offset
+local KNEE_SHIFT = -14  -- deg added to the NMS knee offset: a flexed-knee gait (stance ~160 deg) clears the toe
+                        --    (sweep -12/-14/-16 x KNEE_AMP 1.1/1.2/1.3 x HIP_AMP 1.4/1.5/1.6: this one walks at
+                        --    0.547 m/s over the belt without speed matching; 0 never lifts the foot)
+local CPG_FREQ = 1.0    -- Hz (seed)
+
+local function pattern(p, amp, shift)
+  return { amp = amp, offset_deg = p.offset_deg + shift, a = p.a, b = p.b }
+end
+local function eval_pattern(p, amp, shift, th)
+  local v = p.offset_deg + shift
+  for k = 1, #p.a do v = v + amp * (p.a[k] * math.cos(k * th) + p.b[k] * math.sin(k * th)) end
+  return v
+end
+
+-- ---------------------------------------------------------------- servos
+-- Small Dynamixel-class servos (e.g. MX-28: 2.5 N m stall, 55 rpm = 5.8 rad/s
+-- no load at 12 V). The engine's servo: commanded rate w = kp (target - angle)
+-- clamped to omega_max, torque = kv (w - rate) clamped to tau_max.
+local TAU_MAX = 2.0     -- N m, stall torque
+local OMEGA_MAX = 6.0   -- rad/s, no-load speed
+local KV = TAU_MAX / OMEGA_MAX -- 0.33 N m s/rad, rate loop: a DC motor at full voltage (torque falls
+                        --    linearly from stall at rest to 0 at the no-load speed)
+local KP = 40           -- 1/s, position loop: stiffness kp kv = 13 N m/rad (2 N m at 9 deg error; the
+                        --    Dynamixel default P gain saturates within ~10 deg), time constant 25 ms
+local servos = {}
+for i, j in ipairs({ "hip_l", "knee_l", "hip_r", "knee_r" }) do
+  servos[i] = { joint = j, kp = KP, kv = KV, tau_max = TAU_MAX, omega_max = OMEGA_MAX, cpg = i }
+end
+if BOOM_PITCH then
+  servos[#servos + 1] = { joint = "boom", kp = 50, kv = 1.0, tau_max = 20, omega_max = 100, target_deg = 180 }
+end
+
+-- ---------------------------------------------------------------- cables
+-- SOL: 4.5 N/mm on a 13 mm ankle pulley, taut below phi_A = 112 deg (-22 deg
+-- plantar flexion, seed): stretch x = -r (phi_A - 112 deg), r < 0 on the ankle.
+-- GAS: 1.4 N/mm on 13 mm pulleys at ankle and knee: x = -r (phi_A - 112) +
+-- r (phi_K - 180): taut when the ankle dorsiflexes past 112 deg by more than
+-- the knee is flexed. Knee reference 180 deg (straight): GAS stays slack while
+-- the knee is flexed in swing, loads in stance (knee ~170 deg), and knee
+-- flexion at push-off releases it (the catapult release).
+local K_SOL, K_GAS, R_PULLEY = 4500, 1400, 0.013 -- N/m, N/m, m (seed)
+local PHI_A0, PHI_K0 = 112, 180                   -- deg
+local cables = {}
+for _, s in ipairs({ "l", "r" }) do
+  cables[#cables + 1] = { name = "SOL", leg = s, k = K_SOL,
+    joints = { { joint = "ankle", r = -R_PULLEY, theta0_deg = PHI_A0 } } }
+  cables[#cables + 1] = { name = "GAS", leg = s, k = K_GAS,
+    joints = { { joint = "ankle", r = -R_PULLEY, theta0_deg = PHI_A0 },
+               { joint = "knee", r = R_PULLEY, theta0_deg = PHI_K0 } } }
+end
+
+-- ---------------------------------------------------------------- initial
+-- The CPG starts locked at theta_l = 0 (left heel strike), theta_r = pi: the
+-- servo targets of that instant are the initial hip and knee angles, the
+-- trunk is upright and both feet are flat (each ankle angle follows). The
+-- foot that reaches lower (forward kinematics below) stands on the belt, 1 mm
+-- up; the other hangs above it and lands within the first step.
+local TH = { l = 0, r = math.pi }
+local init_j, sole_y = {}, {}
+for _, s in ipairs({ "l", "r" }) do
+  local hip = eval_pattern(NMS_HIP, HIP_AMP, HIP_SHIFT, TH[s])
+  local knee = eval_pattern(NMS_KNEE, KNEE_AMP, KNEE_SHIFT, TH[s])
+  -- trunk upright (a_hat = 90): a_thigh = 270 - hip, a_shank = a_thigh - 180 + knee;
+  -- foot flat (a_foot = 0): ankle = a_shank
+  local a_th = 270 - hip
+  local a_sh = a_th - 180 + knee
+  init_j["hip_" .. s], init_j["knee_" .. s], init_j["ankle_" .. s] = hip, knee, a_sh
+  -- height of the contact centres relative to the hip (m)
+  sole_y[s] = -L_THIGH * math.sin(a_th * D2R) - L_SHANK * math.sin(a_sh * D2R) - (ANKLE_H - R_C)
+end
+if BOOM_PITCH then init_j.boom = 180 end
+local ROOT = sole_y.l <= sole_y.r and "foot_l" or "foot_r"
+
+return {
+  name = "robot",
+  dt = 0.0005,          -- s, as the human scene: servo loop (sqrt(kp kv / I) ~ 90 rad/s) and contact
+                        --    (sqrt(k / m) ~ 180 rad/s) get > 30 steps per period
+  gravity = 9.81,
+  segments = segments,
+  joints = joints,
+  contacts = {
+    { segment = "foot_l", point = "heel", leg = "left", heel = true },
+    { segment = "foot_l", point = "ball", leg = "left" },
+    { segment = "foot_r", point = "heel", leg = "right", heel = true },
+    { segment = "foot_r", point = "ball", leg = "right" },
+  },
+  -- ODE contact rows with softness in physical units: stiffness 3e4 N/m per
+  -- contact point (0.7 mm static sink in single support on two points: a
+  -- rubber pad on a belt); damping 300 N s/m, near critical 2 sqrt(k m) =
+  -- 2 sqrt(3e4 * 1.1 kg) = 360 N s/m for half the robot on one point; mu 0.8,
+  -- rubber on a belt. (The Geyer ground, scaled to 2.22 kg by the engine's
+  -- defaults, would do as well; the ODE rows are the hardware-like contact.)
+  ground = { model = "ode", belt_speed = 0.55, stiffness = 3e4, damping = 300, mu = 0.8, radius = R_C },
+  -- soft stops: 10 N m/rad, a stiff plastic stop on a 2 kg robot (the human's
+  -- 17 N m/rad carries 80 kg); damping scale 1 deg/s as the human's
+  limits = { k = 10, w_max = math.pi / 180 },
+  fall = { joint_ranges = true, com_min_y = 0.18, trunk = "hat" }, -- half the standing CoM height (~0.36 m)
+  actuation = {
+    muscles = false,
+    servos = servos,
+    cpg = {
+      freq = CPG_FREQ,
+      knee_lag_deg = 0,   -- the knee's lag is inside its Fourier pattern (same phase origin as the hip)
+      coupling = 4,       -- 1/s, the engine's default: a locked pair converges at 8 /s
+      conv = 2,           -- 1/s, amplitude/offset glide (only matters if they are changed)
+      outputs = {
+        pattern(NMS_HIP, HIP_AMP, HIP_SHIFT), pattern(NMS_KNEE, KNEE_AMP, KNEE_SHIFT),
+        pattern(NMS_HIP, HIP_AMP, HIP_SHIFT), pattern(NMS_KNEE, KNEE_AMP, KNEE_SHIFT),
+      },
+    },
+    cables = cables,
+  },
+  -- robot data for scripts and tests (not read by the engine)
+  robot = { mass = 2.22, leg_length = LEG, height = LEG + L_TRUNK, contact_radius = R_C,
+            k_sol = K_SOL, k_gas = K_GAS, r_pulley = R_PULLEY, phi_a0_deg = PHI_A0, phi_k0_deg = PHI_K0,
+            boom_segment = BOOM_PITCH and "boom" or nil, cpg_freq = CPG_FREQ,
+            hip = NMS_HIP, knee = NMS_KNEE, hip_amp = HIP_AMP, knee_amp = KNEE_AMP,
+            hip_shift = HIP_SHIFT, knee_shift = KNEE_SHIFT, servo_kp = KP, servo_kv = KV,
+            servo_tau_max = TAU_MAX, servo_omega_max = OMEGA_MAX },
+  initial = {
+    root = ROOT, point = "ball", pos = { 0, R_C + 0.001 }, angle_deg = 0, vx = 0,
+    joints_deg = init_j,
+  },
+}

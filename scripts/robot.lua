@@ -1,0 +1,279 @@
+-- The bipedal robot on the treadmill (issue 8): scenes/robot.lua, CPG-driven
+-- hip and knee servos, passive SOL/GAS cable ankles, belt 0.55 m/s, the
+-- boom's pitch constraint and the speed-matching rule of scripts/nms/robot.lua.
+--   nms run scripts/robot.lua [-D duration=60] [-D frames=0|1] [-D speed_match=1]
+--                             [-D tilt_deg=0] [-D settle=5] [-D plots=1]
+-- Writes summary.json (metrics beside the seed's), timeseries.csv,
+-- cycle.csv (mean robot stride and the NMS-ref stride), plots (*.png),
+-- sticks.png (a stick-figure sequence of one stride) and frames/ (frames=1).
+package.path = nms.home .. "/scripts/?.lua;" .. package.path
+local R = require("nms.robot")
+
+local duration = nms.param("duration", 60)
+local frames = nms.param("frames", false)
+local matching = nms.param("speed_match", true)
+local tilt0 = nms.param("tilt_deg", 0)
+local settle = nms.param("settle", 5)
+local plots = nms.param("plots", true)
+local dir = nms.out_dir
+nms.mkdir(dir)
+
+local scene = nms.scene("robot")
+local rb = scene.robot
+local sim = nms.load("robot")
+nms.muscles_lua.attach(sim, { muscles = false })
+local belt = scene.ground.belt_speed
+local g = scene.gravity
+local eng = R.engagement(scene)
+local mass = 0
+for _, sg in ipairs(scene.segments) do if sg.name ~= rb.boom_segment then mass = mass + sg.mass end end
+
+-- the boom's pitch set point: the speed-matching rule, or a fixed tilt
+local sm
+if rb.boom_segment then
+  sm = R.speed_match(sim, matching and { t_on = settle, bias_deg = tilt0 }
+    or { t_on = math.huge, bias_deg = tilt0, lo = tilt0, hi = tilt0 })
+end
+
+-- the seed's ankle power from the cable springs (alpha from the engagement
+-- configuration: ankle dorsiflexion below 112 deg, knee flexion below 180 deg)
+local function seed_power(side)
+  local a = sim:joint("ankle_" .. side)
+  local k = sim:joint("knee_" .. side)
+  local alpha_A = eng.phiA0 - a.angle
+  local alpha_K = eng.phiK0 - k.angle
+  return R.ankle_power(a.rate, alpha_A, alpha_K, eng)
+end
+sim:record({ every = math.max(1, math.floor(0.001 / sim:dt() + 0.5)), channels = {
+  ankle_power_seed_l_W = function() return seed_power("l") end,
+  ankle_power_seed_r_W = function() return seed_power("r") end,
+  boom_tilt_deg = function() return sm and sm.tilt_deg or 0 end,
+} })
+
+-- poses for the stick figures (every 33.3 ms of simulated time)
+local CHAIN = {
+  { "hat", "top" }, { "hat", "hip" },
+  { "thigh_l", "knee" }, { "shank_l", "ankle" }, { "foot_l", "heel" }, { "foot_l", "ball" },
+  { "thigh_r", "knee" }, { "shank_r", "ankle" }, { "foot_r", "heel" }, { "foot_r", "ball" },
+}
+local poses = {}
+local every_pose = math.max(1, math.floor(1 / 30 / sim:dt() + 0.5))
+sim:on_step(function(s)
+  local p = { t = s:time() }
+  for i, c in ipairs(CHAIN) do
+    local x, y = s:point(c[1], c[2])
+    p[2 * i - 1], p[2 * i] = x, y
+  end
+  poses[#poses + 1] = p
+end, every_pose)
+local render_ok = frames and nms.render_lua and sim.figure ~= nil
+if render_ok then
+  nms.render_lua.record(sim, { dir = dir .. "/frames", every_ms = 1000 / 30, follow = true })
+end
+
+local c0 = os.clock()
+sim:run(duration)
+local cpu = os.clock() - c0
+local s = sim:series()
+local status, reason = sim:status()
+
+-- ---------------------------------------------------------------- metrics
+local function stride_stats(col, side, hs)
+  local t, p = s.t_s, s[col]
+  local acc = { pmax = 0, pmin = 0, peak = 0, ppa = 0, n = 0, T = 0 }
+  local j = 1
+  for k = 1, #hs - 1 do
+    while t[j] < hs[k] do j = j + 1 end
+    local i0 = j
+    local imax, imin = i0, i0
+    local i = i0
+    while t[i] <= hs[k + 1] do
+      if p[i] > p[imax] then imax = i end
+      if p[i] < p[imin] then imin = i end
+      i = i + 1
+    end
+    local T = hs[k + 1] - hs[k]
+    acc.n = acc.n + 1
+    acc.T = acc.T + T
+    acc.pmax = acc.pmax + p[imax] / mass
+    acc.pmin = acc.pmin + p[imin] / mass
+    acc.peak = acc.peak + 100 * (t[imax] - hs[k]) / T
+  end
+  for _, key in ipairs({ "pmax", "pmin", "peak", "T" }) do acc[key] = acc[key] / math.max(acc.n, 1) end
+  acc.ppa = math.abs(acc.pmax / acc.pmin) -- |mean Pmax / mean Pmin|
+  return acc
+end
+
+local metrics = {}
+local hs = R.heel_strikes(s, "l", settle)
+local n = #s.t_s
+if #hs >= 2 then
+  local a = stride_stats("ankle_power_seed_l_W", "l", hs)
+  local e = stride_stats("ankle_power_l_W", "l", hs)
+  metrics.strides = a.n
+  metrics.stride_time_s = a.T
+  metrics.ankle_p_max_W_per_kg = a.pmax
+  metrics.ankle_p_min_W_per_kg = a.pmin
+  metrics.ankle_ppa = a.ppa
+  metrics.ankle_peak_pct = a.peak
+  metrics.engine_ankle_p_max_W_per_kg = e.pmax
+  metrics.engine_ankle_p_min_W_per_kg = e.pmin
+  metrics.engine_ankle_ppa = e.ppa
+  metrics.engine_ankle_peak_pct = e.peak
+  -- walking speed over the belt, between the first and last analysed heel strikes
+  local function xat(tq) for i = 1, n do if s.t_s[i] >= tq then return s.hat_x_m[i] end end return s.hat_x_m[n] end
+  metrics.speed_mps = belt + (xat(hs[#hs]) - xat(hs[1])) / (hs[#hs] - hs[1])
+  metrics.froude = metrics.speed_mps ^ 2 / (g * rb.leg_length)
+  local toe = 0
+  for k = 1, #hs - 1 do
+    -- toe-off: the last 1 -> 0 of the contact before the next heel strike
+    local last
+    for i = 2, n do
+      if s.t_s[i] > hs[k + 1] then break end
+      if s.t_s[i] > hs[k] and s.contact_l[i] < 0.5 and s.contact_l[i - 1] >= 0.5 then last = s.t_s[i] end
+    end
+    if last then toe = toe + 100 * (last - hs[k]) / (hs[k + 1] - hs[k]) end
+  end
+  metrics.toe_off_pct = toe / (#hs - 1)
+end
+local worst, slope10 = R.drift(s.t_s, s.hat_x_m, 10, settle)
+metrics.drift_max_m_per_10s = worst
+metrics.drift_trend_m_per_10s = slope10
+local worst0 = R.drift(s.t_s, s.hat_x_m, 10, 0)
+metrics.drift_max_from_t0_m_per_10s = worst0
+metrics.rtf = sim:time() / cpu
+metrics.mass_kg = mass
+
+local paper = { ankle_p_max_W_per_kg = 3.0, ankle_p_min_W_per_kg = -1.1, ankle_ppa = 2.7,
+  ankle_peak_pct = 55, froude = 0.09, speed_mps = 0.55, stride_time_s = 1.0 }
+
+-- ---------------------------------------------------------------- cycles
+local cycle_path
+if #hs >= 2 then
+  local cols = { "hip_angle_l_deg", "knee_angle_l_deg", "ankle_angle_l_deg", "ankle_power_seed_l_W", "ankle_power_l_W" }
+  local rc = R.phase_average(s, "l", cols, { n = 100, t_min = settle })
+  -- the NMS-ref stride (the CPG's source), from a short run of the human
+  local nsim = nms.walker_lua.build({ gains = "seed_ref" })
+  nms.walker_lua.record(nsim)
+  nsim:run(10)
+  local ns = nsim:series()
+  local nc = R.phase_average(ns, "l", { "hip_angle_l_deg", "knee_angle_l_deg", "ankle_angle_l_deg", "ankle_power_l_W" },
+    { n = 100, t_min = 3 })
+  local nmass = nsim:model().mass
+  local clin = nms.plot_lua and nms.plot_lua.to_clinical or function(j, p)
+    return (j == "ankle") and 90 - p or 180 - p end
+  cycle_path = dir .. "/cycle.csv"
+  local f = assert(io.open(cycle_path, "w"))
+  f:write("gait_cycle_pct,hip_angle_l_deg,knee_angle_l_deg,ankle_angle_l_deg,ankle_power_W_per_kg,"
+    .. "engine_ankle_power_W_per_kg,robot_hip_flex_deg,robot_knee_flex_deg,robot_ankle_dorsi_deg,"
+    .. "nms_hip_flex_deg,nms_knee_flex_deg,nms_ankle_dorsi_deg,nms_ankle_power_W_per_kg\n")
+  for i = 1, 101 do
+    local j = (i - 1) % 100 + 1
+    f:write(table.concat({ ("%.1f"):format(i - 1),
+      ("%.4f"):format(rc.hip_angle_l_deg[j]), ("%.4f"):format(rc.knee_angle_l_deg[j]),
+      ("%.4f"):format(rc.ankle_angle_l_deg[j]),
+      ("%.5f"):format(rc.ankle_power_seed_l_W[j] / mass), ("%.5f"):format(rc.ankle_power_l_W[j] / mass),
+      ("%.4f"):format(clin("hip", rc.hip_angle_l_deg[j])), ("%.4f"):format(clin("knee", rc.knee_angle_l_deg[j])),
+      ("%.4f"):format(clin("ankle", rc.ankle_angle_l_deg[j])),
+      ("%.4f"):format(clin("hip", nc.hip_angle_l_deg[j])), ("%.4f"):format(clin("knee", nc.knee_angle_l_deg[j])),
+      ("%.4f"):format(clin("ankle", nc.ankle_angle_l_deg[j])), ("%.5f"):format(nc.ankle_power_l_W[j] / nmass),
+    }, ","), "\n")
+  end
+  f:close()
+end
+
+-- ---------------------------------------------------------------- plots
+local made = {}
+if plots and cycle_path and nms.plot_lua then
+  local P = nms.plot_lua
+  local ok, err = pcall(P.gait_cycle, { csv = cycle_path, out = dir .. "/robot_gait_cycle.png", geyer = true,
+    columns = { hip = "hip_angle_l_deg", knee = "knee_angle_l_deg", ankle = "ankle_angle_l_deg",
+                ankle_power = "ankle_power_W_per_kg" },
+    reference = "winter", label = "robot (left, mean stride)", title = "robot vs human data (Winter 2009, mean +- SD)" })
+  if ok then made[#made + 1] = "robot_gait_cycle.png" else print("plot: " .. tostring(err)) end
+  for _, jn in ipairs({ { "hip", "hip flexion" }, { "knee", "knee flexion" }, { "ankle", "ankle dorsiflexion" } }) do
+    local ok2, err2 = pcall(P.lines, { csv = cycle_path, out = dir .. "/robot_vs_nms_" .. jn[1] .. ".png",
+      x = "gait_cycle_pct", y = { "robot_" .. jn[1] .. (jn[1] == "ankle" and "_dorsi_deg" or "_flex_deg"),
+        "nms_" .. jn[1] .. (jn[1] == "ankle" and "_dorsi_deg" or "_flex_deg") },
+      labels = { "robot", "NMS-ref (CPG source)" }, title = "robot vs NMS-ref: " .. jn[2],
+      xlabel = "gait cycle (%)", ylabel = jn[2] .. " (deg)" })
+    if ok2 then made[#made + 1] = "robot_vs_nms_" .. jn[1] .. ".png" else print("plot: " .. tostring(err2)) end
+  end
+  local ok3, err3 = pcall(P.lines, { csv = cycle_path, out = dir .. "/robot_ankle_power.png", x = "gait_cycle_pct",
+    y = { "ankle_power_W_per_kg", "engine_ankle_power_W_per_kg", "nms_ankle_power_W_per_kg" },
+    labels = { "robot, seed formula (springs)", "robot, engine torque x rate", "NMS-ref" },
+    title = "ankle power", xlabel = "gait cycle (%)", ylabel = "W/kg" })
+  if ok3 then made[#made + 1] = "robot_ankle_power.png" else print("plot: " .. tostring(err3)) end
+end
+
+-- stick-figure sequence of the last complete stride (gnuplot), and frames
+local function gp_sticks(path, list, spread)
+  local dat = path .. ".dat"
+  local f = assert(io.open(dat, "w"))
+  for k, p in ipairs(list) do
+    local dx = spread and (k - 1) * spread - p[3] or 0
+    local segs = { { 1, 2 }, { 2, 3 }, { 3, 4 }, { 4, 5 }, { 5, 6 }, { 6, 4 }, { 2, 7 }, { 7, 8 }, { 8, 9 }, { 9, 10 }, { 10, 8 } }
+    for _, sg in ipairs(segs) do
+      f:write(("%.4f %.4f %d\n%.4f %.4f %d\n\n"):format(p[2 * sg[1] - 1] + dx, p[2 * sg[1]], sg[1] >= 7 and 1 or 0,
+        p[2 * sg[2] - 1] + dx, p[2 * sg[2]], sg[2] >= 7 and 1 or 0))
+    end
+  end
+  f:close()
+  local xr = spread and ("[-0.4:%g]"):format(#list * spread) or "[-0.6:0.6]"
+  local script = ("set terminal pngcairo size %d,300; set output '%s'; set size ratio -1; unset key;"
+    .. "set xrange %s; set yrange [-0.02:0.52]; set title 'robot stick figures, one stride (left leg dark, right red)';"
+    .. "plot '%s' using 1:2:($3 == 1 ? 0xc0392b : 0x222222) with lines lw 2 lc rgb variable, 0 with lines lc rgb '#888888'")
+    :format(spread and 1400 or 400, path, xr, dat)
+  local gpf = path .. ".gp"
+  local g2 = assert(io.open(gpf, "w"))
+  g2:write((script:gsub("; ", "\n")), "\n")
+  g2:close()
+  local ok = os.execute("gnuplot '" .. gpf .. "' 2>/dev/null")
+  os.remove(dat)
+  os.remove(gpf)
+  return ok
+end
+if #hs >= 2 then
+  local t0, t1 = hs[#hs - 1], hs[#hs]
+  local list = {}
+  for _, p in ipairs(poses) do if p.t >= t0 and p.t < t1 then list[#list + 1] = p end end
+  local pick = {}
+  for k = 1, 12 do pick[k] = list[math.floor((k - 1) * #list / 12) + 1] end
+  if #list >= 12 and gp_sticks(dir .. "/sticks.png", pick, 0.3) then made[#made + 1] = "sticks.png" end
+end
+local nframes = 0
+if frames and not render_ok then
+  -- the renderer has no sim:figure in this build: gnuplot stick frames of the
+  -- first 10 s (30 fps), centred on the trunk
+  nms.mkdir(dir .. "/frames")
+  for k, p in ipairs(poses) do
+    if p.t > 10 then break end
+    local q = {}
+    for i = 1, #CHAIN * 2 do q[i] = (i % 2 == 1) and p[i] - p[3] or p[i] end
+    gp_sticks(("%s/frames/frame_%05d.png"):format(dir, k - 1), { q }, nil)
+    nframes = nframes + 1
+  end
+end
+
+local summary = nms.write_outputs(sim, {
+  metrics = metrics,
+  paper = paper,
+  robot = { mass_kg = mass, leg_length_m = rb.leg_length, height_m = rb.height, belt_speed_mps = belt,
+            cpg_freq_hz = rb.cpg_freq, settle_s = settle, speed_match = matching and true or false,
+            boom_pitch = rb.boom_segment ~= nil, final_boom_tilt_deg = sm and sm.tilt_deg or 0,
+            cpg_source = "NMS-ref (gains seed_ref), scripts/fit_robot_cpg.lua" },
+  plots = made,
+  frames = render_ok and "render" or (nframes > 0 and nframes or nms.json.null),
+}, dir)
+
+print(("robot: %s%s, %.1f s simulated, RTF %.1f, state hash %s"):format(status,
+  reason and (" (" .. reason .. ")") or "", sim:time(), metrics.rtf, summary.state_hash))
+local rows = { { "metric", "robot", "paper" } }
+for _, k in ipairs({ "speed_mps", "froude", "stride_time_s", "ankle_p_max_W_per_kg", "ankle_p_min_W_per_kg",
+  "ankle_ppa", "ankle_peak_pct", "engine_ankle_p_max_W_per_kg", "engine_ankle_p_min_W_per_kg", "engine_ankle_ppa",
+  "engine_ankle_peak_pct", "toe_off_pct", "drift_max_m_per_10s", "drift_trend_m_per_10s", "drift_max_from_t0_m_per_10s" }) do
+  local v = metrics[k]
+  rows[#rows + 1] = { k, type(v) == "number" and ("%.3f"):format(v) or "-", paper[k] and tostring(paper[k]) or "" }
+end
+for _, r in ipairs(rows) do print(("| %-32s | %10s | %6s |"):format(r[1], r[2], r[3])) end
+print("outputs in " .. dir .. "/")

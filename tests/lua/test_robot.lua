@@ -1,0 +1,76 @@
+-- Tests of the bipedal robot (issue 8): scenes/robot.lua geometry and mass,
+-- the cable springs against a hand calculation, and a 10 s treadmill run.
+package.path = nms.home .. "/scripts/?.lua;" .. package.path
+local T = require("nms.test")
+local R = require("nms.robot")
+local D2R = math.pi / 180
+
+local scene = nms.scene("robot")
+local rb = scene.robot
+
+-- 1. mass: the robot's segments (the boom's pitch reference excluded) = 2.22 kg (seed)
+local m = 0
+for _, s in ipairs(scene.segments) do if s.name ~= rb.boom_segment then m = m + s.mass end end
+T.near("robot mass 2.22 kg", m, 2.22, 1e-9)
+T.check("boom adds < 1 g", (nms.load("robot"):model().mass - m) < 1e-3)
+
+-- 2. leg length and height from the geometry: stand the robot straight
+-- (hips and knees 180, ankles 90, feet flat, contact spheres on the ground)
+-- and read the hip and the trunk top from the engine
+local straight = { hip_l = 180, knee_l = 180, ankle_l = 90, hip_r = 180, knee_r = 180, ankle_r = 90 }
+if rb.boom_segment then straight.boom = 180 end
+local sim = nms.load("robot", { initial = { root = "foot_l", point = "ball", pos = { 0, rb.contact_radius },
+  angle_deg = 0, vx = 0, joints_deg = straight } })
+local _, hip_y = sim:point("hat", "hip")
+local _, top_y = sim:point("hat", "top")
+T.near("leg length hip to sole 0.35 m", hip_y, 0.35, 1e-9)
+T.near("height 0.49 m", top_y, 0.49, 1e-9)
+T.near("scene.robot.leg_length", rb.leg_length, 0.35, 1e-12)
+
+-- 3. cable springs: ankle 100 deg (12 deg dorsiflexed from the 112 deg
+-- engagement), knee 170 deg (10 deg flexed from the 180 deg GAS reference);
+-- hand calculation, k r^2 dtheta:
+--   SOL: 4500 * 0.013^2 * 12 deg = 0.15925 N m (plantar flexing: + on the ankle)
+--   GAS: 1400 * 0.013^2 * (12 - 10) deg = 0.0082565 N m on the ankle, the
+--        same with - on the knee (the cable pulls the knee into flexion)
+local pose = { hip_l = 180, knee_l = 170, ankle_l = 100, hip_r = 180, knee_r = 180, ankle_r = 90 }
+if rb.boom_segment then pose.boom = 180 end
+local s2 = nms.load("robot", { initial = { root = "hat", point = "hip", pos = { 0, 1.0 }, angle_deg = 90,
+  vx = 0, joints_deg = pose } })
+local act = nms.actuation.new(s2, { muscles = false, cables = scene.actuation.cables })
+s2:set_actuation(act)
+s2:step(1) -- torques come from the start-of-step kinematics (no contact, 1 m up)
+local r = 0.013
+local sol = 4500 * r * r * 12 * D2R
+local gas = 1400 * r * r * 2 * D2R
+T.near("ankle torque = SOL + GAS (N m)", s2:joint("ankle_l").torque, sol + gas, 1e-9)
+T.near("knee torque = -GAS (N m)", s2:joint("knee_l").torque, -gas, 1e-9)
+T.near("right ankle at 90: SOL 22 deg, GAS 22 deg", s2:joint("ankle_r").torque,
+  (4500 + 1400) * r * r * 22 * D2R, 1e-9)
+T.near("right knee at 180: -GAS 22 deg", s2:joint("knee_r").torque, -1400 * r * r * 22 * D2R, 1e-9)
+-- the seed's power formula uses the same moments: P / phi_dot
+local eng = R.engagement(scene)
+T.near("seed formula moment, GAS taut", R.ankle_power(1, 12 * D2R, 10 * D2R, eng), sol + gas, 1e-12)
+T.near("seed formula moment, GAS slack", R.ankle_power(1, 12 * D2R, 15 * D2R, eng), sol, 1e-12)
+
+-- 4. a 10 s treadmill run through scripts/robot.lua
+local dir = nms.out_dir .. "/robot_run"
+local rc, out = T.sh(("%s/build/nms run %s/scripts/robot.lua -o %s -D duration=10 -D settle=5 -D plots=0"):format(
+  nms.home, nms.home, dir))
+T.check("scripts/robot.lua exits 0", rc == 0, out)
+local ok, summary = pcall(nms.read_json, dir .. "/summary.json")
+T.check("summary.json", ok, tostring(summary))
+if ok then
+  local mt = summary.metrics
+  T.check("walks 10 s", summary.walked == true, tostring(summary.fall_reason))
+  T.check("drift trend < 0.1 m per 10 s after the 5 s start-up", math.abs(mt.drift_trend_m_per_10s or 1e9) < 0.1,
+    tostring(mt.drift_trend_m_per_10s))
+  for _, k in ipairs({ "speed_mps", "froude", "stride_time_s", "ankle_p_max_W_per_kg", "ankle_p_min_W_per_kg",
+    "ankle_ppa", "ankle_peak_pct" }) do
+    local v = mt[k]
+    T.check("finite " .. k, type(v) == "number" and v == v and math.abs(v) < 1e6, tostring(v))
+  end
+  T.check("ankle PPA > 1", (mt.ankle_ppa or 0) > 1, tostring(mt.ankle_ppa))
+  T.check("speed within 0.05 m/s of the belt", math.abs((mt.speed_mps or 0) - 0.55) < 0.05, tostring(mt.speed_mps))
+end
+T.finish()
