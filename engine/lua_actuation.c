@@ -320,7 +320,7 @@ static int l_new(lua_State *L) {
   nms_sim *sim = nms_lua_checksim(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
   const nms_model *m = nms_sim_model(sim);
-  nms_scene_set_source(L, m->source);
+  nms_scene_set_source(L, luaL_optstring(L, 3, m->source));
   lact *u = lua_newuserdatauv(L, sizeof *u, 0);
   u->a = NULL;
   luaL_setmetatable(L, ACT_MT);

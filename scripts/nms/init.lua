@@ -53,7 +53,8 @@ end
 function nms.load(scene, overrides)
   local tbl, source = nms.scene(scene)
   if overrides then tbl = deep_merge(tbl, overrides) end
-  local sim = core.load(tbl, source)
+  local ok, sim = pcall(core.load, tbl, source)
+  if not ok then error(sim, 2) end -- blame the script line that called nms.load
   nms._scene_tables = nms._scene_tables or setmetatable({}, { __mode = "k" })
   nms._scene_tables[sim] = tbl
   return sim

@@ -22,7 +22,8 @@ function M.attach(sim, opts)
   local cfg = nms.merge(scene.actuation or {}, opts)
   if cfg.muscles == nil then cfg.muscles = {} end
   if cfg.muscles ~= false then cfg.gains = M.gains(cfg.gains) end
-  local act = nms.actuation.new(sim, cfg)
+  local ok, act = pcall(nms.actuation.new, sim, cfg, "muscle layer (scene actuation + options)")
+  if not ok then error(act, 2) end -- blame the script line that called attach
   sim:set_actuation(act)
   return act
 end
