@@ -8,12 +8,12 @@ PKGS := ode lua5.4 libcjson libedit egl glesv2 libpng freetype2
 VERSION := 0.1.0
 
 CFLAGS ?= -O2 -g
-CFLAGS += -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Wshadow \
+ALL_CFLAGS := $(CFLAGS) -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Wshadow \
           -Wstrict-prototypes -Wmissing-prototypes -ffp-contract=off -fno-fast-math \
           -MMD -MP -Iengine -Imuscles -Irender \
           -DNMS_VERSION=\"$(VERSION)\" \
           $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
-LDLIBS += $(shell pkg-config --libs $(PKGS) 2>/dev/null) -lm
+ALL_LDLIBS := $(LDLIBS) $(shell pkg-config --libs $(PKGS) 2>/dev/null) -lm
 
 BUILD ?= build
 LIB_SRC := $(filter-out engine/main.c,$(wildcard engine/*.c muscles/*.c render/*.c))
@@ -26,18 +26,18 @@ all: $(BUILD)/nms $(BUILD)/nms_test
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  CC      $<")
-	$(Q)$(CC) $(CFLAGS) -c $< -o $@
+	$(Q)$(CC) $(ALL_CFLAGS) -c $< -o $@
 
 $(BUILD)/libnms.a: $(LIB_OBJ)
 	$(Q)rm -f $@ && ar rcs $@ $^
 
 $(BUILD)/nms: $(BUILD)/engine/main.o $(BUILD)/libnms.a
 	@$(if $(Q),echo "  LD      $@")
-	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $^ $(ALL_LDLIBS)
 
 $(BUILD)/nms_test: $(TEST_OBJ) $(BUILD)/libnms.a
 	@$(if $(Q),echo "  LD      $@")
-	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $^ $(ALL_LDLIBS)
 
 # deps: install the Debian packages when root, else print the line to run
 deps:
@@ -54,12 +54,14 @@ bench: deps all
 
 paper: deps all
 	$(Q)$(BUILD)/nms run scripts/paper.lua
+	$(Q)$(BUILD)/nms run scripts/robot.lua
 
 check-asan:
 	$(Q)$(MAKE) --no-print-directory BUILD=build/asan \
 	  CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer" \
 	  LDFLAGS="-fsanitize=address,undefined" all
-	$(Q)ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1 NMS_QUICK=1 sh tests/run.sh build/asan
+	$(Q)ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(abspath tests/lsan.supp) \
+	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 NMS_QUICK=1 sh tests/run.sh build/asan
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/nms

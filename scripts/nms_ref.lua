@@ -13,6 +13,6 @@ local summary = W.run({
 local st = summary.walked and "walked" or ("fell at " .. tostring(summary.fall_time_s) .. " s: " .. tostring(summary.fall_reason))
 print(("NMS-ref: %s, %.1f s simulated, state hash %s"):format(st, summary.sim_time_s, summary.state_hash))
 if summary.analysed_stride ~= nms.json.null then
-  print(W.report(summary, "ref"))
+  print(W.report(summary, "NMS-ref"))
 end
 print("outputs in " .. nms.out_dir .. "/")

@@ -18,48 +18,24 @@ local NAMES = { "k_phi", "G_HAMHFL", "G_GAS", "G_TA", "G_VAS", "G_SOLTA", "G_SOL
 local info = {}
 for _, g in ipairs(nms.reflex.info()) do info[g.name] = g end
 -- Table I is where the seed started; -D start=seed_ref starts from the seed's result
-local start = nms.param("start", "table1") == "seed_ref" and nms.reflex.resolve(nms.muscles.gains("seed_ref"))
-  or nms.reflex.defaults()
+-- (or any gain set: -D start=<name in scenes/gains or path>)
+local start_name = nms.param("start", "table1")
+local start = start_name == "table1" and nms.reflex.defaults()
+  or nms.reflex.resolve(nms.muscles.gains(start_name))
 local params = {}
 for _, n in ipairs(NAMES) do
   local g = assert(info[n], "unknown gain " .. n)
   params[#params + 1] = { name = n, lo = g.lo, hi = g.hi, x0 = start[n] }
 end
 
--- Cost weights. "seed": the seed's w1..w7 as printed. "tuned" (default): the
--- same, except w4 (HAT acceleration): with the seed's w4 = 2e4 our a_HAT term
--- is 39519 for NMS-ref with the seed gains, against the seed's J_cont of 45,
--- while every other term lands within 2x of the seed's column (E_CoT 181 vs
--- 239, ACT2 4.2 vs 2.9, GRF_jerk 35 vs 40, T_K 23 vs 15): the seed's a_HAT
--- must be normalised differently, which the paper does not say. Following the
--- seed's own tuning rule (weights set so that the contributions of a known
--- run match the intended ones), w4 is scaled so that run gives 45.
-local weights = nms.param("weights", "tuned")
-local terms = cost.seed_terms()
-if weights == "tuned" then
-  for _, t in ipairs(terms) do
-    if t.name == "HAT_acc" then t.weight = 2e4 * 45 / 39519 end
-  end
-elseif weights ~= "seed" then
-  error("-D weights=" .. tostring(weights) .. ": must be seed or tuned")
-end
-
--- one evaluation: a 10 s walk that stops early as the seed's does (CoM below
--- 1 m, trunk moving backwards, a joint out of range), scored by J
+local robust = nms.param("robust", false)
+local terms = W.cost_terms(nms.param("weights", "tuned"))
 local function evaluate(x)
   local gains = {}
   for k, v in pairs(start) do gains[k] = v end
   for k, v in pairs(x) do gains[k] = v end
-  local sim = W.build({ gains = gains, dt = nms.params.dt,
-    scene_overrides = { fall = { com_min_y = 1.0, hat_vx_min = 0, joint_ranges = true } } })
-  W.record(sim)
-  sim:run(duration)
-  local rec = sim:series()
-  local _, _, t_fall = sim:status()
-  local r = cost.evaluate(rec, { t_max = duration, t_end = t_fall or sim:time(), mass = sim:model().mass, terms = terms })
-  local terms = {}
-  for _, t in ipairs(r.terms) do terms[t.name] = t.contribution end
-  return r.J, { walked = sim:status() == "running", t_end = t_fall or sim:time(), terms = terms }
+  return W.evaluate(gains, { duration = duration, dt = nms.params.dt, robust = robust, terms = terms,
+    robust_duration = nms.param("robust_duration", duration) })
 end
 
 local result = optimize({

@@ -57,11 +57,84 @@ function W.run(opts)
   return summary, sim, series, stride
 end
 
--- The metrics table beside the paper's column `col` ("ref", "nms1", ...).
+-- The metrics table beside the paper's column `col` ("NMS-ref", "NMS-1", ...).
 function W.report(summary, col)
   local gait = nms.gait_lua
-  local rows = gait.compare(summary.metrics, gait.paper[col or "ref"])
+  local rows = gait.compare(summary.metrics, gait.paper[col or "NMS-ref"])
   return gait.markdown_table(rows)
+end
+
+-- The seed's cost terms. "seed": w1..w7 as printed. "tuned": the same except
+-- w4 (HAT acceleration): with the seed's w4 = 2e4 our a_HAT term is 39519 for
+-- NMS-ref with the seed gains, against the seed's J_cont of 45, while every
+-- other term lands within 2x of the seed's column (E_CoT 181 vs 239, ACT2 4.2
+-- vs 2.9, GRF_jerk 35 vs 40, T_K 23 vs 15): the seed's a_HAT must be
+-- normalised differently, which the paper does not say. Following the seed's
+-- own tuning rule (weights set so that the contributions of a known run match
+-- the intended ones), w4 is scaled so that this run gives 45.
+function W.cost_terms(weights)
+  local terms = nms.cost.seed_terms()
+  if weights == "tuned" or weights == nil then
+    for _, t in ipairs(terms) do
+      if t.name == "HAT_acc" then t.weight = 2e4 * 45 / 39519 end
+    end
+  elseif weights ~= "seed" then
+    error("weights=" .. tostring(weights) .. ": must be seed or tuned", 2)
+  end
+  return terms
+end
+
+-- The early stops of the seed's optimisation: CoM below 1 m, the trunk moving
+-- backwards, a joint out of its range.
+W.SEED_FALL = { com_min_y = 1.0, hat_vx_min = 0, joint_ranges = true }
+
+-- The configurations of the paper, by their spring replacements.
+function W.configs()
+  local SP = nms.muscles.spring
+  return {
+    { name = "NMS-ref", muscles = nil },
+    { name = "NMS-1", muscles = { GAS = SP("GAS") } },
+    { name = "NMS-2", muscles = { SOL = SP("SOL") } },
+    { name = "NMS-3", muscles = { GAS = SP("GAS"), SOL = SP("SOL") } },
+  }
+end
+
+-- One optimiser evaluation of a gain set: a walk of `duration` s (default 10)
+-- that stops early as the seed's does, scored by the seed's J. With
+-- robust = true the same gains must also carry NMS-1, 2 and 3 (the paper's
+-- springs after the third step): each early fall adds the seed's penalty
+-- w7 (t_max - t_end)^2, so that walking all four comes first.
+-- Returns J, info {walked, t_end, terms = {name = contribution}, replaced}.
+function W.evaluate(gains, opts)
+  opts = opts or {}
+  local duration = opts.duration or 10
+  local terms = opts.terms or W.cost_terms("tuned")
+  local sim = W.build({ gains = gains, dt = opts.dt, scene_overrides = { fall = W.SEED_FALL } })
+  W.record(sim)
+  sim:run(duration)
+  local _, _, t_fall = sim:status()
+  local r = nms.cost.evaluate(sim:series(), { t_max = duration, t_end = t_fall or sim:time(),
+    mass = sim:model().mass, terms = terms })
+  local contrib = {}
+  for _, t in ipairs(r.terms) do contrib[t.name] = t.contribution end
+  local J = r.J
+  local info = { walked = sim:status() == "running", t_end = t_fall or sim:time(), terms = contrib }
+  if opts.robust then
+    info.replaced = {}
+    for i, case in ipairs(W.configs()) do
+      if i > 1 then
+        local s2 = W.build({ gains = gains, dt = opts.dt, muscles = case.muscles,
+          scene_overrides = { fall = W.SEED_FALL } })
+        local rd = opts.robust_duration or duration
+        s2:run(rd)
+        local _, _, tf = s2:status()
+        local t_end = tf or s2:time()
+        J = J + 1e5 * (rd - t_end) ^ 2
+        info.replaced[case.name] = t_end
+      end
+    end
+  end
+  return J, info
 end
 
 return W
