@@ -3,16 +3,8 @@
 package.path = "scripts/?.lua;" .. package.path
 local cost = require("nms.cost")
 
-local passed, failed = 0, 0
-local function check(name, cond, why)
-  if cond then
-    passed = passed + 1
-    print("ok " .. name)
-  else
-    failed = failed + 1
-    print("FAIL " .. name .. ": " .. tostring(why or "false"))
-  end
-end
+local T = require("nms.test")
+local check = T.check
 local function near(name, a, b, rel)
   local ok = type(a) == "number" and math.abs(a - b) <= (rel or 1e-9) * math.max(math.abs(b), 1e-300)
   check(name, ok, string.format("got %.17g, expected %.17g (rel %g)", a or 0 / 0, b, rel or 1e-9))
@@ -130,5 +122,4 @@ local ok, err = pcall(cost.evaluate, { t_s = { 0, 1 }, hat_x_m = { 0, 1 } }, {})
 check("missing column is named", not ok and tostring(err):find("metab_W", 1, true), err)
 print(cost.format(r))
 
-print(string.format("%d passed, %d failed", passed, failed))
-if failed > 0 then os.exit(1) end
+T.finish()

@@ -8,16 +8,8 @@ local rng = require("nms.rng")
 local ser = require("nms.serialize")
 local P = nms.parallel
 
-local passed, failed = 0, 0
-local function check(name, cond, why)
-  if cond then
-    passed = passed + 1
-    print("ok " .. name)
-  else
-    failed = failed + 1
-    print("FAIL " .. name .. ": " .. tostring(why or "false"))
-  end
-end
+local T = require("nms.test")
+local check = T.check
 
 local function vec_params(n, lo, hi, x0)
   local ps = {}
@@ -84,7 +76,11 @@ local dt = P.now() - t0
 check("map: Lua error is reported with its message", r[1] == false and e[1]:find("boom", 1, true), e[1])
 check("map: os.exit(3) is reported", r[2] == false and e[2] == "exited with status 3", e[2])
 check("map: a hang is killed after timeout_s", r[3] == false and e[3] == "timeout after 0.5 s", e[3])
-check("map: a signal death is reported", r[4] == false and e[4] == "crashed: signal 11", e[4])
+-- under AddressSanitizer (make check-asan) its SEGV handler turns the signal
+-- into exit status 1; either way the death is reported, not fatal
+local asan = os.getenv("ASAN_OPTIONS") ~= nil
+check("map: a signal death is reported", r[4] == false and
+  (e[4] == "crashed: signal 11" or (asan and e[4] == "exited with status 1")), e[4])
 check("map: an unsendable value is reported", r[5] == false and e[5]:find("function", 1, true), e[5])
 check("map: the good one survives its neighbours", r[6] == 12 and e[6] == nil and nf == 5)
 check("map: the timeout costs about timeout_s", dt > 0.45 and dt < 2.0, dt)
@@ -244,5 +240,4 @@ fh:close()
 check("history csv: header and one row per generation",
   header == "gen,evals,best,median,sigma,elapsed_s,failed" and nrows == res.generations)
 
-print(string.format("%d passed, %d failed", passed, failed))
-if failed > 0 then os.exit(1) end
+T.finish()

@@ -31,16 +31,8 @@ if params.mode == "child" then
   return
 end
 
-local passed, failed = 0, 0
-local function check(name, cond, why)
-  if cond then
-    passed = passed + 1
-    print("ok " .. name)
-  else
-    failed = failed + 1
-    print("FAIL " .. name .. ": " .. tostring(why or "false"))
-  end
-end
+local T = require("nms.test")
+local check = T.check
 
 local bin = params.nms_bin or "build/nms"
 local out = nms.out_dir or "/tmp"
@@ -111,5 +103,4 @@ for _, method in ipairs { "cmaes", "ga" } do
     err)
 end
 
-print(string.format("%d passed, %d failed", passed, failed))
-if failed > 0 then os.exit(1) end
+T.finish()
