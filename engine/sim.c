@@ -23,7 +23,7 @@ struct nms_sim {
   dWorldID world;
   dJointGroupID contacts;
   dSpaceID space;                 /* ODE ground model only */
-  dGeomID ground_geom[NMS_MAX_GROUND];
+  dGeomID ground_geom[NMS_MAX_GROUND + 2];
   dGeomID point_geom[NMS_MAX_CONTACTS];
   int nground_geom;
   dBodyID body[NMS_MAX_SEGMENTS];
@@ -206,26 +206,31 @@ static int initial_origins(const nms_model *m, const double alpha[], double orig
   return 0;
 }
 
+/* one box whose top face is the ground piece (x0, y0) -> (x1, y1) */
+static void add_ground_box(nms_sim *s, double x0, double y0, double x1, double y1) {
+  double dx = x1 - x0, dy = y1 - y0, len = sqrt(dx * dx + dy * dy);
+  if (dx <= 0) return; /* vertical step faces come from the neighbours' box ends */
+  const double thick = 1.0;
+  dGeomID b = dCreateBox(s->space, len, thick, 1.0);
+  double a = atan2(dy, dx);
+  /* box centre half a thickness below the piece's midpoint, along its normal */
+  double cx = 0.5 * (x0 + x1) + sin(a) * thick / 2, cy = 0.5 * (y0 + y1) - cos(a) * thick / 2;
+  dGeomSetPosition(b, cx, cy, 0);
+  dMatrix3 R;
+  dRFromAxisAndAngle(R, 0, 0, 1, a);
+  dGeomSetRotation(b, R);
+  s->ground_geom[s->nground_geom++] = b;
+}
+
 static void build_ground_geoms(nms_sim *s) {
   const nms_ground_def *g = &s->m.ground;
   s->space = dSimpleSpaceCreate(0);
-  for (int i = 0; i + 1 < g->nvert; i++) {
-    double x0 = g->vert[i][0], y0 = g->vert[i][1], x1 = g->vert[i + 1][0], y1 = g->vert[i + 1][1];
-    if (i == 0) x0 -= 1000, y0 -= 0; /* extend the ends flat-ish far away */
-    if (i + 2 == g->nvert) x1 += 1000;
-    double dx = x1 - x0, dy = y1 - y0, len = sqrt(dx * dx + dy * dy);
-    if (dx <= 0) continue; /* vertical step faces come from the neighbours' box ends */
-    const double thick = 1.0;
-    dGeomID b = dCreateBox(s->space, len, thick, 1.0);
-    double a = atan2(dy, dx);
-    /* box centre half a thickness below the segment's midpoint, along its normal */
-    double cx = 0.5 * (x0 + x1) + sin(a) * thick / 2, cy = 0.5 * (y0 + y1) - cos(a) * thick / 2;
-    dGeomSetPosition(b, cx, cy, 0);
-    dMatrix3 R;
-    dRFromAxisAndAngle(R, 0, 0, 1, a);
-    dGeomSetRotation(b, R);
-    s->ground_geom[s->nground_geom++] = b;
-  }
+  /* flat beyond the ends, as nms_ground_height */
+  add_ground_box(s, g->vert[0][0] - 1000, g->vert[0][1], g->vert[0][0], g->vert[0][1]);
+  for (int i = 0; i + 1 < g->nvert; i++)
+    add_ground_box(s, g->vert[i][0], g->vert[i][1], g->vert[i + 1][0], g->vert[i + 1][1]);
+  int l = g->nvert - 1;
+  add_ground_box(s, g->vert[l][0], g->vert[l][1], g->vert[l][0] + 1000, g->vert[l][1]);
   for (int c = 0; c < s->m.ncontact; c++) {
     const nms_contact_def *cd = &s->m.contact[c];
     const nms_segment_def *sd = &s->m.seg[cd->segment];

@@ -37,7 +37,8 @@ function W.run(opts)
   W.record(sim)
   nms.mkdir(dir)
   if opts.frames and nms.render_lua then
-    nms.render_lua.record(sim, { dir = dir .. "/frames", every_ms = 1000 / 30, follow = true })
+    nms.render_lua.record(sim, { dir = dir .. "/frames", every_ms = 1000 / 30, follow = true,
+      title = opts.title or nms.scenario })
   end
   sim:run(opts.duration or 10)
   local metrics, stride, series, why = W.measure(sim, opts)
