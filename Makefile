@@ -66,7 +66,7 @@ check-asan:
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/nms
 	install -m 755 $(BUILD)/nms $(DESTDIR)$(PREFIX)/bin/nms
-	cp -r scripts scenes $(DESTDIR)$(PREFIX)/share/nms/
+	cp -r scripts scenes data $(DESTDIR)$(PREFIX)/share/nms/
 
 clean:
 	rm -rf build
