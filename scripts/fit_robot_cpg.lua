@@ -3,8 +3,9 @@
 -- strike, averaged over the complete left strides after t_min.
 --   nms run scripts/fit_robot_cpg.lua [-D source=nms_ref] [-D duration=10]
 --       [-D harmonics=6] [-D t_min=3] [-D gains=seed_ref]
--- Source: NMS-ref (nms.walker.build{gains = "seed_ref"}), because NMS-3 does
--- not exist yet in this tree; when it does, pass -D gains=/-D source= of it.
+-- Source: NMS-ref (default) or NMS-3 (-D source=nms3, with -D gains= a set
+-- that carries NMS-3, e.g. nms_ref_robust; use -D t_min=5 so the strides
+-- analysed come after the springs took over).
 -- Writes cpg_fit.lua (the outputs table to paste into scenes/robot.lua),
 -- cpg_fit.csv (the human cycle and the fitted series) and prints both.
 -- The robot scaling (amplitude factor, offset shifts) is NOT applied here:
@@ -19,7 +20,14 @@ local t_min = nms.param("t_min", 3)
 local gains = nms.param("gains", "seed_ref")
 local source = nms.param("source", "nms_ref")
 
-local sim = nms.walker_lua.build({ gains = gains })
+-- source nms3: both springs replace GAS and SOL after the third step (the paper's springs)
+local muscles = nil
+if source == "nms3" then
+  muscles = { GAS = nms.muscles.spring("GAS"), SOL = nms.muscles.spring("SOL") }
+elseif source ~= "nms_ref" then
+  error("-D source=" .. tostring(source) .. ": must be nms_ref or nms3")
+end
+local sim = nms.walker_lua.build({ gains = gains, muscles = muscles })
 nms.walker_lua.record(sim)
 sim:run(duration)
 local status = sim:status()
