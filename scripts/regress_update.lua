@@ -46,7 +46,8 @@ for i, sc in ipairs(todo) do
     if sc.expected then
       for _, c in ipairs(E.regress_compare(sc, r)) do if not c.ok then moved[#moved + 1] = "  " .. c.line end end
     end
-    local ex = E.regress_expected(r, sc.expected)
+    local old = sc.expected and E.merge(sc.expected, { runner_script = sc.runner == "script" }) or nil
+    local ex = E.regress_expected(r, old)
     if not sc.expected then
       print(("%s: new scene, %s, hash %s"):format(sc.name, E.status(r), tostring(r.state_hash)))
     elseif #moved == 0 then

@@ -8,7 +8,7 @@ return {
   expected = {
     metrics = {
       fall_time_s = { 2.858, 0.02 },
-      n_steps = { 6, 0 },
+      n_steps = { 5, 0 },
     },
     state_hash = "0fedbc70fdabca06",
     walked = false,

@@ -1,25 +1,29 @@
--- Regression scene robot (the biped on the treadmill, 10 s): run by
--- tests/lua/test_regress.lua as a child `nms run scripts/robot.lua`; every
--- metric must stay in its band {value, tol_rel} and the state hash must match.
--- Re-measure after an intended change: run the script as below and paste.
+-- Regression scene robot (the biped robot, CPG hips and knees, passive cable ankles, belt 0.55 m/s (10 s)): run by tests/lua/test_regress.lua; every metric must stay in
+-- its band {value, tol_rel} and the state hash must match. Re-measure after an intended change
+-- of the science with: build/nms run scripts/regress_update.lua [-D only=robot]
+-- (the format is described in scripts/nms/experiments.lua, section regression)
 return {
-  name = "robot",
-  runner = "script",
-  script = "scripts/robot.lua",
   description = "the biped robot, CPG hips and knees, passive cable ankles, belt 0.55 m/s (10 s)",
-  run = { duration = 10, frames = 0, plots = 0 },
   expected = {
-    walked = true,
-    state_hash = "e93644b1e2dfd6cd",
     metrics = {
       ankle_p_max_W_per_kg = { 4.220379463, 0.02 },
       ankle_p_min_W_per_kg = { -1.885585272, 0.02 },
       ankle_peak_pct = { 67.53437554, 0.02 },
       ankle_ppa = { 2.23823315, 0.02 },
+      drift_trend_m_per_10s = { 0.02904115191, 0.5 },
       froude = { 0.09117751234, 0.02 },
       speed_mps = { 0.559515852, 0.02 },
       stride_time_s = { 0.998, 0.02 },
-      drift_trend_m_per_10s = { 0.02904115191, 0.5 },
     },
+    state_hash = "e93644b1e2dfd6cd",
+    walked = true,
   },
+  name = "robot",
+  run = {
+    duration = 10,
+    frames = 0,
+    plots = 0,
+  },
+  runner = "script",
+  script = "scripts/robot.lua",
 }

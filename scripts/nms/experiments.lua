@@ -20,7 +20,7 @@ local E = {}
 
 -- The gain set every script uses unless -D gains= says otherwise. Change it
 -- here when the re-optimised set (e.g. "nms_ref_opt") becomes the reference.
-E.DEFAULT_GAINS = "seed_ref"
+E.DEFAULT_GAINS = "nms_ref_robust"
 E.DEFAULT_SPRINGS = "paper"   -- "paper" | "fit"
 E.STEADY_STEP = 14            -- the steady stride for the spring fit (ref settles by step ~12)
 E.AFTER_STEPS = 3             -- the paper: springs on after the third step
@@ -993,9 +993,14 @@ function E.regress_expected(r, old)
   old = old or {}
   local ex = { walked = r.walked and true or false, state_hash = r.state_hash, metrics = {} }
   local names = {}
-  if r.walked or r.has_metrics then for _, k in ipairs(E.REGRESS_METRICS) do names[#names + 1] = k end end
-  if not r.walked then names[#names + 1] = "fall_time_s" end
-  names[#names + 1] = "n_steps"
+  if old.metrics and old.runner_script then
+    -- a script scene pins its own metrics: re-measure those
+    names = nms.sorted_keys(old.metrics)
+  else
+    if r.walked or r.has_metrics then for _, k in ipairs(E.REGRESS_METRICS) do names[#names + 1] = k end end
+    if not r.walked then names[#names + 1] = "fall_time_s" end
+    names[#names + 1] = "n_steps"
+  end
   for _, k in ipairs(names) do
     local v = value_of(r, k)
     if type(v) == "number" then

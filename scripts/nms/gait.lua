@@ -78,22 +78,59 @@ local function check_side(side, who)
 end
 
 -- ---------------------------------------------------------------- events
+-- Contact bounces are not steps: a flight shorter than opts.min_flight_s
+-- (default 0.1 s) is merged into the contact around it, then a contact
+-- shorter than opts.min_stance_s (default 0.1 s: a toe scuff in swing) is
+-- dropped. Human swing lasts about 0.4 s and stance 0.7 s, so neither
+-- threshold can remove a real step.
+local function debounce(on, off, t, min_flight, min_stance)
+  -- on[k] < off[k] < on[k+1] ... as sample indices (off may be one shorter)
+  local pairs_ = {}
+  for k = 1, #on do pairs_[#pairs_ + 1] = { on[k], off[k] } end
+  local merged = {}
+  for _, p in ipairs(pairs_) do
+    local last = merged[#merged]
+    if last and last[2] and t[p[1]] - t[last[2]] < min_flight then
+      last[2] = p[2] -- the foot never really left: extend the previous contact
+    else
+      merged[#merged + 1] = { p[1], p[2] }
+    end
+  end
+  local out_on, out_off = {}, {}
+  for _, p in ipairs(merged) do
+    if not (p[2] and t[p[2]] - t[p[1]] < min_stance) then
+      out_on[#out_on + 1] = p[1]
+      if p[2] then out_off[#out_off + 1] = p[2] end
+    end
+  end
+  return out_on, out_off
+end
+
 local function side_events(s, side, opts)
   local t = col(s, "t_s", "gait.events")
   local c = col(s, "contact_" .. side, "gait.events")
   local ev = { side = side, heel_strike_s = {}, heel_strike_i = {}, toe_off_s = {}, toe_off_i = {} }
+  local on, off = {}, {}
+  local in_contact = false
   if opts.initial and (c[1] or 0) >= 0.5 then
-    ev.heel_strike_s[1], ev.heel_strike_i[1] = t[1], 1
+    on[1], in_contact = 1, true
   end
   for i = 2, #t do
     local a, b = (c[i - 1] or 0) >= 0.5, (c[i] or 0) >= 0.5
     if b and not a then
-      ev.heel_strike_s[#ev.heel_strike_s + 1] = t[i]
-      ev.heel_strike_i[#ev.heel_strike_i + 1] = i
-    elseif a and not b then
-      ev.toe_off_s[#ev.toe_off_s + 1] = t[i]
-      ev.toe_off_i[#ev.toe_off_i + 1] = i
+      on[#on + 1], in_contact = i, true
+    elseif a and not b and in_contact then
+      off[#off + 1] = i
     end
+  end
+  on, off = debounce(on, off, t, opts.min_flight_s or 0.1, opts.min_stance_s or 0.1)
+  for _, i in ipairs(on) do
+    ev.heel_strike_s[#ev.heel_strike_s + 1] = t[i]
+    ev.heel_strike_i[#ev.heel_strike_i + 1] = i
+  end
+  for _, i in ipairs(off) do
+    ev.toe_off_s[#ev.toe_off_s + 1] = t[i]
+    ev.toe_off_i[#ev.toe_off_i + 1] = i
   end
   return ev
 end
