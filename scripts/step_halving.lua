@@ -1,12 +1,14 @@
 -- Numerical soundness: NMS-ref at dt and at dt/2, the metrics of the paper's
--- analysed stride (the sixth step) and of a steady stride (-D steady=14), and
--- their relative change. Writes halving.json to the output folder.
---   nms run scripts/step_halving.lua [-D gains=seed_ref] [-D dt=0.0005] [-D duration=20]
+-- analysed stride (the sixth step) and of the steady gait (the mean of
+-- -D average=10 strides from -D steady=14 on), and their relative change.
+-- Writes halving.json to the output folder.
+--   nms run scripts/step_halving.lua [-D gains=seed_ref] [-D dt=0.0005] [-D duration=30]
 local W = nms.walker
 local dt = nms.param("dt", 0.0005)
 local gains = nms.param("gains", "seed_ref")
-local duration = nms.param("duration", 20)
+local duration = nms.param("duration", 30)
 local steps = { nms.param("step", 6), nms.param("steady", 14) }
+local navg = nms.param("average", 10) -- the steady figure: mean over this many strides
 local KEYS = { "v_hat_mps", "stride_time_s", "duty_factor", "metabolic_w_per_kg", "ankle_e_pos_J",
   "ankle_e_neg_J", "ankle_e_tot_J", "ankle_p_max_W", "ankle_p_min_W", "ankle_ppa", "apo_onset_pct" }
 
@@ -15,7 +17,18 @@ local function run(h)
   W.record(sim)
   sim:run(duration)
   local out = {}
-  for _, st in ipairs(steps) do out[st] = (W.measure(sim, { step = st })) end
+  out[steps[1]] = (W.measure(sim, { step = steps[1] }))
+  -- steady: the mean of navg strides of the same leg from the steady step on
+  local mean, n = {}, 0
+  for k = 0, navg - 1 do
+    local m = W.measure(sim, { step = steps[2] + 2 * k })
+    if m then
+      n = n + 1
+      for key, v in pairs(m) do if type(v) == "number" then mean[key] = (mean[key] or 0) + v end end
+    end
+  end
+  for key, v in pairs(mean) do mean[key] = v / n end
+  out[steps[2]] = n > 0 and mean or nil
   return out, sim:status()
 end
 
@@ -29,7 +42,8 @@ for _, st in ipairs(steps) do
     local x, y = a[st] and a[st][k], b[st] and b[st][k]
     local rel = (x and y and x ~= 0) and (y - x) / math.abs(x) or nil
     rows[k] = { dt = x, half = y, rel = rel }
-    print(("%-20s %8s %12.4f %12.4f %8.2f %%"):format(k, "step " .. st, x or 0 / 0, y or 0 / 0, 100 * (rel or 0 / 0)))
+    print(("%-20s %8s %12.4f %12.4f %8.2f %%"):format(k, st == steps[1] and ("step " .. st) or ("mean " .. navg),
+      x or 0 / 0, y or 0 / 0, 100 * (rel or 0 / 0)))
   end
   result.strides["step_" .. st] = rows
 end
