@@ -447,7 +447,12 @@ static void geyer_contacts(nms_sim *s) {
       ct.surface.motion1 = -vb - g->k_x * dx / kk;
       ct.surface.mu = g->mu_stick;
     } else {
-      /* Coulomb sliding, resolved implicitly: it can stop the point */
+      /* Coulomb sliding, resolved implicitly: it can stop the point. A slip
+       * of 1e-9 s/kg (a damper of 1e9 N s/m, far stiffer than anything in
+       * the model) keeps the row from being exactly rigid, so redundant
+       * contacts (a body resting on several points) stay solvable */
+      ct.surface.mode |= dContactSlip1;
+      ct.surface.slip1 = 1e-9;
       ct.surface.motion1 = -vb;
       ct.surface.mu = g->mu_slide;
     }

@@ -10,7 +10,7 @@ return {
       fall_time_s = { 4.0765, 0.02 },
       n_steps = { 7, 0 },
     },
-    state_hash = "03fbe66281bdb738",
+    state_hash = "6689a718c874ca2f",
     walked = false,
   },
   name = "nms2",

@@ -10,7 +10,7 @@ return {
       fall_time_s = { 2.858, 0.02 },
       n_steps = { 5, 0 },
     },
-    state_hash = "0fedbc70fdabca06",
+    state_hash = "f039acaa1db3b2e8",
     walked = false,
   },
   name = "nms3",
