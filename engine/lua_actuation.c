@@ -64,6 +64,11 @@ static const char *SIDES[2] = {"l", "r"};
 static void read_muscle(lua_State *L, int t, nms_actuation *a, int mu, const char *name) {
   char path[96], f[128];
   snprintf(path, sizeof path, "muscles.%s", name);
+  static const char *const mus_keys[] = {"sides", "mode", "k", "l0", "after_steps", "engage", "pct_ft",
+                                         "stim", "scale", "F_max", "l_opt", "v_max", "l_slack", "tau",
+                                         "w", "c", "N", "K", "eps_ref", "eps_pe", "eps_be", "v_clamp",
+                                         "substeps", "fv_inverse", "pe_mode", NULL};
+  nms_check_keys(L, t, path, mus_keys);
   snprintf(f, sizeof f, "%s.sides", path);
   const char *sides = nms_field_string(L, t, "sides", f, "both");
   int on[2] = {1, 1};
@@ -328,11 +333,16 @@ static int l_new(lua_State *L) {
   if (!a) return luaL_error(L, "out of memory");
   u->a = a;
   nms_actuation_default(a);
+  static const char *const cfg_keys[] = {"muscles", "gains", "gains_source", "reflex", "servos",
+                                         "cables", "cpg", NULL};
+  nms_check_keys(L, 2, "actuation", cfg_keys);
   read_muscles(L, 2, a);
   lua_getfield(L, 2, "gains");
   if (lua_istable(L, -1)) {
     char where[300];
-    snprintf(where, sizeof where, "%s: gains", m->source);
+    lua_getfield(L, 2, "gains_source");
+    snprintf(where, sizeof where, "%s", lua_isstring(L, -1) ? lua_tostring(L, -1) : "gains");
+    lua_pop(L, 1);
     nmn_gains_seed_ref(&a->gains);
     nms_lua_read_gains(L, lua_gettop(L), &a->gains, where);
   }

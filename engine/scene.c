@@ -79,7 +79,7 @@ const char *nms_field_string(lua_State *L, int tidx, const char *key, const char
 
 /* every key of table t must be one of `allowed` (NULL-terminated): a typo
  * in a scene is an error, not a silently ignored field */
-static void check_keys(lua_State *L, int t, const char *path, const char *const allowed[]) {
+void nms_check_keys(lua_State *L, int t, const char *path, const char *const allowed[]) {
   t = absidx(L, t);
   lua_pushnil(L);
   while (lua_next(L, t)) {
@@ -184,7 +184,7 @@ static void read_segments(lua_State *L, int sidx, nms_model *m) {
     if (!lua_istable(L, -1)) nms_scene_error(L, p, "must be a table");
     nms_segment_def *sd = &m->seg[i];
     static const char *const seg_keys[] = {"name", "mass", "inertia", "length", "com", "side", "points", NULL};
-    check_keys(L, -1, p, seg_keys);
+    nms_check_keys(L, -1, p, seg_keys);
     snprintf(f, sizeof f, "%s.name", p);
     const char *name = nms_field_string(L, -1, "name", f, NULL);
     if (!name) nms_scene_error(L, f, "missing");
@@ -266,7 +266,7 @@ static void read_joints(lua_State *L, int sidx, nms_model *m) {
     nms_joint_def *jd = &m->joint[j];
     static const char *const joint_keys[] = {"name", "a", "pa", "b", "pb", "offset_deg", "kind", "leg",
                                              "limits_deg", "range_deg", NULL};
-    check_keys(L, ti, p, joint_keys);
+    nms_check_keys(L, ti, p, joint_keys);
     snprintf(f, sizeof f, "%s.name", p);
     const char *name = nms_field_string(L, ti, "name", f, NULL);
     if (!name) nms_scene_error(L, f, "missing");
@@ -313,7 +313,7 @@ static void read_contacts(lua_State *L, int sidx, nms_model *m) {
     int ti = lua_gettop(L);
     nms_contact_def *cd = &m->contact[c];
     static const char *const contact_keys[] = {"segment", "point", "leg", "heel", NULL};
-    check_keys(L, ti, p, contact_keys);
+    nms_check_keys(L, ti, p, contact_keys);
     snprintf(f, sizeof f, "%s.segment", p);
     cd->segment = seg_ref(L, m, ti, "segment", f);
     snprintf(f, sizeof f, "%s.point", p);
@@ -345,7 +345,7 @@ static void read_ground(lua_State *L, int sidx, nms_model *m) {
   static const char *const ground_keys[] = {"model", "integration", "k_y", "v_y_max", "k_x", "v_x_max",
                                             "mu_slide", "mu_stick", "v_lim", "stiffness", "damping",
                                             "mu", "radius", "belt_speed", "profile", NULL};
-  check_keys(L, t, "ground", ground_keys);
+  nms_check_keys(L, t, "ground", ground_keys);
   const char *model = nms_field_string(L, t, "model", "ground.model", "geyer");
   if (!strcmp(model, "geyer")) g->model = NMS_GROUND_GEYER;
   else if (!strcmp(model, "ode")) g->model = NMS_GROUND_ODE;
@@ -390,7 +390,7 @@ static void read_initial(lua_State *L, int sidx, nms_model *m) {
   push_table(L, sidx, "initial", "initial", 1);
   int t = lua_gettop(L);
   static const char *const init_keys[] = {"root", "point", "pos", "angle_deg", "vx", "vy", "joints_deg", NULL};
-  check_keys(L, t, "initial", init_keys);
+  nms_check_keys(L, t, "initial", init_keys);
   nms_initial_def *in = &m->init;
   in->root_segment = seg_ref(L, m, t, "root", "initial.root");
   in->root_point = point_ref(L, m, in->root_segment, t, "point", "initial.point");
@@ -425,7 +425,7 @@ static void read_limits_fall(lua_State *L, int sidx, nms_model *m) {
   if (push_table(L, sidx, "limits", "limits", 0)) {
     int t = lua_gettop(L);
     static const char *const lim_keys[] = {"k", "w_max", "clamp", NULL};
-    check_keys(L, t, "limits", lim_keys);
+    nms_check_keys(L, t, "limits", lim_keys);
     m->limits.k = nms_field_number(L, t, "k", "limits.k", m->limits.k, 0, 1e7, 0);
     m->limits.w_max = nms_field_number(L, t, "w_max", "limits.w_max", m->limits.w_max, 1e-9, 1e3, 0);
     m->limits.implicit_clamp = nms_field_bool(L, t, "clamp", "limits.clamp", 1);
@@ -438,7 +438,7 @@ static void read_limits_fall(lua_State *L, int sidx, nms_model *m) {
   if (push_table(L, sidx, "fall", "fall", 0)) {
     int t = lua_gettop(L);
     static const char *const fall_keys[] = {"joint_ranges", "com_min_y", "hat_vx_min", "trunk", NULL};
-    check_keys(L, t, "fall", fall_keys);
+    nms_check_keys(L, t, "fall", fall_keys);
     m->fall.joint_ranges = nms_field_bool(L, t, "joint_ranges", "fall.joint_ranges", 1);
     m->fall.com_min_y = nms_field_number(L, t, "com_min_y", "fall.com_min_y", NAN, -100, 100, 0);
     m->fall.hat_vx_min = nms_field_number(L, t, "hat_vx_min", "fall.hat_vx_min", NAN, -100, 100, 0);
@@ -462,7 +462,7 @@ void nms_scene_read(lua_State *L, int idx, const char *source, nms_model *m) {
                                          "joint_rows", "segments", "joints", "contacts", "ground",
                                          "limits", "fall", "initial", "actuation",
                                          "meta", "robot", NULL}; /* meta, robot: free-form, for scripts */
-  check_keys(L, idx, "scene", top_keys);
+  nms_check_keys(L, idx, "scene", top_keys);
   snprintf(m->name, sizeof m->name, "%s", nms_field_string(L, idx, "name", "name", "scene"));
   m->dt = nms_field_number(L, idx, "dt", "dt", 0.0005, 1e-6, 0.01, 0);
   m->gravity = nms_field_number(L, idx, "gravity", "gravity", 9.81, 0, 100, 0);

@@ -19,6 +19,9 @@ double nms_field_number(lua_State *L, int tidx, const char *key, const char *pat
 int nms_field_bool(lua_State *L, int tidx, const char *key, const char *path, int def);
 const char *nms_field_string(lua_State *L, int tidx, const char *key, const char *path,
                              const char *def);
+/* Every string key of table t must be in `allowed` (NULL-terminated): a typo
+ * is an error naming the field and the valid ones. */
+void nms_check_keys(lua_State *L, int t, const char *path, const char *const allowed[]);
 /* Raises "<source>: <path>: <message>". */
 int nms_scene_error(lua_State *L, const char *path, const char *fmt, ...);
 /* The scene file being read, for messages (set by nms_scene_read). */

@@ -3,16 +3,23 @@
 local M = {}
 
 -- A gain set: a table, a name in scenes/gains/ ("seed_ref"), or a path.
+-- Returns the table and where it came from (for messages).
 function M.gains(g)
   if g == nil then g = "seed_ref" end
-  if type(g) == "table" then return g end
+  if type(g) == "table" then return g, "gains table" end
   local path = g
   if not g:find("/") and not g:find("%.lua$") then path = nms.home .. "/scenes/gains/" .. g .. ".lua" end
   local chunk, err = loadfile(path)
-  if not chunk then error(err, 2) end
+  if not chunk then
+    local have = {}
+    local p = io.popen("ls '" .. nms.home .. "/scenes/gains' 2>/dev/null")
+    for f in p:lines() do have[#have + 1] = (f:gsub("%.lua$", "")) end
+    p:close()
+    error(("unknown gain set '%s' (%s; the sets in scenes/gains: %s)"):format(g, err, table.concat(have, ", ")), 2)
+  end
   local t = chunk()
   if type(t) ~= "table" then error(path .. ": a gain-set file must return a table", 2) end
-  return t
+  return t, path
 end
 
 -- M.attach(sim, {gains = ..., muscles = {GAS = {mode = "spring", ...}}, ...}) -> actuation
@@ -21,7 +28,7 @@ function M.attach(sim, opts)
   local scene = nms.scene_of(sim) or {}
   local cfg = nms.merge(scene.actuation or {}, opts)
   if cfg.muscles == nil then cfg.muscles = {} end
-  if cfg.muscles ~= false then cfg.gains = M.gains(cfg.gains) end
+  if cfg.muscles ~= false then cfg.gains, cfg.gains_source = M.gains(cfg.gains) end
   local ok, act = pcall(nms.actuation.new, sim, cfg, "muscle layer (scene actuation + options)")
   if not ok then error(act, 2) end -- blame the script line that called attach
   sim:set_actuation(act)
