@@ -26,6 +26,11 @@
 #include "lua_host.h" /* nms_lua_checksim */
 #include "sim.h"      /* nms_sim_fill_figure */
 
+/* The metatable name and the registry slot holding the one state must differ:
+ * luaL_newmetatable stores the metatable in the registry under its name, and
+ * overwriting that slot with the userdata made luaL_checkudata in __gc fail,
+ * so the context (EGL, FreeType, buffers) was never released. */
+#define STATE_MT "nms.render.state_mt"
 #define STATE_KEY "nms.render.state"
 #define MAX_STRIP 64
 
@@ -39,7 +44,7 @@ typedef struct render_state {
 } render_state;
 
 static int state_gc(lua_State *L) {
-  render_state *st = luaL_checkudata(L, 1, STATE_KEY);
+  render_state *st = luaL_checkudata(L, 1, STATE_MT);
   nmr_close(st->ctx);
   st->ctx = NULL;
   free(st->px);
@@ -57,7 +62,7 @@ static render_state *get_state(lua_State *L) {
   lua_pop(L, 1);
   st = lua_newuserdatauv(L, sizeof *st, 0); /* [st] */
   memset(st, 0, sizeof *st);
-  if (luaL_newmetatable(L, STATE_KEY)) { /* [st, mt] */
+  if (luaL_newmetatable(L, STATE_MT)) { /* [st, mt] */
     lua_pushcfunction(L, state_gc);
     lua_setfield(L, -2, "__gc");
   }
