@@ -1,6 +1,18 @@
 /* The one EGL file: choose a headless display, create an OpenGL ES 2 context,
  * make it current without a surface. Every failure goes through one error
  * path that names eglGetError(). */
+/* AddressSanitizer builds pin the DRI driver (see pin_if_driver) */
+#if defined(__SANITIZE_ADDRESS__)
+#define NMR_PIN_DRIVER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define NMR_PIN_DRIVER 1
+#endif
+#endif
+#ifdef NMR_PIN_DRIVER
+#define _GNU_SOURCE /* dl_iterate_phdr, RTLD_NOLOAD, RTLD_NODELETE */
+#endif
+
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <stdio.h>
@@ -8,6 +20,28 @@
 #include <string.h>
 
 #include "render_internal.h"
+
+#ifdef NMR_PIN_DRIVER
+#include <dlfcn.h>
+#include <link.h>
+
+/* AddressSanitizer builds only. eglTerminate makes Mesa dlclose its DRI driver
+ * (swrast_dri.so / libgallium); LeakSanitizer reports at exit, when the driver
+ * is unmapped, so the driver's own process-lifetime allocations (e.g. the
+ * rtasm executable-memory heap, made once per load and never freed) show up as
+ * "<unknown module>" leaks that no suppression can name. Marking the driver
+ * RTLD_NODELETE keeps it mapped: its globals stay reachable and any frame in
+ * it keeps its module name for tests/lsan.supp. */
+static int pin_if_driver(struct dl_phdr_info *info, size_t size, void *data) {
+  const char *n = info->dlpi_name;
+  size_t len = n ? strlen(n) : 0;
+  (void)size;
+  (void)data;
+  if ((len > 7 && !strcmp(n + len - 7, "_dri.so")) || (n && strstr(n, "/libgallium")))
+    (void)dlopen(n, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+  return 0;
+}
+#endif
 
 static const char *egl_error_name(EGLint e) {
   switch (e) {
@@ -155,6 +189,9 @@ void nmr_close(nmr_context *c) {
       eglMakeCurrent(c->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       eglDestroyContext(c->display, c->context);
     }
+#ifdef NMR_PIN_DRIVER
+    dl_iterate_phdr(pin_if_driver, NULL);
+#endif
     eglTerminate(c->display);
     eglReleaseThread(); /* frees this thread's EGL state (else a leak report) */
   }
