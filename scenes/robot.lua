@@ -72,8 +72,8 @@ end
 -- ---------------------------------------------------------------- joints
 -- Mechanical stops (limits_deg, soft stops of stiffness limits.k):
 --   hip   {90, 220}: 90 deg flexion .. 40 deg extension, outside the CPG's
---         targets (130 .. 211 deg), silent in walking
---   knee  {false, 180}: a stop at full extension (no hyperextension); targets 80 .. 172 deg
+--         targets (127 .. 216 deg; the servo reaches 129 .. 199), silent in walking
+--   knee  {false, 180}: a stop at full extension (no hyperextension); targets 73 .. 165 deg
 --   ankle {60, 135}: 30 deg dorsiflexion .. 45 deg plantar flexion, the
 --         travel of a cable-driven ankle with its pulley
 -- range_deg: leaving it ends the run as a fall (a broken pose).
@@ -111,25 +111,36 @@ if BOOM_PITCH then
 end
 
 -- ---------------------------------------------------------------- CPG
--- Patterns: Fourier series (6 harmonics) of the NMS-ref hip and knee angles
--- over one stride, phase 0 = left heel strike, fitted by
--- scripts/fit_robot_cpg.lua (source: NMS-ref, gains seed_ref, 10 s run, mean
--- of 6 left strides after 3 s, stride 1.057 s; NMS-3 does not exist yet).
+-- Patterns: Fourier series (6 harmonics) of the NMS-3 hip and knee angles
+-- (the paper's NMS-3: GAS and SOL MTUs replaced by springs) over one stride,
+-- phase 0 = left heel strike. Source run:
+--   build/nms run scripts/fit_robot_cpg.lua -D source=nms3 -D gains=nms_ref_robust -D duration=30 -D t_min=10
+-- (NMS-3 with the paper's springs on after the third step, gains nms_ref_robust, 30 s run,
+-- mean of 14 left strides after 10 s, stride 1.332 s; fit rms 0.60 deg hip, 1.30 deg knee;
+-- a 60 s run gives the same coefficients to 0.003 deg). The first patterns (8725aa4) were
+-- NMS-ref's (gains seed_ref): NMS-3 did not walk then.
 -- Time-normalised to the robot's 1.0 Hz (the oscillator's phase replaces time).
 -- Scaling to the robot: `amp` multiplies the harmonic part (HIP_AMP, KNEE_AMP),
--- `offset_deg` is the human mean plus a shift (HIP_SHIFT, KNEE_SHIFT).
-local NMS_HIP = { offset_deg = 161.755, a = { -21.297, 9.115, 0.174, 1.765, -0.012, 0.132 },
-                  b = { 5.000, 0.128, -2.247, 0.510, -0.902, 0.473 } }
-local NMS_KNEE = { offset_deg = 153.981, a = { -0.232, 20.059, 0.736, 2.641, 0.011, 0.173 },
-                   b = { 24.574, -8.205, -5.324, -0.977, -2.119, 0.299 } }
-local HIP_AMP = 1.5     -- x the human hip excursion (~125 .. 200 deg): the robot's stride (0.55 m = 1.57 leg
-                        --    lengths) is relatively longer than NMS-ref's (1.37 leg lengths), and more swing
-                        --    hip flexion lifts the plantar-flexed swing foot; 1.5 gives 0.55 m/s (sweep 1.2 .. 1.5)
-local KNEE_AMP = 1.3    -- x the human knee excursion: swing flexion to ~90 deg for toe clearance
-local HIP_SHIFT = 0.0   -- deg added to the NMS hip offset
-local KNEE_SHIFT = -14  -- deg added to the NMS knee offset: a flexed-knee gait (stance ~160 deg) clears the toe
-                        --    (sweep -12/-14/-16 x KNEE_AMP 1.1/1.2/1.3 x HIP_AMP 1.4/1.5/1.6: this one walks at
-                        --    0.547 m/s over the belt without speed matching; 0 never lifts the foot)
+-- `offset_deg` is the NMS-3 mean plus a shift (HIP_SHIFT, KNEE_SHIFT).
+local CPG_FIT = { source = "nms3", gains = "nms_ref_robust", duration_s = 30, t_min_s = 10, harmonics = 6,
+  text = "NMS-3 (gains nms_ref_robust, the paper's springs), 30 s run, mean of 14 left strides after 10 s" }
+local NMS_HIP = { offset_deg = 164.894, a = { -22.541, 9.479, -0.573, -0.147, -0.391, -0.101 },
+                  b = { 6.432, 2.824, -3.543, 0.278, -0.175, 0.834 } }
+local NMS_KNEE = { offset_deg = 162.980, a = { 1.872, 17.231, -3.576, -2.174, -1.141, -0.411 },
+                   b = { 24.643, -6.910, -9.140, 0.093, -0.020, 1.629 } }
+local HIP_AMP = 1.5     -- x the NMS-3 hip excursion (~140 .. 199 deg): the robot's stride (0.55 m = 1.57 leg
+                        --    lengths) is relatively longer than the human model's, and more swing hip
+                        --    flexion lifts the plantar-flexed swing foot (targets 127 .. 216 deg)
+local KNEE_AMP = 1.3    -- x the NMS-3 knee excursion: swing flexion to ~90 deg for toe clearance (targets 73 .. 165 deg)
+local HIP_SHIFT = 0.0   -- deg added to the NMS-3 hip offset
+local KNEE_SHIFT = -21  -- deg added to the NMS-3 knee offset (163 deg, straighter than NMS-ref's 154): a flexed-knee
+                        --    gait (stance ~165 deg) clears the toe. Sweeps (scripts/robot.lua -D scene=<variant>,
+                        --    60 s, speed matching on) over KNEE_SHIFT -18 .. -22, KNEE_AMP 1.2 .. 1.4, HIP_AMP
+                        --    1.4 .. 1.6, HIP_SHIFT -1 .. 2: about half the points walk 60 s within the drift
+                        --    limit, the rest fall (often in the first 3 s) or stop stepping and ride the belt
+                        --    off. This point walks at 0.552 m/s with the boom's tilt unsaturated, and 7 of its 8
+                        --    nearest neighbours (HIP_AMP +-0.025, KNEE_AMP +-0.05, shifts +-0.5 deg) walk too
+                        --    (HIP_SHIFT +0.5 falls at 6.8 s). The NMS-ref patterns' neighbourhood was as patchy.
 local CPG_FREQ = 1.0    -- Hz (seed)
 
 local function pattern(p, amp, shift)
@@ -242,7 +253,7 @@ return {
   -- robot data for scripts and tests (not read by the engine)
   robot = { mass = 2.22, leg_length = LEG, height = LEG + L_TRUNK, contact_radius = R_C,
             k_sol = K_SOL, k_gas = K_GAS, r_pulley = R_PULLEY, phi_a0_deg = PHI_A0, phi_k0_deg = PHI_K0,
-            boom_segment = BOOM_PITCH and "boom" or nil, cpg_freq = CPG_FREQ,
+            boom_segment = BOOM_PITCH and "boom" or nil, cpg_freq = CPG_FREQ, cpg_fit = CPG_FIT,
             hip = NMS_HIP, knee = NMS_KNEE, hip_amp = HIP_AMP, knee_amp = KNEE_AMP,
             hip_shift = HIP_SHIFT, knee_shift = KNEE_SHIFT, servo_kp = KP, servo_kv = KV,
             servo_tau_max = TAU_MAX, servo_omega_max = OMEGA_MAX },

@@ -1,37 +1,33 @@
 -- Fits the robot's CPG patterns (issue 8 item 2): Fourier coefficients of the
 -- hip and knee angle over one stride of a human NMS run, phase 0 = left heel
 -- strike, averaged over the complete left strides after t_min.
---   nms run scripts/fit_robot_cpg.lua [-D source=nms_ref] [-D duration=10]
---       [-D harmonics=6] [-D t_min=3] [-D gains=seed_ref]
--- Source: NMS-ref (default) or NMS-3 (-D source=nms3, with -D gains= a set
--- that carries NMS-3, e.g. nms_ref_robust; use -D t_min=5 so the strides
--- analysed come after the springs took over).
--- Writes cpg_fit.lua (the outputs table to paste into scenes/robot.lua),
--- cpg_fit.csv (the human cycle and the fitted series) and prints both.
+--   nms run scripts/fit_robot_cpg.lua [-D source=nms3|nms_ref] [-D gains=NAME]
+--       [-D duration=S] [-D t_min=S] [-D harmonics=6]
+-- Defaults: the run recorded in scenes/robot.lua (robot.cpg_fit: NMS-3, gains
+-- nms_ref_robust, 30 s, strides after 10 s, 6 harmonics), so a plain run
+-- reproduces the scene's coefficients and prints how far they are from them.
+-- -D source=nms_ref defaults to gains seed_ref, 10 s, t_min 3 (the robot's
+-- first patterns). NMS-3: the paper's springs replace GAS and SOL after the
+-- third step (scripts/nms3.lua); a t_min well after that (10 s) analyses the
+-- steady strides only (a 10 s run with t_min 5 has just 2 left strides).
+-- Writes cpg_fit.lua (the coefficients to paste into scenes/robot.lua),
+-- cpg_fit.json, cpg_fit.csv (the human cycle and the fitted series) and
+-- prints them.
 -- The robot scaling (amplitude factor, offset shifts) is NOT applied here:
 -- the coefficients are the human's, in degrees of Geyer angles; the scene's
 -- cpg.outputs[i].amp scales the harmonic part, offset_deg is set there.
 package.path = nms.home .. "/scripts/?.lua;" .. package.path
 local R = require("nms.robot")
 
-local K = nms.param("harmonics", 6)
-local duration = nms.param("duration", 10)
-local t_min = nms.param("t_min", 3)
-local gains = nms.param("gains", "seed_ref")
-local source = nms.param("source", "nms_ref")
+local rec = nms.scene("robot").robot.cpg_fit
+local source = nms.param("source", rec.source)
+local d = source == rec.source and rec or { gains = "seed_ref", duration_s = 10, t_min_s = 3, harmonics = 6 }
+local K = nms.param("harmonics", d.harmonics)
+local duration = nms.param("duration", d.duration_s)
+local t_min = nms.param("t_min", d.t_min_s)
+local gains = nms.param("gains", d.gains)
 
--- source nms3: both springs replace GAS and SOL after the third step (the paper's springs)
-local muscles = nil
-if source == "nms3" then
-  muscles = { GAS = nms.muscles.spring("GAS"), SOL = nms.muscles.spring("SOL") }
-elseif source ~= "nms_ref" then
-  error("-D source=" .. tostring(source) .. ": must be nms_ref or nms3")
-end
-local sim = nms.walker_lua.build({ gains = gains, muscles = muscles })
-nms.walker_lua.record(sim)
-sim:run(duration)
-local status = sim:status()
-if status ~= "running" then error("the source run fell: " .. tostring(status)) end
+local sim = R.source_run({ source = source, gains = gains, duration_s = duration })
 local s = sim:series()
 local cols = { "hip_angle_l_deg", "knee_angle_l_deg", "ankle_angle_l_deg" }
 local avg = R.phase_average(s, "l", cols, { n = 200, t_min = t_min })
@@ -51,6 +47,19 @@ for _, c in ipairs({ "hip", "knee", "ankle" }) do
   lines[#lines + 1] = ("%s = { offset_deg = %.3f, a = { %s }, b = { %s } }, -- fit rms %.3f deg"):format(
     c, a0, table.concat(fa, ", "), table.concat(fb, ", "), rms)
 end
+-- how far the scene's stored patterns are from this fit (deg, max over coefficients)
+local rb = nms.scene("robot").robot
+local same = source == rec.source and gains == rec.gains and duration == rec.duration_s and t_min == rec.t_min_s
+local dmax = 0
+for _, c in ipairs({ "hip", "knee" }) do
+  dmax = math.max(dmax, math.abs(rb[c].offset_deg - fit[c].offset_deg))
+  for k = 1, math.max(#rb[c].a, K) do
+    dmax = math.max(dmax, math.abs((rb[c].a[k] or 0) - (fit[c].a[k] or 0)), math.abs((rb[c].b[k] or 0) - (fit[c].b[k] or 0)))
+  end
+end
+fit.scene_max_diff_deg = dmax
+lines[#lines + 1] = ("-- scenes/robot.lua hip/knee patterns differ from this fit by at most %.4f deg%s"):format(dmax,
+  same and " (the scene's recorded run)" or " (not the scene's recorded run)")
 local text = table.concat(lines, "\n") .. "\n"
 io.write(text)
 nms.mkdir(nms.out_dir)

@@ -12,6 +12,10 @@
 --                                       from the scene's cables (SI units)
 --   R.stride_metrics(s, opts)           mean metrics over the complete strides
 --   R.drift(s, window)                  max |mean x(window k+1) - mean x(window k)|
+--   R.source_run(fit) -> sim            the human NMS run the CPG patterns come from,
+--                                       fit = {source = "nms3"|"nms_ref", gains =, duration_s =}
+--                                       (scenes/robot.lua's robot.cpg_fit), run and recorded
+--   R.toe_off_pct(s, side, hs)          mean toe-off (% of the stride) over the strides hs
 local R = {}
 
 local pi = math.pi
@@ -202,5 +206,40 @@ function R.speed_match(sim, opts)
     s:set_torque(joint, -P * st.tilt_deg * pi / 180)
   end, every)
   return st
+end
+-- The human model's run behind the robot's CPG patterns (scripts/fit_robot_cpg.lua
+-- fits it; scripts/robot.lua plots the robot against it). NMS-3: both
+-- springs (the paper's, nms.muscles.spring defaults) replace GAS and SOL
+-- after the third step, as scripts/nms3.lua does.
+function R.source_run(fit)
+  local source = fit.source or "nms3"
+  local muscles = nil
+  if source == "nms3" then
+    muscles = { GAS = nms.muscles.spring("GAS"), SOL = nms.muscles.spring("SOL") }
+  elseif source ~= "nms_ref" then
+    error("robot.source_run: source " .. tostring(source) .. ": must be nms_ref or nms3", 2)
+  end
+  local sim = nms.walker_lua.build({ gains = fit.gains, muscles = muscles })
+  nms.walker_lua.record(sim)
+  sim:run(fit.duration_s)
+  local status = sim:status()
+  if status ~= "running" then error("robot.source_run: the " .. source .. " run fell: " .. tostring(status), 2) end
+  return sim
+end
+
+-- toe-off of each stride: the last 1 -> 0 of the side's contact before the
+-- next heel strike, in % of the stride; the mean over the strides hs[k]..hs[k+1]
+function R.toe_off_pct(s, side, hs)
+  local t, c = s.t_s, s["contact_" .. side]
+  local sum, cnt, i = 0, 0, 2
+  for k = 1, #hs - 1 do
+    local last
+    while i <= #t and t[i] <= hs[k + 1] do
+      if t[i] > hs[k] and c[i] < 0.5 and c[i - 1] >= 0.5 then last = t[i] end
+      i = i + 1
+    end
+    if last then sum, cnt = sum + 100 * (last - hs[k]) / (hs[k + 1] - hs[k]), cnt + 1 end
+  end
+  return cnt > 0 and sum / cnt or nil
 end
 return R
