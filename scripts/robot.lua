@@ -2,9 +2,11 @@
 -- hip and knee servos, passive SOL/GAS cable ankles, belt 0.55 m/s, the
 -- boom's pitch constraint and the speed-matching rule of scripts/nms/robot.lua.
 --   nms run scripts/robot.lua [-D duration=60] [-D frames=0|1] [-D speed_match=1]
---                             [-D tilt_deg=0] [-D settle=5] [-D plots=1]
+--                             [-D tilt_deg=0] [-D settle=5] [-D plots=1] [-D scene=robot|PATH]
 -- Writes summary.json (metrics beside the seed's), timeseries.csv,
--- cycle.csv (mean robot stride and the NMS-ref stride), plots (*.png),
+-- cycle.csv (the robot's mean stride beside NMS-3's, the run its CPG patterns
+-- were fitted from: scenes/robot.lua robot.cpg_fit), plots (*.png: the
+-- paper's Figure 3 and 4 bottom rows, NMS-3 and the robot over human data),
 -- sticks.png (a stick-figure sequence of one stride) and frames/ (frames=1).
 package.path = nms.home .. "/scripts/?.lua;" .. package.path
 local R = require("nms.robot")
@@ -18,9 +20,10 @@ local plots = nms.param("plots", true)
 local dir = nms.out_dir
 nms.mkdir(dir)
 
-local scene = nms.scene("robot")
+local scene_name = nms.param("scene", "robot") -- a variant scene file (path) for sweeps
+local scene = nms.scene(scene_name)
 local rb = scene.robot
-local sim = nms.load("robot")
+local sim = nms.load(scene)
 nms.muscles_lua.attach(sim, { muscles = false })
 local belt = scene.ground.belt_speed
 local g = scene.gravity
@@ -124,17 +127,7 @@ if #hs >= 2 then
   local function xat(tq) for i = 1, n do if s.t_s[i] >= tq then return s.hat_x_m[i] end end return s.hat_x_m[n] end
   metrics.speed_mps = belt + (xat(hs[#hs]) - xat(hs[1])) / (hs[#hs] - hs[1])
   metrics.froude = metrics.speed_mps ^ 2 / (g * rb.leg_length)
-  local toe = 0
-  for k = 1, #hs - 1 do
-    -- toe-off: the last 1 -> 0 of the contact before the next heel strike
-    local last
-    for i = 2, n do
-      if s.t_s[i] > hs[k + 1] then break end
-      if s.t_s[i] > hs[k] and s.contact_l[i] < 0.5 and s.contact_l[i - 1] >= 0.5 then last = s.t_s[i] end
-    end
-    if last then toe = toe + 100 * (last - hs[k]) / (hs[k + 1] - hs[k]) end
-  end
-  metrics.toe_off_pct = toe / (#hs - 1)
+  metrics.toe_off_pct = R.toe_off_pct(s, "l", hs)
 end
 local worst, slope10 = R.drift(s.t_s, s.hat_x_m, 10, settle)
 metrics.drift_max_m_per_10s = worst
@@ -148,25 +141,29 @@ local paper = { ankle_p_max_W_per_kg = 3.0, ankle_p_min_W_per_kg = -1.1, ankle_p
   ankle_peak_pct = 55, froude = 0.09, speed_mps = 0.55, stride_time_s = 1.0 }
 
 -- ---------------------------------------------------------------- cycles
-local cycle_path
+-- The robot's mean stride after the settling time beside NMS-3's mean stride
+-- in the run its CPG patterns come from (R.source_run(robot.cpg_fit); the
+-- strides after its t_min): phase 0 = left heel strike for both.
+local cycle_path, nms3 = nil, nil
 if #hs >= 2 then
   local cols = { "hip_angle_l_deg", "knee_angle_l_deg", "ankle_angle_l_deg", "ankle_power_seed_l_W", "ankle_power_l_W" }
   local rc = R.phase_average(s, "l", cols, { n = 100, t_min = settle })
-  -- the NMS-ref stride (the CPG's source), from a short run of the human
-  local nsim = nms.walker_lua.build({ gains = "seed_ref" })
-  nms.walker_lua.record(nsim)
-  nsim:run(10)
+  local fit = rb.cpg_fit
+  local nsim = R.source_run(fit)
   local ns = nsim:series()
   local nc = R.phase_average(ns, "l", { "hip_angle_l_deg", "knee_angle_l_deg", "ankle_angle_l_deg", "ankle_power_l_W" },
-    { n = 100, t_min = 3 })
+    { n = 100, t_min = fit.t_min_s })
   local nmass = nsim:model().mass
+  nms3 = { mass_kg = nmass, stride_time_s = nc.stride_s, strides = nc.strides,
+           toe_off_pct = R.toe_off_pct(ns, "l", R.heel_strikes(ns, "l", fit.t_min_s)) }
   local clin = nms.plot_lua and nms.plot_lua.to_clinical or function(j, p)
     return (j == "ankle") and 90 - p or 180 - p end
   cycle_path = dir .. "/cycle.csv"
   local f = assert(io.open(cycle_path, "w"))
   f:write("gait_cycle_pct,hip_angle_l_deg,knee_angle_l_deg,ankle_angle_l_deg,ankle_power_W_per_kg,"
     .. "engine_ankle_power_W_per_kg,robot_hip_flex_deg,robot_knee_flex_deg,robot_ankle_dorsi_deg,"
-    .. "nms_hip_flex_deg,nms_knee_flex_deg,nms_ankle_dorsi_deg,nms_ankle_power_W_per_kg\n")
+    .. "nms3_hip_angle_l_deg,nms3_knee_angle_l_deg,nms3_ankle_angle_l_deg,"
+    .. "nms3_hip_flex_deg,nms3_knee_flex_deg,nms3_ankle_dorsi_deg,nms3_ankle_power_W_per_kg\n")
   for i = 1, 101 do
     local j = (i - 1) % 100 + 1
     f:write(table.concat({ ("%.1f"):format(i - 1),
@@ -175,6 +172,7 @@ if #hs >= 2 then
       ("%.5f"):format(rc.ankle_power_seed_l_W[j] / mass), ("%.5f"):format(rc.ankle_power_l_W[j] / mass),
       ("%.4f"):format(clin("hip", rc.hip_angle_l_deg[j])), ("%.4f"):format(clin("knee", rc.knee_angle_l_deg[j])),
       ("%.4f"):format(clin("ankle", rc.ankle_angle_l_deg[j])),
+      ("%.4f"):format(nc.hip_angle_l_deg[j]), ("%.4f"):format(nc.knee_angle_l_deg[j]), ("%.4f"):format(nc.ankle_angle_l_deg[j]),
       ("%.4f"):format(clin("hip", nc.hip_angle_l_deg[j])), ("%.4f"):format(clin("knee", nc.knee_angle_l_deg[j])),
       ("%.4f"):format(clin("ankle", nc.ankle_angle_l_deg[j])), ("%.5f"):format(nc.ankle_power_l_W[j] / nmass),
     }, ","), "\n")
@@ -183,25 +181,50 @@ if #hs >= 2 then
 end
 
 -- ---------------------------------------------------------------- plots
+-- robot_fig3_kinematics.png / robot_fig4_ankle_power.png: the paper's Figure
+-- 3 right column and Figure 4 bottom row (NMS-3 and the robot), drawn as the
+-- project's Figures 3 and 4 (E.plot_cycles: the human mean +- SD band of
+-- plot.references.falisse, the same as for the NMS figures; dotted: toe-off).
+-- The robot's ankle power is the seed's spring formula, in W/kg of 2.22 kg;
+-- NMS-3's is its ankle joint power in W/kg of its mass.
 local made = {}
 if plots and cycle_path and nms.plot_lua then
   local P = nms.plot_lua
+  local E = require("nms.experiments")
+  local c = E.read_cycle(dir)
+  local robot_run = { key = "robot", label = "robot (mean stride)", side = "l", toe_off_pct = metrics.toe_off_pct,
+    cycle = { gait_cycle_pct = c.gait_cycle_pct, hip_angle_l_deg = c.hip_angle_l_deg, knee_angle_l_deg = c.knee_angle_l_deg,
+              ankle_angle_l_deg = c.ankle_angle_l_deg, ankle_power_l_W = c.ankle_power_W_per_kg } }
+  local nms3_run = { key = "nms3", label = "NMS-3 (CPG source, mean stride)", side = "l", toe_off_pct = nms3.toe_off_pct,
+    cycle = { gait_cycle_pct = c.gait_cycle_pct, hip_angle_l_deg = c.nms3_hip_angle_l_deg,
+              knee_angle_l_deg = c.nms3_knee_angle_l_deg, ankle_angle_l_deg = c.nms3_ankle_angle_l_deg,
+              ankle_power_l_W = c.nms3_ankle_power_W_per_kg } }
+  local figs = {
+    { "robot_fig3_kinematics.png", { "hip", "knee", "ankle" }, "Figure 3 (right column): kinematics, NMS-3 and the robot" },
+    { "robot_fig4_ankle_power.png", { "ankle_power" }, "Figure 4 (bottom): ankle power, NMS-3 and the robot" },
+  }
+  for _, fg in ipairs(figs) do
+    -- powers are per kg already (mass = 1)
+    local ok, err = pcall(E.plot_cycles, { out = dir .. "/" .. fg[1], title = fg[3], runs = { nms3_run, robot_run },
+      panels = fg[2], mass = 1, height = #fg[2] == 1 and 380 or nil })
+    if ok then made[#made + 1] = fg[1] else print("plot: " .. tostring(err)) end
+  end
   local ok, err = pcall(P.gait_cycle, { csv = cycle_path, out = dir .. "/robot_gait_cycle.png", geyer = true,
     columns = { hip = "hip_angle_l_deg", knee = "knee_angle_l_deg", ankle = "ankle_angle_l_deg",
                 ankle_power = "ankle_power_W_per_kg" },
     reference = "winter", label = "robot (left, mean stride)", title = "robot vs human data (Winter 2009, mean +- SD)" })
   if ok then made[#made + 1] = "robot_gait_cycle.png" else print("plot: " .. tostring(err)) end
   for _, jn in ipairs({ { "hip", "hip flexion" }, { "knee", "knee flexion" }, { "ankle", "ankle dorsiflexion" } }) do
-    local ok2, err2 = pcall(P.lines, { csv = cycle_path, out = dir .. "/robot_vs_nms_" .. jn[1] .. ".png",
-      x = "gait_cycle_pct", y = { "robot_" .. jn[1] .. (jn[1] == "ankle" and "_dorsi_deg" or "_flex_deg"),
-        "nms_" .. jn[1] .. (jn[1] == "ankle" and "_dorsi_deg" or "_flex_deg") },
-      labels = { "robot", "NMS-ref (CPG source)" }, title = "robot vs NMS-ref: " .. jn[2],
+    local suffix = jn[1] == "ankle" and "_dorsi_deg" or "_flex_deg"
+    local ok2, err2 = pcall(P.lines, { csv = cycle_path, out = dir .. "/robot_vs_nms3_" .. jn[1] .. ".png",
+      x = "gait_cycle_pct", y = { "robot_" .. jn[1] .. suffix, "nms3_" .. jn[1] .. suffix },
+      labels = { "robot", "NMS-3 (CPG source)" }, title = "robot vs NMS-3: " .. jn[2],
       xlabel = "gait cycle (%)", ylabel = jn[2] .. " (deg)" })
-    if ok2 then made[#made + 1] = "robot_vs_nms_" .. jn[1] .. ".png" else print("plot: " .. tostring(err2)) end
+    if ok2 then made[#made + 1] = "robot_vs_nms3_" .. jn[1] .. ".png" else print("plot: " .. tostring(err2)) end
   end
   local ok3, err3 = pcall(P.lines, { csv = cycle_path, out = dir .. "/robot_ankle_power.png", x = "gait_cycle_pct",
-    y = { "ankle_power_W_per_kg", "engine_ankle_power_W_per_kg", "nms_ankle_power_W_per_kg" },
-    labels = { "robot, seed formula (springs)", "robot, engine torque x rate", "NMS-ref" },
+    y = { "ankle_power_W_per_kg", "engine_ankle_power_W_per_kg", "nms3_ankle_power_W_per_kg" },
+    labels = { "robot, seed formula (springs)", "robot, engine torque x rate", "NMS-3" },
     title = "ankle power", xlabel = "gait cycle (%)", ylabel = "W/kg" })
   if ok3 then made[#made + 1] = "robot_ankle_power.png" else print("plot: " .. tostring(err3)) end
 end
@@ -261,7 +284,8 @@ local summary = nms.write_outputs(sim, {
   robot = { mass_kg = mass, leg_length_m = rb.leg_length, height_m = rb.height, belt_speed_mps = belt,
             cpg_freq_hz = rb.cpg_freq, settle_s = settle, speed_match = matching and true or false,
             boom_pitch = rb.boom_segment ~= nil, final_boom_tilt_deg = sm and sm.tilt_deg or 0,
-            cpg_source = "NMS-ref (gains seed_ref), scripts/fit_robot_cpg.lua" },
+            cpg_source = rb.cpg_fit and rb.cpg_fit.text or nms.json.null },
+  nms3 = nms3 or nms.json.null,
   plots = made,
   frames = render_ok and "render" or (nframes > 0 and nframes or nms.json.null),
 }, dir)
