@@ -133,14 +133,16 @@ local HIP_AMP = 1.5     -- x the NMS-3 hip excursion (~140 .. 199 deg): the robo
                         --    flexion lifts the plantar-flexed swing foot (targets 127 .. 216 deg)
 local KNEE_AMP = 1.3    -- x the NMS-3 knee excursion: swing flexion to ~90 deg for toe clearance (targets 73 .. 165 deg)
 local HIP_SHIFT = 0.0   -- deg added to the NMS-3 hip offset
-local KNEE_SHIFT = -21  -- deg added to the NMS-3 knee offset (163 deg, straighter than NMS-ref's 154): a flexed-knee
+local KNEE_SHIFT = -20.5 -- deg added to the NMS-3 knee offset (163 deg, straighter than NMS-ref's 154): a flexed-knee
                         --    gait (stance ~165 deg) clears the toe. Sweeps (scripts/robot.lua -D scene=<variant>,
                         --    60 s, speed matching on) over KNEE_SHIFT -18 .. -22, KNEE_AMP 1.2 .. 1.4, HIP_AMP
                         --    1.4 .. 1.6, HIP_SHIFT -1 .. 2: about half the points walk 60 s within the drift
                         --    limit, the rest fall (often in the first 3 s) or stop stepping and ride the belt
-                        --    off. This point walks at 0.552 m/s with the boom's tilt unsaturated, and 7 of its 8
-                        --    nearest neighbours (HIP_AMP +-0.025, KNEE_AMP +-0.05, shifts +-0.5 deg) walk too
-                        --    (HIP_SHIFT +0.5 falls at 6.8 s). The NMS-ref patterns' neighbourhood was as patchy.
+                        --    off. This point walks at 0.55 m/s with the boom's tilt unsaturated, settles within
+                        --    1 s of the speed matching's start, and 6 of its 8 nearest neighbours (HIP_AMP
+                        --    +-0.025, KNEE_AMP +-0.05, shifts +-0.5 deg) walk too (HIP_SHIFT -0.5 falls at 5.3 s,
+                        --    HIP_AMP 1.525 stops stepping). -21 has 7 of 8 but is still carried back 0.12 m per
+                        --    10 s in the 5 s after the start-up. The NMS-ref patterns' neighbourhood was as patchy.
 local CPG_FREQ = 1.0    -- Hz (seed)
 
 local function pattern(p, amp, shift)

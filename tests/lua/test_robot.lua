@@ -1,5 +1,6 @@
 -- Tests of the bipedal robot (issue 8): scenes/robot.lua geometry and mass,
--- the cable springs against a hand calculation, and a 10 s treadmill run.
+-- the cable springs against a hand calculation, the CPG patterns against a
+-- refit of the NMS-3 run the scene records, and a 10 s treadmill run.
 package.path = nms.home .. "/scripts/?.lua;" .. package.path
 local T = require("nms.test")
 local R = require("nms.robot")
@@ -53,7 +54,24 @@ local eng = R.engagement(scene)
 T.near("seed formula moment, GAS taut", R.ankle_power(1, 12 * D2R, 10 * D2R, eng), sol + gas, 1e-12)
 T.near("seed formula moment, GAS slack", R.ankle_power(1, 12 * D2R, 15 * D2R, eng), sol, 1e-12)
 
--- 4. a 10 s treadmill run through scripts/robot.lua
+-- 4. the CPG patterns come from the run the scene records (robot.cpg_fit:
+-- NMS-3, gains nms_ref_robust): scripts/fit_robot_cpg.lua with its defaults
+-- refits that run; the scene stores the coefficients to 3 decimals, so they
+-- agree to 0.0005 deg plus the run's sensitivity to engine changes (if this
+-- fails after a change of the walker, refit, paste and re-check the robot walks)
+T.check("CPG source is NMS-3", rb.cpg_fit.source == "nms3" and rb.cpg_fit.gains == "nms_ref_robust",
+  tostring(rb.cpg_fit.source) .. " / " .. tostring(rb.cpg_fit.gains))
+local fdir = nms.out_dir .. "/robot_fit"
+local frc, fout = T.sh(("%s/build/nms run %s/scripts/fit_robot_cpg.lua -o %s"):format(nms.home, nms.home, fdir))
+T.check("scripts/fit_robot_cpg.lua exits 0", frc == 0, fout)
+local okf, fit = pcall(nms.read_json, fdir .. "/cpg_fit.json")
+T.check("cpg_fit.json", okf, tostring(fit))
+if okf then
+  T.check("scene patterns = the NMS-3 refit within 0.01 deg", fit.scene_max_diff_deg < 0.01, tostring(fit.scene_max_diff_deg))
+  T.check("fit over >= 10 steady NMS-3 strides", fit.source:find("mean of 1%d left strides") ~= nil, fit.source)
+end
+
+-- 5. a 10 s treadmill run through scripts/robot.lua
 local dir = nms.out_dir .. "/robot_run"
 local rc, out = T.sh(("%s/build/nms run %s/scripts/robot.lua -o %s -D duration=10 -D settle=5 -D plots=0"):format(
   nms.home, nms.home, dir))
@@ -72,5 +90,18 @@ if ok then
   end
   T.check("ankle PPA > 1", (mt.ankle_ppa or 0) > 1, tostring(mt.ankle_ppa))
   T.check("speed within 0.05 m/s of the belt", math.abs((mt.speed_mps or 0) - 0.55) < 0.05, tostring(mt.speed_mps))
+  -- the paper's robot (seed): peak at 55 % of the stride, PPA 2.7, Fr 0.09;
+  -- bands wide enough for the 10 s run (3 analysed strides), narrow enough
+  -- to catch a different gait (the NMS-ref patterns peaked at 65 %)
+  T.check("ankle peak 50 .. 60 % of the stride (paper 55)", mt.ankle_peak_pct > 50 and mt.ankle_peak_pct < 60,
+    tostring(mt.ankle_peak_pct))
+  T.check("ankle PPA 2.2 .. 3.2 (paper 2.7)", mt.ankle_ppa > 2.2 and mt.ankle_ppa < 3.2, tostring(mt.ankle_ppa))
+  T.check("Froude 0.08 .. 0.10 (paper 0.09)", mt.froude > 0.08 and mt.froude < 0.10, tostring(mt.froude))
+  T.check("summary names the CPG source", tostring(summary.robot.cpg_source):find("NMS%-3") ~= nil,
+    tostring(summary.robot.cpg_source))
+  T.check("summary carries NMS-3's stride", type(summary.nms3) == "table" and (summary.nms3.strides or 0) >= 10,
+    tostring(summary.nms3))
+  local okc, cyc = pcall(nms.plot_lua.read_csv, dir .. "/cycle.csv")
+  T.check("cycle.csv has NMS-3 columns", okc and cyc.index.nms3_knee_flex_deg ~= nil and cyc.index.nms3_ankle_power_W_per_kg ~= nil)
 end
 T.finish()
