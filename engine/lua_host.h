@@ -34,6 +34,11 @@ int nms_open_parallel(lua_State *L);
 int nms_open_json(lua_State *L);
 int nms_open_actuation(lua_State *L);
 
+/* sim:figure() (engine/lua_sim_figure.c). */
+int nms_lua_sim_figure(lua_State *L);
+/* Adds nms.core's system helpers to the table on top (engine/lua_sys.c). */
+void nms_lua_sys_functions(lua_State *L);
+
 /* Checks that argument idx is a sim; raises a Lua error otherwise. */
 struct nms_sim *nms_lua_checksim(lua_State *L, int idx);
 

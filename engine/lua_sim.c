@@ -4,14 +4,9 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <errno.h>
 #include <string.h>
-#include <sys/resource.h>
-#include <sys/stat.h>
-#include <time.h>
 
 #include "actuation.h"
-#include "figure.h"
 #include "lua_host.h"
 #include "recorder.h"
 #include "scene.h"
@@ -558,128 +553,6 @@ static int l_tostring(lua_State *L) {
   return 1;
 }
 
-/* nms.core.write_file(path, string): temp name + rename */
-static int l_write_file(lua_State *L) {
-  size_t len;
-  const char *path = luaL_checkstring(L, 1);
-  const char *data = luaL_checklstring(L, 2, &len);
-  char err[512];
-  if (nms_write_file_atomic(path, data, len, err, sizeof err)) return luaL_error(L, "%s", err);
-  return 0;
-}
-
-static void push_xy(lua_State *L, const double p[2]) {
-  lua_createtable(L, 2, 0);
-  lua_pushnumber(L, p[0]);
-  lua_rawseti(L, -2, 1);
-  lua_pushnumber(L, p[1]);
-  lua_rawseti(L, -2, 2);
-}
-
-/* sim:figure() -> the current pose as a figure table (render/figure.h) */
-static int l_figure(lua_State *L) {
-  lsim *s = check_lsim(L, 1);
-  static nmv_figure f; /* large; filled and pushed before anything else runs */
-  nms_sim_fill_figure(s->sim, &f);
-  lua_createtable(L, 0, 10);
-  setnum(L, "time", f.time);
-  lua_pushstring(L, f.title);
-  lua_setfield(L, -2, "title");
-  lua_createtable(L, f.nsegments, 0);
-  for (int i = 0; i < f.nsegments; i++) {
-    lua_createtable(L, 0, 4);
-    push_xy(L, f.segments[i].a), lua_setfield(L, -2, "a");
-    push_xy(L, f.segments[i].b), lua_setfield(L, -2, "b");
-    setnum(L, "side", f.segments[i].side);
-    lua_rawseti(L, -2, i + 1);
-  }
-  lua_setfield(L, -2, "segments");
-  lua_createtable(L, f.njoints, 0);
-  for (int i = 0; i < f.njoints; i++) {
-    lua_createtable(L, 0, 2);
-    push_xy(L, f.joints[i].p), lua_setfield(L, -2, "p");
-    setnum(L, "side", f.joints[i].side);
-    lua_rawseti(L, -2, i + 1);
-  }
-  lua_setfield(L, -2, "joints");
-  lua_createtable(L, f.nmuscles, 0);
-  for (int i = 0; i < f.nmuscles; i++) {
-    lua_createtable(L, 0, 4);
-    lua_createtable(L, f.muscles[i].npoints, 0);
-    for (int k = 0; k < f.muscles[i].npoints; k++) push_xy(L, f.muscles[i].p[k]), lua_rawseti(L, -2, k + 1);
-    lua_setfield(L, -2, "points");
-    setnum(L, "act", f.muscles[i].activation);
-    setnum(L, "kind", f.muscles[i].kind);
-    setnum(L, "side", f.muscles[i].side);
-    lua_rawseti(L, -2, i + 1);
-  }
-  lua_setfield(L, -2, "muscles");
-  lua_createtable(L, f.ncontacts, 0);
-  for (int i = 0; i < f.ncontacts; i++) {
-    lua_createtable(L, 0, 2);
-    push_xy(L, f.contacts[i].p), lua_setfield(L, -2, "p");
-    push_xy(L, f.contacts[i].force), lua_setfield(L, -2, "f");
-    lua_rawseti(L, -2, i + 1);
-  }
-  lua_setfield(L, -2, "contacts");
-  lua_createtable(L, f.nground, 0);
-  for (int i = 0; i < f.nground; i++) push_xy(L, f.ground[i]), lua_rawseti(L, -2, i + 1);
-  lua_setfield(L, -2, "ground");
-  if (f.treadmill) {
-    lua_createtable(L, 0, 2);
-    setnum(L, "speed", f.belt_speed);
-    setnum(L, "phase", f.belt_phase);
-    lua_setfield(L, -2, "treadmill");
-  }
-  lua_createtable(L, 0, 2);
-  push_xy(L, f.camera.center), lua_setfield(L, -2, "center");
-  setnum(L, "scale", f.camera.m_per_height);
-  lua_setfield(L, -2, "camera");
-  return 1;
-}
-
-/* nms.core.mkdir(path): mkdir -p */
-static int l_mkdir(lua_State *L) {
-  const char *path = luaL_checkstring(L, 1);
-  char buf[4096];
-  snprintf(buf, sizeof buf, "%s", path);
-  for (char *p = buf + 1;; p++) {
-    if (*p == '/' || *p == 0) {
-      char c = *p;
-      *p = 0;
-      if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-        return luaL_error(L, "cannot create folder %s: %s", buf, strerror(errno));
-      *p = c;
-      if (!c) break;
-    }
-  }
-  return 0;
-}
-
-/* nms.core.maxrss_mb() -> peak resident memory of this process, MB */
-static int l_maxrss(lua_State *L) {
-  struct rusage ru;
-  getrusage(RUSAGE_SELF, &ru);
-  lua_pushnumber(L, (double)ru.ru_maxrss / 1024.0);
-  return 1;
-}
-
-/* nms.core.cpu_time() -> process CPU seconds (one core's work, not wall time) */
-static int l_cpu_time(lua_State *L) {
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  lua_pushnumber(L, (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec);
-  return 1;
-}
-
-/* nms.core.wall_time() -> monotonic seconds */
-static int l_wall_time(lua_State *L) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  lua_pushnumber(L, (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec);
-  return 1;
-}
-
 /* attach an actuation userdata (engine/lua_actuation.c) to this sim */
 static int l_set_actuation(lua_State *L) {
   lsim *s = check_lsim(L, 1);
@@ -716,7 +589,7 @@ static const luaL_Reg sim_methods[] = {
     {"ground_height", l_ground_height},
     {"set_actuation", l_set_actuation},
     {"actuation", l_actuation},
-    {"figure", l_figure},
+    {"figure", nms_lua_sim_figure},
     {NULL, NULL}};
 
 int nms_open_sim(lua_State *L) {
@@ -733,16 +606,7 @@ int nms_open_sim(lua_State *L) {
   lua_newtable(L);
   lua_pushcfunction(L, l_load);
   lua_setfield(L, -2, "load");
-  lua_pushcfunction(L, l_write_file);
-  lua_setfield(L, -2, "write_file");
-  lua_pushcfunction(L, l_mkdir);
-  lua_setfield(L, -2, "mkdir");
-  lua_pushcfunction(L, l_maxrss);
-  lua_setfield(L, -2, "maxrss_mb");
-  lua_pushcfunction(L, l_cpu_time);
-  lua_setfield(L, -2, "cpu_time");
-  lua_pushcfunction(L, l_wall_time);
-  lua_setfield(L, -2, "wall_time");
+  nms_lua_sys_functions(L); /* write_file, mkdir, maxrss_mb, cpu_time, wall_time */
   /* the sim's methods, so Lua can extend them (nms.sim_methods) */
   luaL_getmetatable(L, SIM_MT);
   lua_getfield(L, -1, "__index");

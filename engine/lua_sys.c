@@ -1,0 +1,71 @@
+/* Small system helpers of nms.core: atomic file writes, mkdir -p, CPU and
+ * wall clocks, peak memory. */
+#include <errno.h>
+#include <lauxlib.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include "lua_host.h"
+#include "recorder.h"
+
+/* nms.core.write_file(path, string): temp name + rename */
+static int l_write_file(lua_State *L) {
+  size_t len;
+  const char *path = luaL_checkstring(L, 1);
+  const char *data = luaL_checklstring(L, 2, &len);
+  char err[512];
+  if (nms_write_file_atomic(path, data, len, err, sizeof err)) return luaL_error(L, "%s", err);
+  return 0;
+}
+
+/* nms.core.mkdir(path): mkdir -p */
+static int l_mkdir(lua_State *L) {
+  const char *path = luaL_checkstring(L, 1);
+  char buf[4096];
+  snprintf(buf, sizeof buf, "%s", path);
+  for (char *p = buf + 1;; p++) {
+    if (*p == '/' || *p == 0) {
+      char c = *p;
+      *p = 0;
+      if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+        return luaL_error(L, "cannot create folder %s: %s", buf, strerror(errno));
+      *p = c;
+      if (!c) break;
+    }
+  }
+  return 0;
+}
+
+/* nms.core.maxrss_mb() -> peak resident memory of this process, MB */
+static int l_maxrss(lua_State *L) {
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  lua_pushnumber(L, (double)ru.ru_maxrss / 1024.0);
+  return 1;
+}
+
+/* nms.core.cpu_time() -> process CPU seconds (one core's work, not wall time) */
+static int l_cpu_time(lua_State *L) {
+  struct timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  lua_pushnumber(L, (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec);
+  return 1;
+}
+
+/* nms.core.wall_time() -> monotonic seconds */
+static int l_wall_time(lua_State *L) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  lua_pushnumber(L, (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec);
+  return 1;
+}
+
+void nms_lua_sys_functions(lua_State *L) {
+  static const luaL_Reg fns[] = {{"write_file", l_write_file}, {"mkdir", l_mkdir},
+                                 {"maxrss_mb", l_maxrss},      {"cpu_time", l_cpu_time},
+                                 {"wall_time", l_wall_time},   {NULL, NULL}};
+  luaL_setfuncs(L, fns, 0);
+}
