@@ -2,7 +2,10 @@
 # Runs the C unit tests and every Lua scenario test through the real nms
 # binary; sums their "N passed, N failed" lines into one last line.
 # NMS_QUICK=1 skips tests marked slow (used by check-asan).
+# Each Lua test gets -D nms_bin=<absolute $BUILD/nms>: tests that start a child nms
+# take it, so under check-asan the children are the sanitizer build too.
 BUILD=${1:-build}
+NMS_BIN=$(cd "$BUILD" && pwd)/nms
 P=0; F=0
 tally() { # $1 = log file, $2 = label, $3 = exit code
   line=$(grep -E '^[0-9]+ passed, [0-9]+ failed' "$1" | tail -n 1)
@@ -24,7 +27,7 @@ for t in tests/lua/test_*.lua; do
   name=$(basename "$t" .lua)
   if [ -n "$NMS_QUICK" ] && grep -q '^-- slow' "$t"; then continue; fi
   log=out/tests/$name.log
-  "$BUILD/nms" run "$t" -o "out/tests/$name" > "$log" 2>&1; rc=$?
+  "$BUILD/nms" run "$t" -o "out/tests/$name" -D nms_bin="$NMS_BIN" > "$log" 2>&1; rc=$?
   grep -E '^(FAIL|  )' "$log"
   tally "$log" "$name" $rc
   echo "$name: $(grep -E '^[0-9]+ passed' "$log" | tail -n 1)"
