@@ -56,12 +56,37 @@ paper: deps all
 	$(Q)$(BUILD)/nms run scripts/paper.lua
 	$(Q)$(BUILD)/nms run scripts/robot.lua
 
+# check-asan: every test under ASan+UBSan+LSan. ASan and LSan reports go to one
+# file per process (out/asan/asan.PID, log_path), so a report from a child nms
+# is seen even when the test swallows the child's output or tolerates its
+# failure (an optimiser worker's crash is a failed evaluation); UBSan reports
+# (halt_on_error) are counted in every log the run wrote. Any report fails the
+# check, except the one the tests cause on purpose: test_optimize kills its own
+# worker with os.execute("kill -SEGV <pid>"), which ASan's SEGV handler reports
+# with the signal arriving inside system() (do_system in frames #0-#3).
 check-asan:
 	$(Q)$(MAKE) --no-print-directory BUILD=build/asan \
 	  CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer" \
 	  LDFLAGS="-fsanitize=address,undefined" all
-	$(Q)ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(abspath tests/lsan.supp) \
-	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 NMS_QUICK=1 sh tests/run.sh build/asan
+	$(Q)rm -rf out/asan && mkdir -p out/asan out/tests && touch out/asan/.start; \
+	ASAN_OPTIONS=detect_leaks=1:log_path=$(abspath out/asan)/asan \
+	  LSAN_OPTIONS=suppressions=$(abspath tests/lsan.supp) \
+	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 NMS_QUICK=1 \
+	  sh -c 'sh tests/run.sh build/asan; echo $$? > out/asan/.rc' | tee out/asan/.run; \
+	rc=$$(cat out/asan/.rc); n=0; \
+	for f in out/asan/asan.*; do \
+	  [ -f "$$f" ] || continue; \
+	  if grep -q 'ERROR: AddressSanitizer: SEGV' "$$f" && \
+	     grep -E '^ +#[0-3] ' "$$f" | grep -q ' in do_system '; then continue; fi; \
+	  n=$$((n + 1)); echo "check-asan: report in $$f:"; head -n 40 "$$f"; \
+	done; \
+	logs=$$(find out/tests -type f \( -name '*.log' -o -name '*.txt' \) -newer out/asan/.start); \
+	u=$$(cat $$logs /dev/null | grep -c ': runtime error: '); \
+	if [ "$$u" -ne 0 ]; then grep -l ': runtime error: ' $$logs; fi; \
+	echo "check-asan: $$n ASan/LSan report(s), $$u UBSan report(s)"; \
+	tail -n 1 out/asan/.run; \
+	if [ "$$n" -ne 0 ] || [ "$$u" -ne 0 ]; then echo "check-asan: FAILED on sanitizer reports"; exit 1; fi; \
+	exit $$rc
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/nms
