@@ -18,6 +18,7 @@
 #include "lua_render.h"
 
 #include <lauxlib.h>
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -98,6 +99,16 @@ static double opt_num(lua_State *L, int t, const char *key, double def, const ch
   return v;
 }
 
+/* an integer option, truncated toward zero like the C cast it ends in; the
+ * cast is undefined for NaN, infinities and values outside int, so those are
+ * errors here */
+static int opt_int(lua_State *L, int t, const char *key, int def, const char *where) {
+  double v = opt_num(L, t, key, def, where);
+  if (!(v > INT_MIN - 1.0 && v < INT_MAX + 1.0))
+    luaL_error(L, "%s.%s: %f is not a number in int range", where, key, v);
+  return (int)v;
+}
+
 /* the {x, y} at stack top into p; pops it. The error names where[.sub][[k]]. */
 static void pop_point(lua_State *L, double p[2], const char *where, const char *sub, int k) {
   int ok = lua_istable(L, -1);
@@ -165,7 +176,7 @@ int nmv_figure_from_lua(lua_State *L, int idx, nmv_figure *f) {
     double a[2], b[2];
     field_point(L, e, "a", a, w);
     field_point(L, e, "b", b, w);
-    nmv_figure_add_segment(f, a[0], a[1], b[0], b[1], (int)opt_num(L, e, "side", 2, w),
+    nmv_figure_add_segment(f, a[0], a[1], b[0], b[1], opt_int(L, e, "side", 2, w),
                            opt_num(L, e, "thickness", 0.04, w));
     lua_pop(L, 1);
   }
@@ -179,7 +190,7 @@ int nmv_figure_from_lua(lua_State *L, int idx, nmv_figure *f) {
     double p[2];
     field_point(L, e, "p", p, w);
     nmv_figure_add_joint(f, p[0], p[1], opt_num(L, e, "r", 0.025, w),
-                         (int)opt_num(L, e, "side", 2, w));
+                         opt_int(L, e, "side", 2, w));
     lua_pop(L, 1);
   }
   lua_settop(L, top);
@@ -200,7 +211,7 @@ int nmv_figure_from_lua(lua_State *L, int idx, nmv_figure *f) {
     }
     lua_pop(L, 1);
     nmv_figure_add_muscle(f, pts, np, opt_num(L, e, "act", 0.0, w), kind_of(L, e, w),
-                          (int)opt_num(L, e, "side", 2, w));
+                          opt_int(L, e, "side", 2, w));
     lua_pop(L, 1);
   }
   lua_settop(L, top);
@@ -272,8 +283,8 @@ static void read_opts(lua_State *L, int idx, opts *o, int w, int h) {
   if (lua_isnoneornil(L, idx)) return;
   luaL_checktype(L, idx, LUA_TTABLE);
   int t = lua_absindex(L, idx);
-  o->w = (int)opt_num(L, t, "width", w, "opts");
-  o->h = (int)opt_num(L, t, "height", h, "opts");
+  o->w = opt_int(L, t, "width", w, "opts");
+  o->h = opt_int(L, t, "height", h, "opts");
   if (o->w < 1 || o->w > 8192) luaL_error(L, "opts.width: %d outside 1..8192", o->w);
   if (o->h < 1 || o->h > 8192) luaL_error(L, "opts.height: %d outside 1..8192", o->h);
   if (lua_getfield(L, t, "follow") != LUA_TNIL) o->follow = lua_toboolean(L, -1);
@@ -293,8 +304,8 @@ static void read_opts(lua_State *L, int idx, opts *o, int w, int h) {
   if (lua_getfield(L, t, "mode") == LUA_TSTRING) o->mode = lua_tostring(L, -1);
   lua_pop(L, 1);
   o->spread = opt_num(L, t, "spread", 0.0, "opts");
-  o->muscles = (int)opt_num(L, t, "muscles", 0, "opts");
-  o->grf = (int)opt_num(L, t, "grf", 0, "opts");
+  o->muscles = opt_int(L, t, "muscles", 0, "opts");
+  o->grf = opt_int(L, t, "grf", 0, "opts");
 }
 
 /* the view of one figure through the options' camera */
