@@ -210,9 +210,10 @@ static int emit_circle(nmr_context *c, const nmv_prim *p) {
   float r = p->size, e = r + 1.0f;
   if (!(r > 0.0f)) return 0;
   /* enough sides that the chord sags < 0.25 px */
-  int n = (int)ceil(M_PI / acos(1.0 - 0.25 / e));
-  if (n < 8) n = 8;
-  if (n > 96) n = 96;
+  /* clamped as a double: a huge r makes acos(1) = 0 and the count infinite,
+   * and an infinite double cast to int is undefined */
+  double sides = ceil(M_PI / acos(1.0 - 0.25 / e));
+  int n = !(sides >= 8.0) ? 8 : sides > 96.0 ? 96 : (int)sides;
   if (reserve(c, (size_t)n * 3)) return -1;
   float cx = p->p[0][0], cy = p->p[0][1];
   for (int i = 0; i < n; i++) {
