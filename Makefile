@@ -64,10 +64,16 @@ paper: deps all
 # check, except the one the tests cause on purpose: test_optimize kills its own
 # worker with os.execute("kill -SEGV <pid>"), which ASan's SEGV handler reports
 # with the signal arriving inside system() (do_system in frames #0-#3).
+# (float-cast-overflow is not part of GCC's -fsanitize=undefined: it catches
+# NaN or out-of-range doubles converted to integers.) build/asan/.flags holds
+# the flags the objects were built with; a change rebuilds everything.
+ASAN_SAN := -fsanitize=address,undefined,float-cast-overflow
+ASAN_CFLAGS := -O1 -g $(ASAN_SAN) -fno-omit-frame-pointer
 check-asan:
-	$(Q)$(MAKE) --no-print-directory BUILD=build/asan \
-	  CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer" \
-	  LDFLAGS="-fsanitize=address,undefined" all
+	$(Q)if [ "$$(cat build/asan/.flags 2>/dev/null)" != "$(ASAN_CFLAGS)" ]; then \
+	  rm -rf build/asan && mkdir -p build/asan && echo "$(ASAN_CFLAGS)" > build/asan/.flags; fi
+	$(Q)$(MAKE) --no-print-directory BUILD=build/asan CFLAGS="$(ASAN_CFLAGS)" \
+	  LDFLAGS="$(ASAN_SAN)" all
 	$(Q)rm -rf out/asan && mkdir -p out/asan out/tests && touch out/asan/.start; \
 	ASAN_OPTIONS=detect_leaks=1:log_path=$(abspath out/asan)/asan \
 	  LSAN_OPTIONS=suppressions=$(abspath tests/lsan.supp) \
