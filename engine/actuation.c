@@ -115,7 +115,9 @@ void nms_actuation_bind(nms_actuation *a, nms_sim *s) {
     n++;
   }
   for (int c = 0; c < a->ncable && n + 1 < NMS_MAX_COLS_ACT; c++) {
-    snprintf(a->colbuf[n], sizeof a->colbuf[n], "F_%s_%s_N", a->cable[c].name, side[a->cable[c].leg]);
+    char name[sizeof a->cable[c].name]; /* a local copy: source and target share a struct */
+    memcpy(name, a->cable[c].name, sizeof name);
+    snprintf(a->colbuf[n], sizeof a->colbuf[n], "F_%s_%s_N", name, side[a->cable[c].leg]);
     a->cols[n] = a->colbuf[n];
     n++;
   }

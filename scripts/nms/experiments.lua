@@ -931,7 +931,7 @@ function E.regress_run(scene, out)
   elseif scene.runner == "script" then
     local args = {}
     for _, k in ipairs(nms.sorted_keys(run)) do args[#args + 1] = ("-D %s=%s"):format(k, tostring(run[k])) end
-    local bin = nms.home .. "/build/nms"
+    local bin = nms.params.nms_bin or (nms.home .. "/build/nms") -- the binary under test
     local cmd = ("%s run %s -o %s %s > %s/log.txt 2>&1"):format(bin, nms.home .. "/" .. scene.script, out,
       table.concat(args, " "), out)
     nms.mkdir(out)

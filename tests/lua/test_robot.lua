@@ -62,7 +62,9 @@ T.near("seed formula moment, GAS slack", R.ankle_power(1, 12 * D2R, 15 * D2R, en
 T.check("CPG source is NMS-3", rb.cpg_fit.source == "nms3" and rb.cpg_fit.gains == "nms_ref_robust",
   tostring(rb.cpg_fit.source) .. " / " .. tostring(rb.cpg_fit.gains))
 local fdir = nms.out_dir .. "/robot_fit"
-local frc, fout = T.sh(("%s/build/nms run %s/scripts/fit_robot_cpg.lua -o %s"):format(nms.home, nms.home, fdir))
+-- the binary under test (tests/run.sh passes it; build/asan under check-asan)
+local bin = nms.params.nms_bin or (nms.home .. "/build/nms")
+local frc, fout = T.sh(("%s run %s/scripts/fit_robot_cpg.lua -o %s"):format(bin, nms.home, fdir))
 T.check("scripts/fit_robot_cpg.lua exits 0", frc == 0, fout)
 local okf, fit = pcall(nms.read_json, fdir .. "/cpg_fit.json")
 T.check("cpg_fit.json", okf, tostring(fit))
@@ -73,8 +75,8 @@ end
 
 -- 5. a 10 s treadmill run through scripts/robot.lua
 local dir = nms.out_dir .. "/robot_run"
-local rc, out = T.sh(("%s/build/nms run %s/scripts/robot.lua -o %s -D duration=10 -D settle=5 -D plots=0"):format(
-  nms.home, nms.home, dir))
+local rc, out = T.sh(("%s run %s/scripts/robot.lua -o %s -D duration=10 -D settle=5 -D plots=0"):format(
+  bin, nms.home, dir))
 T.check("scripts/robot.lua exits 0", rc == 0, out)
 local ok, summary = pcall(nms.read_json, dir .. "/summary.json")
 T.check("summary.json", ok, tostring(summary))
