@@ -21,7 +21,7 @@ for _, g in ipairs(nms.reflex.info()) do info[g.name] = g end
 -- (or any gain set: -D start=<name in scenes/gains or path>)
 local start_name = nms.param("start", "table1")
 local start = start_name == "table1" and nms.reflex.defaults()
-  or nms.reflex.resolve(nms.muscles.gains(start_name))
+  or nms.reflex.resolve((nms.muscles.gains(start_name)))
 local params = {}
 for _, n in ipairs(NAMES) do
   local g = assert(info[n], "unknown gain " .. n)
