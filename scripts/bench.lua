@@ -26,6 +26,11 @@ elseif what == "nms_ref" then
   print(("nms_ref_dt_s: %g"):format(sim:dt()))
   print(("nms_ref_walked: %s"):format(st == "running" and "true" or "false"))
   print(("nms_ref_rss_mb: %.1f"):format(core.maxrss_mb()))
+elseif what == "nms_ref_1ms" then
+  -- the same run at a 1 ms step (3-4 % off the 0.5 ms peak powers; README)
+  local sim = nms.walker_lua.build({ gains = "seed_ref", dt = 0.001 })
+  local r = rtf(sim, 10)
+  print(("nms_ref_rtf_1ms: %.1f"):format(r))
 elseif what == "render" then
   if nms.render and nms.render.bench_fps then
     print(("render_fps: %.1f"):format(nms.render.bench_fps(640, 480, 300)))
