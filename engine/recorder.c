@@ -39,14 +39,29 @@ double *nms_rec_push(nms_recorder *r) {
   return row;
 }
 
-int nms_rec_write_csv(const nms_recorder *r, const char *path, char *err, size_t errlen) {
-  char tmp[4096];
-  snprintf(tmp, sizeof tmp, "%s.tmp", path);
-  FILE *f = fopen(tmp, "w");
-  if (!f) {
-    snprintf(err, errlen, "%s: %s", tmp, strerror(errno));
+/* the temp-name-and-rename protocol: open <path>.tmp ... */
+static FILE *open_tmp(const char *path, char tmp[4096], char *err, size_t errlen) {
+  snprintf(tmp, 4096, "%s.tmp", path);
+  FILE *f = fopen(tmp, "wb");
+  if (!f) snprintf(err, errlen, "%s: %s", tmp, strerror(errno));
+  return f;
+}
+
+/* ... then close it and rename it into place; ok = 0 if writing failed */
+static int commit_tmp(FILE *f, int ok, const char *tmp, const char *path, char *err, size_t errlen) {
+  errno = 0;
+  if (fclose(f) != 0 || !ok || rename(tmp, path) != 0) {
+    snprintf(err, errlen, "%s: %s", path, errno ? strerror(errno) : "write failed");
+    remove(tmp);
     return -1;
   }
+  return 0;
+}
+
+int nms_rec_write_csv(const nms_recorder *r, const char *path, char *err, size_t errlen) {
+  char tmp[4096];
+  FILE *f = open_tmp(path, tmp, err, errlen);
+  if (!f) return -1;
   for (int c = 0; c < r->ncol; c++) fprintf(f, "%s%s", c ? "," : "", r->names[c]);
   fputc('\n', f);
   char buf[32];
@@ -60,27 +75,13 @@ int nms_rec_write_csv(const nms_recorder *r, const char *path, char *err, size_t
     }
     fputc('\n', f);
   }
-  if (fclose(f) != 0 || rename(tmp, path) != 0) {
-    snprintf(err, errlen, "%s: %s", path, strerror(errno));
-    remove(tmp);
-    return -1;
-  }
-  return 0;
+  return commit_tmp(f, !ferror(f), tmp, path, err, errlen);
 }
 
 int nms_write_file_atomic(const char *path, const char *data, size_t len, char *err, size_t errlen) {
   char tmp[4096];
-  snprintf(tmp, sizeof tmp, "%s.tmp", path);
-  FILE *f = fopen(tmp, "wb");
-  if (!f) {
-    snprintf(err, errlen, "%s: %s", tmp, strerror(errno));
-    return -1;
-  }
+  FILE *f = open_tmp(path, tmp, err, errlen);
+  if (!f) return -1;
   size_t w = fwrite(data, 1, len, f);
-  if (fclose(f) != 0 || w != len || rename(tmp, path) != 0) {
-    snprintf(err, errlen, "%s: %s", path, strerror(errno));
-    remove(tmp);
-    return -1;
-  }
-  return 0;
+  return commit_tmp(f, w == len, tmp, path, err, errlen);
 }
