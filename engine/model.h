@@ -67,6 +67,7 @@ typedef struct nms_limits_def {
   double k;           /* Nm/rad */
   double w_max;       /* rad/s */
   int implicit_clamp; /* limit damping so it cannot reverse the joint rate in a step */
+  int motor;          /* damping realised by an ODE angular-motor row (implicit) */
 } nms_limits_def;
 
 typedef struct nms_fall_def {

@@ -424,11 +424,19 @@ static void read_limits_fall(lua_State *L, int sidx, nms_model *m) {
   m->limits.implicit_clamp = 1;
   if (push_table(L, sidx, "limits", "limits", 0)) {
     int t = lua_gettop(L);
-    static const char *const lim_keys[] = {"k", "w_max", "clamp", NULL};
+    static const char *const lim_keys[] = {"k", "w_max", "clamp", "damping", NULL};
     nms_check_keys(L, t, "limits", lim_keys);
     m->limits.k = nms_field_number(L, t, "k", "limits.k", m->limits.k, 0, 1e7, 0);
     m->limits.w_max = nms_field_number(L, t, "w_max", "limits.w_max", m->limits.w_max, 1e-9, 1e3, 0);
     m->limits.implicit_clamp = nms_field_bool(L, t, "clamp", "limits.clamp", 1);
+    /* damping = "clamp" (explicit, capped), "law" (explicit, bare), "motor" (implicit) */
+    const char *d = nms_field_string(L, t, "damping", "limits.damping", NULL);
+    if (d) {
+      if (!strcmp(d, "clamp")) m->limits.implicit_clamp = 1, m->limits.motor = 0;
+      else if (!strcmp(d, "law")) m->limits.implicit_clamp = 0, m->limits.motor = 0;
+      else if (!strcmp(d, "motor")) m->limits.implicit_clamp = 0, m->limits.motor = 1;
+      else nms_scene_error(L, "limits.damping", "must be \"clamp\", \"law\" or \"motor\" (got \"%s\")", d);
+    }
     lua_pop(L, 1);
   }
   m->fall.joint_ranges = 1;

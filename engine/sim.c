@@ -30,6 +30,9 @@ struct nms_sim {
   dJointID hinge[NMS_MAX_JOINTS];
   dJointID contact_joint[NMS_MAX_CONTACTS];
   dJointFeedback contact_fb[NMS_MAX_CONTACTS];
+  dJointID limit_motor[NMS_MAX_JOINTS];       /* limits.damping = "motor": this step's rows */
+  dJointFeedback limit_fb[NMS_MAX_JOINTS];
+  double limit_spring[NMS_MAX_JOINTS];
   nms_geyer_ground geyer;
   struct nms_actuation *act;
 };
@@ -367,6 +370,48 @@ double nms_sim_ground_height(const nms_sim *s, double x) {
 
 /* ---- one step ---- */
 
+/* limits.damping = "motor": the stop's spring -k d is applied as a torque,
+ * its damping k |d| |rate| / w_max as the torque bound of an ODE angular
+ * motor row that drives the joint rate to zero: the constraint solver applies
+ * at most the law's damping and never more than stops the joint (implicit,
+ * whatever the inertia behind the joint). "Never pulls": moving out of the
+ * stop, the bound is also capped at k |d|; moving out faster than w_max, the
+ * law gives no torque at all. Returns the explicit (spring) part. */
+static double motor_limit(nms_sim *s, int j, double phi, double dphi) {
+  const nms_model *m = &s->m;
+  const nms_joint_def *jd = &m->joint[j];
+  double d = 0;
+  if (!isnan(jd->lim_hi) && phi > jd->lim_hi) d = phi - jd->lim_hi;
+  else if (!isnan(jd->lim_lo) && phi < jd->lim_lo) d = phi - jd->lim_lo;
+  if (d == 0) return 0;
+  double k = m->limits.k, w = m->limits.w_max;
+  double out = d > 0 ? -dphi : dphi; /* > 0: moving out of the stop */
+  if (out > w) return 0;
+  double bound = k * fabs(d) * fabs(dphi) / w;
+  if (out > 0 && bound > k * fabs(d)) bound = k * fabs(d);
+  dJointID mj = dJointCreateAMotor(s->world, s->contacts);
+  dJointAttach(mj, s->body[jd->a], s->body[jd->b]);
+  dJointSetAMotorMode(mj, dAMotorUser);
+  dJointSetAMotorNumAxes(mj, 1);
+  dJointSetAMotorAxis(mj, 0, 0, 0, 0, 1);
+  dJointSetAMotorParam(mj, dParamVel, 0);
+  dJointSetAMotorParam(mj, dParamFMax, bound);
+  dJointSetFeedback(mj, &s->limit_fb[j]);
+  s->limit_motor[j] = mj;
+  s->limit_spring[j] = -k * d;
+  return -k * d;
+}
+
+/* after the step: add the motor rows' torques to the recorded limit torques */
+static void read_limit_motors(nms_sim *s) {
+  for (int j = 0; j < s->m.njoint; j++) {
+    if (!s->limit_motor[j]) continue;
+    double t = s->limit_fb[j].t1[2]; /* on body a: increases the angle */
+    s->st.limit_torque[j] = s->limit_spring[j] + t;
+    s->st.joint_torque[j] += t;
+  }
+}
+
 static void apply_joint_torques(nms_sim *s) {
   const nms_model *m = &s->m;
   double tau[NMS_MAX_JOINTS] = {0};
@@ -376,8 +421,10 @@ static void apply_joint_torques(nms_sim *s) {
     double phi = s->kin.joint_angle[j], dphi = s->kin.joint_rate[j];
     double cap = m->limits.implicit_clamp ? m->joint_child_inertia[j] * fabs(dphi) / m->dt
                                           : INFINITY;
-    double lim = nms_soft_limit_torque(phi, dphi, jd->lim_lo, jd->lim_hi, m->limits.k,
-                                       m->limits.w_max, cap);
+    s->limit_motor[j] = 0;
+    double lim = m->limits.motor ? motor_limit(s, j, phi, dphi)
+                                 : nms_soft_limit_torque(phi, dphi, jd->lim_lo, jd->lim_hi,
+                                                         m->limits.k, m->limits.w_max, cap);
     s->st.limit_torque[j] = lim;
     double total = tau[j] + s->st.ext_torque[j] + lim;
     s->st.joint_torque[j] = total;
@@ -605,6 +652,7 @@ int nms_sim_step(nms_sim *s) {
     end_run(s, NMS_DIVERGED, "ODE step failed (out of memory)");
     return 1;
   }
+  if (m->limits.motor) read_limit_motors(s);
   dJointGroupEmpty(s->contacts);
   project_planar(s);
   s->st.step++;
