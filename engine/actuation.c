@@ -153,14 +153,16 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
   nms_act_state *as = &st->act;
   const nms_kin *k = nms_sim_kin(s);
   double stim[2][7];
+  /* each leg's contacts once: the reflexes' sensors and the springs' engagement */
+  int any[2], heel[2], ball[2];
+  double fy[2];
+  for (int l = 0; l < 2; l++) leg_contacts(m, st, l, &any[l], &heel[l], &ball[l], &fy[l]);
   if (a->reflex) {
     nmn_sensors sn;
     memset(&sn, 0, sizeof sn);
     for (int l = 0; l < 2; l++) {
-      int any, heel, ball;
-      leg_contacts(m, st, l, &any, &heel, &ball, &sn.load[l]);
-      if (sn.load[l] < 0) sn.load[l] = 0;
-      sn.contact[l] = any;
+      sn.load[l] = fy[l] > 0 ? fy[l] : 0;
+      sn.contact[l] = any[l];
       for (int mu = 0; mu < 7; mu++) {
         sn.F[l][mu] = as->force[l][mu];
         sn.lce[l][mu] = as->mtu[l][mu].lce;
@@ -181,9 +183,6 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
   for (int l = 0; l < 2; l++) {
     double phi[3], tl[3] = {0, 0, 0};
     leg_angles(a, k, l, phi);
-    int any, heel, ball;
-    double fy;
-    leg_contacts(m, st, l, &any, &heel, &ball, &fy);
     for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
       nms_mtu_def *d = &a->mtu[l][mu];
       if (!d->present) continue;
@@ -201,7 +200,7 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
         /* the paper: loads while heel and ball are down, off at once when the foot lifts */
         int on = as->spring_on[l][mu];
         if (d->engage == NMS_ENGAGE_ALWAYS) on = 1;
-        else if (d->engage == NMS_ENGAGE_PAPER) on = any ? (on || (heel && ball)) : 0;
+        else if (d->engage == NMS_ENGAGE_PAPER) on = any[l] ? (on || (heel[l] && ball[l])) : 0;
         else if (call_predicate(a, s, l, mu, &on)) return;
         as->spring_on[l][mu] = on;
         F = on ? nmm_linear_spring_force(d->k, d->l0, lm) : 0;
