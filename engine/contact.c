@@ -70,6 +70,32 @@ void nms_geyer_latch(const nms_geyer_ground *g, nms_contact_state *c, int touchi
   c->was_over = over;
 }
 
+void nms_geyer_drag(const nms_geyer_ground *g, nms_contact_state *c, int touching, double s,
+                    double v, double ft, double fn) {
+  if (!touching) {
+    c->in_contact = 0;
+    c->mode = NMS_SLIDING;
+    c->steps = 0;
+    return;
+  }
+  if (c->in_contact) c->steps++;
+  else c->in_contact = 1, c->steps = 0;
+  c->mode = NMS_STICKING;
+  if (fn <= 0) {
+    c->anchor = s;
+    return;
+  }
+  /* the implicit row caps |F_t| at mu_slide F_n exactly: at the cap (to
+   * round-off) the point slipped this step */
+  if (fabs(ft) < g->mu_slide * fn * (1 - 1e-9)) return;
+  c->mode = NMS_SLIDING;
+  double dx = s - c->anchor;
+  double sgn = dx > 0 ? 1 : (dx < 0 ? -1 : 0);
+  double gain = 1 + sgn * v / g->v_x_max; /* the law's rate factor */
+  if (sgn == 0 || gain <= 0) return;       /* returning faster than v_max: the law is at 0 */
+  c->anchor = s - sgn * g->mu_slide * fn / (g->k_x * gain);
+}
+
 void nms_soft_erp_cfm(double k, double c, double h, double *erp, double *cfm) {
   double d = h * k + c;
   *erp = h * k / d;

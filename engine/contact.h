@@ -54,6 +54,18 @@ double nms_geyer_slide_force(const nms_geyer_ground *g, double v, double fn);
 void nms_geyer_latch(const nms_geyer_ground *g, nms_contact_state *c, int touching, double s,
                      double v, double ft, double fn);
 
+/* The continuous alternative to the latch (ground.friction = "dragged"):
+ * the point always carries the sticking spring-damper, bounded by
+ * mu_slide F_n. After a step whose friction reached the bound, the anchor is
+ * dragged to where the sticking law gives exactly that bound at rate v, so
+ * sliding is a stick spring that slips: no mode switch, no thresholds, and
+ * the force is a continuous function of the state. Touch-down keeps the
+ * anchor set at the start of the step; an unloaded point (fn <= 0) carries
+ * its anchor with it; lift-off clears the contact. mode reports "sliding"
+ * for a step that ended at the bound. */
+void nms_geyer_drag(const nms_geyer_ground *g, nms_contact_state *c, int touching, double s,
+                    double v, double ft, double fn);
+
 /* ODE's soft-constraint parameters for a spring k (N/m) and damper c (N s/m)
  * at step h (s): erp = h k / (h k + c), cfm = 1 / (h k + c). The one place
  * physical softness becomes ERP/CFM. */

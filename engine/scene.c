@@ -334,6 +334,7 @@ static void read_ground(lua_State *L, int sidx, nms_model *m) {
   nms_geyer_ground_default(m->total_mass, m->gravity, &gg);
   g->model = NMS_GROUND_GEYER;
   g->integration = NMS_INTEGRATE_IMPLICIT;
+  g->friction = NMS_FRICTION_DRAGGED;
   g->nvert = 2;
   g->vert[0][0] = -1000, g->vert[0][1] = 0, g->vert[1][0] = 1000, g->vert[1][1] = 0;
   g->k_y = gg.k_y, g->v_y_max = gg.v_y_max, g->k_x = gg.k_x, g->v_x_max = gg.v_x_max;
@@ -342,7 +343,7 @@ static void read_ground(lua_State *L, int sidx, nms_model *m) {
   g->belt_speed = 0;
   if (!push_table(L, sidx, "ground", "ground", 0)) return;
   int t = lua_gettop(L);
-  static const char *const ground_keys[] = {"model", "integration", "k_y", "v_y_max", "k_x", "v_x_max",
+  static const char *const ground_keys[] = {"model", "integration", "friction", "k_y", "v_y_max", "k_x", "v_x_max",
                                             "mu_slide", "mu_stick", "v_lim", "stiffness", "damping",
                                             "mu", "radius", "belt_speed", "profile", NULL};
   nms_check_keys(L, t, "ground", ground_keys);
@@ -354,6 +355,10 @@ static void read_ground(lua_State *L, int sidx, nms_model *m) {
   if (!strcmp(integ, "implicit")) g->integration = NMS_INTEGRATE_IMPLICIT;
   else if (!strcmp(integ, "explicit")) g->integration = NMS_INTEGRATE_EXPLICIT;
   else nms_scene_error(L, "ground.integration", "must be \"implicit\" or \"explicit\" (got \"%s\")", integ);
+  const char *fr = nms_field_string(L, t, "friction", "ground.friction", "dragged");
+  if (!strcmp(fr, "dragged")) g->friction = NMS_FRICTION_DRAGGED;
+  else if (!strcmp(fr, "latch")) g->friction = NMS_FRICTION_LATCH;
+  else nms_scene_error(L, "ground.friction", "must be \"dragged\" or \"latch\" (got \"%s\")", fr);
   g->k_y = nms_field_number(L, t, "k_y", "ground.k_y", g->k_y, 1, 1e9, 0);
   g->v_y_max = nms_field_number(L, t, "v_y_max", "ground.v_y_max", g->v_y_max, 1e-6, 100, 0);
   g->k_x = nms_field_number(L, t, "k_x", "ground.k_x", g->k_x, 1, 1e9, 0);

@@ -454,14 +454,24 @@ static void geyer_contacts(nms_sim *s) {
      * within reach of the ground this step (speculative contact: the solver
      * gives them zero force unless they arrive), so a point resting at the
      * surface does not chatter in and out of contact from step to step */
+    int dragged = m->ground.friction == NMS_FRICTION_DRAGGED;
+    /* dragged friction: a point arriving this step is anchored where it is now */
+    if (dragged && !cs->in_contact) cs->anchor = sc;
     if (!cs->in_contact && (!implicit || depth < -(0.001 + fabs(vn) * h))) continue;
     double vt = v[0] * t[0] + v[1] * t[1] + vb;       /* relative to the belt (moving -x) */
     double dx = sc - cs->anchor;
     dBodyID body = s->body[m->contact[c].segment];
     if (m->ground.integration == NMS_INTEGRATE_EXPLICIT) {
       double fn = nms_geyer_normal_force(g, depth, vn);
-      double ft = cs->mode == NMS_STICKING ? nms_geyer_stick_force(g, dx, vt, fn)
-                                           : nms_geyer_slide_force(g, vt, fn);
+      double ft;
+      if (dragged) {
+        double cap = g->mu_slide * fn;
+        ft = nms_geyer_stick_force(g, dx, vt, fn);
+        ft = ft > cap ? cap : (ft < -cap ? -cap : ft);
+      } else {
+        ft = cs->mode == NMS_STICKING ? nms_geyer_stick_force(g, dx, vt, fn)
+                                      : nms_geyer_slide_force(g, vt, fn);
+      }
       double fx = fn * n[0] + ft * t[0], fy = fn * n[1] + ft * t[1];
       dBodyAddForceAtPos(body, fx, fy, 0, p[0], p[1], 0);
       cs->f[0] = fx;
@@ -485,14 +495,14 @@ static void geyer_contacts(nms_sim *s) {
     ct.surface.mu2 = 0;
     ct.fdir1[0] = t[0];
     ct.fdir1[1] = t[1];
-    if (cs->in_contact && cs->mode == NMS_STICKING) {
+    if (dragged || (cs->in_contact && cs->mode == NMS_STICKING)) {
       /* F_t = -k_x (dx + h v) - c_x v (implicit spring-damper to the anchor) */
       double cx = g->k_x * fabs(dx) / g->v_x_max;
       double kk = h * g->k_x + cx;
       ct.surface.mode |= dContactSlip1;
       ct.surface.slip1 = 1 / kk;
       ct.surface.motion1 = -vb - g->k_x * dx / kk;
-      ct.surface.mu = g->mu_stick;
+      ct.surface.mu = dragged ? g->mu_slide : g->mu_stick;
     } else {
       /* Coulomb sliding, resolved implicitly: it can stop the point. A slip
        * of 1e-9 s/kg (a damper of 1e9 N s/m, far stiffer than anything in
@@ -634,7 +644,10 @@ static void update_contacts_after_step(nms_sim *s) {
       const double *v = s->kin.contact_vel[c];
       double vt = v[0] * t[0] + v[1] * t[1] + m->ground.belt_speed;
       if (cs->in_contact) cs->anchor -= m->ground.belt_speed * m->dt; /* anchor rides the belt */
-      nms_geyer_latch(&s->geyer, cs, depth >= 0, sc, vt, ft, fn);
+      if (m->ground.friction == NMS_FRICTION_DRAGGED)
+        nms_geyer_drag(&s->geyer, cs, depth >= 0, sc, vt, ft, fn);
+      else
+        nms_geyer_latch(&s->geyer, cs, depth >= 0, sc, vt, ft, fn);
     }
   }
 }

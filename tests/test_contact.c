@@ -188,6 +188,69 @@ NMT_TEST(contact_latch_liftoff_resets) {
   CHECK_NEAR(c.anchor, 0.5, 0);
 }
 
+/* ---- dragged-anchor friction ---- */
+
+NMT_TEST(contact_drag_below_bound_keeps_anchor) {
+  nms_geyer_ground g = ground80();
+  nms_contact_state c;
+  memset(&c, 0, sizeof c);
+  c.anchor = 0.30; /* set by the row built at the start of the touch-down step */
+  nms_geyer_drag(&g, &c, 1, 0.301, 0.2, -50, 100);
+  CHECK(c.in_contact == 1);
+  CHECK(c.steps == 0);
+  CHECK_NEAR(c.anchor, 0.30, 0); /* touch-down keeps the row's anchor */
+  /* |F_t| = 79 < mu_slide F_n = 80: holds, anchor kept, reported sticking */
+  nms_geyer_drag(&g, &c, 1, 0.302, 0.1, -79, 100);
+  CHECK(c.steps == 1);
+  CHECK(c.mode == NMS_STICKING);
+  CHECK_NEAR(c.anchor, 0.30, 0);
+}
+
+NMT_TEST(contact_drag_at_bound_moves_anchor_to_the_law) {
+  nms_geyer_ground g = ground80();
+  nms_contact_state c;
+  memset(&c, 0, sizeof c);
+  c.in_contact = 1;
+  c.anchor = 0.0;
+  /* the point at s = 0.05 moving on at 0.06 m/s (away from the anchor), the
+   * row at its bound 0.8 * 500 = 400 N: the anchor moves so that the
+   * sticking law gives exactly 400 N at this rate:
+   * |dx| = 400 / (7848 (1 + 0.06/0.03)) = 0.0169895... m behind the point */
+  nms_geyer_drag(&g, &c, 1, 0.05, 0.06, -400, 500);
+  CHECK(c.mode == NMS_SLIDING);
+  CHECK_NEAR(c.anchor, 0.05 - 400.0 / (7848.0 * 3.0), 1e-15);
+  CHECK_NEAR(nms_geyer_stick_force(&g, 0.05 - c.anchor, 0.06, 500), -400, 1e-9);
+  /* the other direction, mirrored */
+  c.anchor = 0.0;
+  nms_geyer_drag(&g, &c, 1, -0.05, -0.06, 400, 500);
+  CHECK_NEAR(c.anchor, -0.05 + 400.0 / (7848.0 * 3.0), 1e-15);
+  CHECK_NEAR(nms_geyer_stick_force(&g, -0.05 - c.anchor, -0.06, 500), 400, 1e-9);
+  /* rounding just below the bound still counts as at the bound */
+  c.anchor = 0.0;
+  nms_geyer_drag(&g, &c, 1, 0.05, 0.06, -400 * (1 - 1e-12), 500);
+  CHECK(c.mode == NMS_SLIDING);
+}
+
+NMT_TEST(contact_drag_unloaded_and_liftoff) {
+  nms_geyer_ground g = ground80();
+  nms_contact_state c;
+  memset(&c, 0, sizeof c);
+  c.in_contact = 1;
+  c.anchor = 0.1;
+  /* touching but carrying no load: the anchor follows the point */
+  nms_geyer_drag(&g, &c, 1, 0.13, 0.5, 0, 0);
+  CHECK(c.in_contact == 1);
+  CHECK_NEAR(c.anchor, 0.13, 0);
+  /* returning towards the anchor faster than v_max: the law is at 0, the anchor stays */
+  c.anchor = 0.0;
+  nms_geyer_drag(&g, &c, 1, 0.01, -0.09, -400, 500);
+  CHECK_NEAR(c.anchor, 0.0, 0);
+  /* lift-off clears the contact */
+  nms_geyer_drag(&g, &c, 0, 0.2, 1, 0, 0);
+  CHECK(c.in_contact == 0);
+  CHECK(c.steps == 0);
+}
+
 NMT_TEST(contact_soft_erp_cfm) {
   /* ODE manual "Soft constraint and constraint force mixing":
    * erp = h k / (h k + c), cfm = 1 / (h k + c) */

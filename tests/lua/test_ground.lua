@@ -61,4 +61,34 @@ for _, model in ipairs({ "geyer", "ode" }) do
   s = sim:segment("sled")
   T.near(model .. ": a sled on the belt moves with it (vx = -0.5 m/s)", s.vx, -0.5, 0.01)
 end
+-- Sliding to rest on Geyer's ground, both friction laws: a sled launched at
+-- 1 m/s decelerates at mu_slide g = 7.85 m/s^2 (v = 1 - 7.85 t) and stops
+-- after v^2 / (2 mu g) = 6.37 cm. Dragged friction leaves the stick spring
+-- loaded at the bound when the sled stops, so it springs back (at most
+-- mu F_n / k_x = 8 cm for this sled; measured 9 mm); the latch re-anchors
+-- at the stop and stays put.
+local function launched(fr)
+  local sc = sled({ model = "geyer", friction = fr }, { 0, -0.0123 })
+  sc.dt, sc.initial.vx = 0.000125, 1.0
+  return nms.load(sc)
+end
+for _, fr in ipairs({ "dragged", "latch" }) do
+  local sim = launched(fr)
+  local x0 = sim:segment("sled").x
+  sim:run(0.05)
+  T.near(fr .. ": sliding decelerates at mu_slide g (v at 50 ms)", sim:segment("sled").vx, 1 - 0.8 * 9.81 * 0.05, 0.01)
+  local xmax = x0
+  sim:on_step(function(s) xmax = math.max(xmax, s:segment("sled").x) end, 1)
+  sim:run(0.25)
+  T.near(fr .. ": stops after v^2 / (2 mu g) = 6.37 cm", xmax - x0, 1 / (2 * 0.8 * 9.81), 0.004)
+  sim:run(1.7)
+  local back = xmax - sim:segment("sled").x
+  if fr == "latch" then
+    T.check("latch: no spring-back after the stop (< 1 mm)", math.abs(back) < 0.001, ("%.4f m"):format(back))
+  else
+    T.check("dragged: springs back by 2 mm .. 2 cm (loaded stick spring)", back > 0.002 and back < 0.02,
+      ("%.4f m"):format(back))
+  end
+  T.check(fr .. ": at rest after 2 s", math.abs(sim:segment("sled").vx) < 0.01, tostring(sim:segment("sled").vx))
+end
 T.finish()
