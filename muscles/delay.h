@@ -15,10 +15,10 @@
 #ifndef NMN_DELAY_H
 #define NMN_DELAY_H
 
-/* Capacity in samples: 1024 covers the longest reflex delay in the gain
- * table (t_l <= 40 ms) at the finest step used (dt = 0.05 ms -> 800
- * samples), and 20 ms at dt = 0.02 ms. */
-#define NMN_DELAY_MAX 1024
+/* Capacity in samples: 2048 covers the longest reflex delay in the gain
+ * table (t_l <= 40 ms) down to dt = 0.02 ms, and the 20 ms of the shipped
+ * gains down to dt = 0.01 ms (the step-size study goes to 15.6 us). */
+#define NMN_DELAY_MAX 2048
 
 typedef struct nmn_delay {
   double buf[NMN_DELAY_MAX]; /* only the first n entries are used */
