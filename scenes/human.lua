@@ -43,7 +43,9 @@ end
 
 return {
   name = "human",
-  dt = 0.0005,   -- s; see README "Step size" for the halving study
+  -- s: the step at which halving changes every NMS-ref metric by < 1 %
+  -- (README "Step size"; scripts/dt_ladder.lua)
+  dt = 0.000125,
   gravity = 9.81,
   -- pin joints (3 ODE rows each) plus an exact projection onto the sagittal
   -- plane after every step; joint_rows = "hinge" with planar_joints = true
@@ -60,7 +62,10 @@ return {
   },
   -- Geyer's ground (4 in geyer2010.md): stiffnesses default to M g / 0.01 m and
   -- M g / 0.1 m; realised implicitly through ODE rows (see engine/sim.c).
-  ground = { model = "geyer", integration = "implicit" },
+  -- friction = "dragged": his sticking spring-damper bounded by mu_slide F_n,
+  -- the anchor dragged when the bound is reached; Geyer's stick/slide latch
+  -- ("latch") makes fixed-step results depend on the step (README "Step size").
+  ground = { model = "geyer", integration = "implicit", friction = "dragged" },
   limits = { k = 0.3 * 180 / math.pi, w_max = math.pi / 180 },
   fall = { joint_ranges = true, com_min_y = 0.5, trunk = "hat" },
   -- 2.4 [CI]: left leg in stance, foot flat with the ball at the origin,

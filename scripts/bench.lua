@@ -18,7 +18,7 @@ if what == "passive" then
   print(("passive_cpu_s_per_10s: %.3f"):format(c))
 elseif what == "nms_ref" then
   local W = nms.walker_lua
-  local sim = W.build({ gains = "seed_ref", dt = nms.params.dt })
+  local sim = W.build({ dt = nms.params.dt })
   local r, c = rtf(sim, 10)
   local st = sim:status()
   print(("nms_ref_rtf: %.1f"):format(r))
@@ -26,11 +26,13 @@ elseif what == "nms_ref" then
   print(("nms_ref_dt_s: %g"):format(sim:dt()))
   print(("nms_ref_walked: %s"):format(st == "running" and "true" or "false"))
   print(("nms_ref_rss_mb: %.1f"):format(core.maxrss_mb()))
-elseif what == "nms_ref_1ms" then
-  -- the same run at a 1 ms step (3-4 % off the 0.5 ms peak powers; README)
-  local sim = nms.walker_lua.build({ gains = "seed_ref", dt = 0.001 })
-  local r = rtf(sim, 10)
-  print(("nms_ref_rtf_1ms: %.1f"):format(r))
+elseif what == "nms_ref_coarse" then
+  -- the same run at coarser steps (not converged: README "Step size")
+  for _, dt in ipairs({ 0.00025, 0.0005, 0.001 }) do
+    local sim = nms.walker_lua.build({ dt = dt })
+    local r = rtf(sim, 10)
+    print(("nms_ref_rtf_%gms: %.1f"):format(dt * 1e3, r))
+  end
 elseif what == "render" then
   if nms.render and nms.render.bench_fps then
     print(("render_fps: %.1f"):format(nms.render.bench_fps(640, 480, 300)))

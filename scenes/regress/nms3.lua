@@ -7,15 +7,14 @@ return {
   description = "NMS-3: GAS and SOL MTUs replaced by springs (paper springs, 10 s)",
   expected = {
     metrics = {
-      fall_time_s = { 2.858, 0.02 },
-      n_steps = { 5, 0 },
+      fall_time_s = { 3.574125, 0.02 },
+      n_steps = { 6, 0 },
     },
-    state_hash = "f039acaa1db3b2e8",
+    state_hash = "e1201abb2567c845",
     walked = false,
   },
   name = "nms3",
   run = {
-    dt = 0.0005,
     duration = 10,
     gains = "seed_ref",
     springs = "paper",

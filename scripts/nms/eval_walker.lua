@@ -1,7 +1,7 @@
 -- A walking evaluation for scripts/bench_optimize.lua (-D eval=nms.eval_walker):
 -- one 10 s NMS-ref run scored by the seed's cost, at gains within +-5 % of
--- the seed's NMS-ref set, so every evaluation walks and costs the same work.
-local seed = nms.reflex.resolve((nms.muscles.gains("seed_ref")))
+-- the default NMS-ref set, so every evaluation walks and costs the same work.
+local seed = nms.reflex.resolve((nms.muscles.gains(nms.walker.DEFAULT_GAINS)))
 local names = { "k_phi", "G_HAMHFL", "G_GAS", "G_TA", "G_VAS", "G_SOLTA", "G_SOL", "G_HFL", "G_HAM", "G_GLU" }
 local params = {}
 for _, n in ipairs(names) do

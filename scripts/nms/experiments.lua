@@ -228,7 +228,7 @@ function E.springs(opts)
     local path = opts.springs_json or E.SPRING_FIT_JSON
     if file_exists(path) then
       local ok, j = pcall(nms.read_json, path)
-      local dt = opts.dt or 0.0005
+      local dt = opts.dt or nms.scene("human").dt
       if ok and type(j) == "table" and j.gains == (opts.gains or E.DEFAULT_GAINS) and j.springs
         and type(j.dt_s) == "number" and math.abs(j.dt_s - dt) < 1e-12 then
         fit = j
@@ -1022,7 +1022,7 @@ E.REGRESS_DEFAULTS = {
 function E.regress_default(d, gains)
   return { name = d.name, runner = "experiment", config = d.config,
     description = by[d.config].name .. ": " .. by[d.config].text .. (d.config == "ref" and " (10 s)" or " (paper springs, 10 s)"),
-    run = { gains = gains or E.DEFAULT_GAINS, springs = "paper", duration = 10, dt = 0.0005 } }
+    run = { gains = gains or E.DEFAULT_GAINS, springs = "paper", duration = 10 } }
 end
 
 function E.regress_scene_text(scene)

@@ -13,7 +13,7 @@
 --   R.stride_metrics(s, opts)           mean metrics over the complete strides
 --   R.drift(s, window)                  max |mean x(window k+1) - mean x(window k)|
 --   R.source_run(fit) -> sim            the human NMS run the CPG patterns come from,
---                                       fit = {source = "nms3"|"nms_ref", gains =, duration_s =}
+--                                       fit = {source = "nms3"|"nms_ref", gains =, duration_s =, dt_s =, friction =}
 --                                       (scenes/robot.lua's robot.cpg_fit), run and recorded
 --   R.toe_off_pct(s, side, hs)          mean toe-off (% of the stride) over the strides hs
 local R = {}
@@ -219,7 +219,10 @@ function R.source_run(fit)
   elseif source ~= "nms_ref" then
     error("robot.source_run: source " .. tostring(source) .. ": must be nms_ref or nms3", 2)
   end
-  local sim = nms.walker_lua.build({ gains = fit.gains, muscles = muscles })
+  -- the engine settings the patterns were fitted with (scenes/robot.lua CPG_FIT)
+  local over = { dt = fit.dt_s }
+  if fit.friction then over.ground = { friction = fit.friction } end
+  local sim = nms.walker_lua.build({ gains = fit.gains, muscles = muscles, scene_overrides = over })
   nms.walker_lua.record(sim)
   sim:run(fit.duration_s)
   local status = sim:status()

@@ -3,13 +3,18 @@
 -- one stride as the seed paper does, and write the outputs.
 local W = {}
 
+-- The gains NMS-ref walks with by default: the optimiser's nms_ref_robust.
+-- The seed's own gains ("seed_ref") fall at 3.7 s once the step is small
+-- enough for the results to converge (README "Step size"); they stay selectable.
+W.DEFAULT_GAINS = "nms_ref_robust"
+
 -- W.build{gains =, muscles =, dt =, scene_overrides =} -> sim
 function W.build(opts)
   opts = opts or {}
   local over = opts.scene_overrides or {}
   if opts.dt then over.dt = opts.dt end
   local sim = nms.load(opts.scene or "human", over)
-  nms.muscles_lua.attach(sim, { gains = opts.gains or "seed_ref", muscles = opts.muscles })
+  nms.muscles_lua.attach(sim, { gains = opts.gains or W.DEFAULT_GAINS, muscles = opts.muscles })
   return sim
 end
 

@@ -34,7 +34,7 @@ T.check("default output folder is out/<scenario>", out:find("out=out/params", 1,
 
 -- the interactive prompt reads Lua lines and prints values
 rc, out = T.sh("printf 'sim = nms.load(\"human\")\\nsim:step(10)\\nsim:time()\\n' | " .. bin .. " -i")
-T.check("nms -i evaluates lines and prints values", rc == 0 and out:find("0.005", 1, true) ~= nil, out)
+T.check("nms -i evaluates lines and prints values", rc == 0 and out:find("0.00125", 1, true) ~= nil, out)
 local pre = dir .. "/pre.lua"
 nms.write_file(pre, "answer = 6 * 7\n")
 rc, out = T.sh("printf 'answer\\n' | " .. bin .. " -i " .. pre)

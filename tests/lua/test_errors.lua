@@ -68,7 +68,7 @@ T.check("-D key=value: runs", rc == 0 and out:find("ran", 1, true) ~= nil, out)
 
 -- an output written before a crash stays intact
 p = script("crash_after_write.lua",
-  "local sim = nms.load('human')\nsim:record()\nsim:run(0.05)\nnms.write_outputs(sim)\n"
+  "local sim = nms.load('human', { dt = 0.0005 })\nsim:record()\nsim:run(0.05)\nnms.write_outputs(sim)\n"
   .. "sim:run(0.05)\nerror('boom after writing')\n")
 rc, out = run(p)
 expect("crash after writing", rc, out, "boom after writing", "crash_after_write.lua:6:")

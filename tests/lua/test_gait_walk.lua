@@ -1,4 +1,4 @@
--- slow: a 10 s walk of the seed gains (~1 s of CPU); skipped with NMS_QUICK=1.
+-- slow: a 10 s walk of the default gains (~1 s of CPU); skipped with NMS_QUICK=1.
 -- nms.gait on a real recording: the sixth-step metrics are finite and
 -- physically plausible, the two metabolic paths agree, the cycle and the
 -- GAS/SOL spring fits are sane.
@@ -8,8 +8,8 @@ T.check("nms.gait_lua is loaded by the library", type(gait) == "table" and gait.
 gait = gait or require("nms.gait")
 
 local sim = nms.load("human")
-nms.muscles_lua.attach(sim, { gains = "seed_ref" })
-sim:record({ every = 2 })
+nms.muscles_lua.attach(sim, { gains = nms.walker.DEFAULT_GAINS })
+sim:record({ every = 8 })
 sim:run(10)
 local s = sim:series()
 
