@@ -66,7 +66,10 @@ return {
   -- the anchor dragged when the bound is reached; Geyer's stick/slide latch
   -- ("latch") makes fixed-step results depend on the step (README "Step size").
   ground = { model = "geyer", integration = "implicit", friction = "dragged" },
-  limits = { k = 0.3 * 180 / math.pi, w_max = math.pi / 180 },
+  -- soft stops: Geyer's law with its damping as an implicit ODE motor row
+  -- ("motor"), the setting at which all four paper configurations converge
+  -- in dt (README "Step size"); "clamp" and "law" stay selectable
+  limits = { k = 0.3 * 180 / math.pi, w_max = math.pi / 180, damping = "motor" },
   fall = { joint_ranges = true, com_min_y = 0.5, trunk = "hat" },
   -- 2.4 [CI]: left leg in stance, foot flat with the ball at the origin,
   -- everything moving forward at 1.3 m/s

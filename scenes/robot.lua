@@ -123,14 +123,15 @@ end
 -- Scaling to the robot: `amp` multiplies the harmonic part (HIP_AMP, KNEE_AMP),
 -- `offset_deg` is the NMS-3 mean plus a shift (HIP_SHIFT, KNEE_SHIFT).
 -- The source run used the engine settings of its time, recorded here so the
--- fit stays reproducible: dt 0.5 ms and Geyer's stick/slide latch. The human
--- scene's converged defaults (0.125 ms, dragged friction) give an NMS-3 whose
--- refit moves these coefficients by up to 0.65 deg; with the scaling below
+-- fit stays reproducible: dt 0.5 ms, Geyer's stick/slide latch, clamped
+-- soft-stop damping. The human scene's converged defaults (0.125 ms, dragged
+-- friction, motor stops) give an NMS-3 whose refit moves these coefficients
+-- by up to 0.65 deg; with the scaling below
 -- unchanged the robot then no longer walks (Froude 0.001 in 60 s), so the
 -- patterns stay those of the recorded run until the scaling is re-tuned.
 local CPG_FIT = { source = "nms3", gains = "nms_ref_robust", duration_s = 30, t_min_s = 10, harmonics = 6,
-  dt_s = 0.0005, friction = "latch",
-  text = "NMS-3 (gains nms_ref_robust, the paper's springs, dt 0.5 ms, latch friction), 30 s run, "
+  scene_overrides = { dt = 0.0005, ground = { friction = "latch" }, limits = { damping = "clamp" } },
+  text = "NMS-3 (gains nms_ref_robust, the paper's springs, dt 0.5 ms, latch friction, clamped stops), 30 s run, "
     .. "mean of 14 left strides after 10 s" }
 local NMS_HIP = { offset_deg = 164.894, a = { -22.541, 9.479, -0.573, -0.147, -0.391, -0.101 },
                   b = { 6.432, 2.824, -3.543, 0.278, -0.175, 0.834 } }

@@ -28,7 +28,7 @@ local t_min = nms.param("t_min", d.t_min_s)
 local gains = nms.param("gains", d.gains)
 
 local sim = R.source_run({ source = source, gains = gains, duration_s = duration,
-  dt_s = nms.param("dt", d.dt_s), friction = nms.param("friction", d.friction) })
+  scene_overrides = d.scene_overrides })
 local s = sim:series()
 local cols = { "hip_angle_l_deg", "knee_angle_l_deg", "ankle_angle_l_deg" }
 local avg = R.phase_average(s, "l", cols, { n = 200, t_min = t_min })

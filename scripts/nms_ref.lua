@@ -1,7 +1,7 @@
 -- NMS-ref: the Geyer & Herr 2010 reflex walker from the initial state of
 -- geyer2010.md 2.4 at 1.3 m/s, with the optimiser's gains nms_ref_robust
 -- (scenes/gains/nms_ref_robust.lua says how they were found); the seed
--- paper's gains are -D gains=seed_ref (they fall at 3.7 s at the converged step).
+-- paper's gains are -D gains=seed_ref (they fall at 3.4 s at the converged step).
 --   nms run scripts/nms_ref.lua [-D duration=10] [-D frames=0|1] [-D gains=nms_ref_robust]
 --                               [-D dt=0.000125] [-D step=6]
 local W = nms.walker_lua

@@ -7,10 +7,10 @@ return {
   description = "NMS-3: GAS and SOL MTUs replaced by springs (paper springs, 10 s)",
   expected = {
     metrics = {
-      fall_time_s = { 3.574125, 0.02 },
-      n_steps = { 6, 0 },
+      fall_time_s = { 4.567875, 0.02 },
+      n_steps = { 8, 0 },
     },
-    state_hash = "e1201abb2567c845",
+    state_hash = "e82fbe3d45a57653",
     walked = false,
   },
   name = "nms3",

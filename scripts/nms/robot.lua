@@ -13,7 +13,7 @@
 --   R.stride_metrics(s, opts)           mean metrics over the complete strides
 --   R.drift(s, window)                  max |mean x(window k+1) - mean x(window k)|
 --   R.source_run(fit) -> sim            the human NMS run the CPG patterns come from,
---                                       fit = {source = "nms3"|"nms_ref", gains =, duration_s =, dt_s =, friction =}
+--                                       fit = {source = "nms3"|"nms_ref", gains =, duration_s =, scene_overrides =}
 --                                       (scenes/robot.lua's robot.cpg_fit), run and recorded
 --   R.toe_off_pct(s, side, hs)          mean toe-off (% of the stride) over the strides hs
 local R = {}
@@ -220,9 +220,7 @@ function R.source_run(fit)
     error("robot.source_run: source " .. tostring(source) .. ": must be nms_ref or nms3", 2)
   end
   -- the engine settings the patterns were fitted with (scenes/robot.lua CPG_FIT)
-  local over = { dt = fit.dt_s }
-  if fit.friction then over.ground = { friction = fit.friction } end
-  local sim = nms.walker_lua.build({ gains = fit.gains, muscles = muscles, scene_overrides = over })
+  local sim = nms.walker_lua.build({ gains = fit.gains, muscles = muscles, scene_overrides = fit.scene_overrides })
   nms.walker_lua.record(sim)
   sim:run(fit.duration_s)
   local status = sim:status()

@@ -4,7 +4,7 @@
 local W = {}
 
 -- The gains NMS-ref walks with by default: the optimiser's nms_ref_robust.
--- The seed's own gains ("seed_ref") fall at 3.7 s once the step is small
+-- The seed's own gains ("seed_ref") fall at 3.4 s once the step is small
 -- enough for the results to converge (README "Step size"); they stay selectable.
 W.DEFAULT_GAINS = "nms_ref_robust"
 

@@ -3,7 +3,7 @@
 -- (issue 5 item 7). The bands are wide where this engine's gait differs from
 -- the paper's for reasons the README explains; the exact values and the
 -- state hash are pinned by test_regress.lua. The seed's own gains fall at
--- 3.65 s at the default step: that is pinned too.
+-- 3.42 s at the default step: that is pinned too.
 local T = require("nms.test")
 local W = nms.walker
 local gait = nms.gait
@@ -12,9 +12,9 @@ local summary = W.run({ duration = 10, out = nms.out_dir })
 T.check("NMS-ref walks 10 s", summary.walked, tostring(summary.fall_reason))
 local m = summary.metrics
 local p = gait.paper["NMS-ref"]
--- {metric, paper value, relative band}. Measured (dt 0.125 ms): v 1.28,
--- stride 1.08, DF 0.63, 4.95 W/kg, dE+ 21.9, dE- -22.7, Pmax 207, Pmin -96,
--- PPA 2.15. The ankle absorbs twice the paper's work in early stance
+-- {metric, paper value, relative band}. Measured (dt 0.125 ms): v 1.27,
+-- stride 1.08, DF 0.63, 4.95 W/kg, dE+ 22.0, dE- -22.8, Pmax 207, Pmin -98,
+-- PPA 2.10. The ankle absorbs twice the paper's work in early stance
 -- (README "NMS-ref against the paper"), hence the wide dE- and Pmin bands.
 local bands = {
   { "v_hat_mps", 1.3, 0.05 }, { "stride_time_s", 1.2, 0.15 }, { "duty_factor", 0.6, 0.10 },
