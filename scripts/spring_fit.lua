@@ -6,7 +6,7 @@
 -- stride (step 14; the ref is still speeding up at step 6). springs=fit in
 -- the other scripts uses the steady one: k rounded, l0 = the line's zero.
 --   build/nms run scripts/spring_fit.lua [-D gains=seed_ref] [-D step=6]
---       [-D steady_step=14] [-D duration=10] [-D dt=0.0005]
+--       [-D steady_step=14] [-D duration=10] [-D dt=0.000125]
 -- writes out/spring_fit/springs.json (and summary.json)
 local E = require("nms.experiments")
 local o = E.options()

@@ -3,7 +3,7 @@
 -- joint, every step. Writes timeseries.csv and summary.json; the summary's
 -- metrics say how far the centre of mass moved.
 --
---   nms run scripts/stand.lua [-D duration=5] [-D dt=0.0005] [-D kp=3000] [-D kd=40]
+--   nms run scripts/stand.lua [-D duration=5] [-D dt=0.000125] [-D kp=3000] [-D kd=40]
 --                             [-D kd_ankle=10]
 --
 -- Run in-process with dofile(), it returns {sim = ..., summary = ...}.

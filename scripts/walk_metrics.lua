@@ -1,11 +1,12 @@
--- Demo: walk the seed gains 10 s, analyse the paper's sixth step with
--- nms.gait and print ours beside the paper's NMS-ref values.
+-- Demo: walk the default gains (-D gains=seed_ref for the seed's) 10 s,
+-- analyse the paper's sixth step with nms.gait and print ours beside the
+-- paper's NMS-ref values.
 --   build/nms run scripts/walk_metrics.lua [-D duration=10] [-D step=6] [-D side=l|r]
---     [-D dt=0.0005] [-D every=2] [-D cycle=1 (writes cycle.csv to the output folder)]
+--     [-D dt=0.000125] [-D every=8] [-D cycle=1 (writes cycle.csv to the output folder)]
 local gait = nms.gait_lua or require("nms.gait")
-local sim = nms.load("human", { dt = nms.param("dt", 0.0005) })
-nms.muscles_lua.attach(sim, { gains = nms.param("gains", "seed_ref") })
-sim:record({ every = nms.param("every", 2) })
+local sim = nms.load("human", { dt = nms.params.dt })
+nms.muscles_lua.attach(sim, { gains = nms.param("gains", nms.walker.DEFAULT_GAINS) })
+sim:record({ every = nms.param("every", math.max(1, math.floor(0.001 / sim:dt() + 0.5))) })
 sim:run(nms.param("duration", 10))
 print(("run: t = %.3f s, status %s"):format(sim:time(), tostring(sim:status())))
 local s = sim:series()
