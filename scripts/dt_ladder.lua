@@ -11,7 +11,8 @@ local gains = nms.param("gains", "nms_ref_robust")
 local duration = nms.param("duration", 40)
 local step, steady, navg = nms.param("step", 6), nms.param("steady", 14), nms.param("average", 10)
 local KEYS = { "v_hat_mps", "stride_time_s", "duty_factor", "metabolic_w_per_kg", "ankle_e_pos_J",
-  "ankle_e_neg_J", "ankle_p_max_W", "ankle_p_min_W", "ankle_ppa", "apo_onset_pct", "toe_off_pct" }
+  "ankle_e_neg_J", "ankle_p_max_W", "ankle_p_min_W", "ankle_ppa", "ankle_p_min_stance_W", "ankle_ppa_stance",
+  "apo_onset_pct", "toe_off_pct" }
 
 local over = {}
 local ld = nms.param("limit_damping", nil)

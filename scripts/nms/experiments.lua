@@ -465,6 +465,9 @@ end
 E.TABLE_ROWS = {}
 for _, r in ipairs(gait.ROWS) do E.TABLE_ROWS[#E.TABLE_ROWS + 1] = r end
 E.TABLE_ROWS[#E.TABLE_ROWS + 1] = { key = "ankle_double_hump", name = "double hump", unit = "0/1" }
+-- Pmin over the stance only (see nms.gait): the NMS-2/3 stride minimum is a swing-phase stop impact
+E.TABLE_ROWS[#E.TABLE_ROWS + 1] = { key = "ankle_p_min_stance_W", name = "P_min stance", unit = "W" }
+E.TABLE_ROWS[#E.TABLE_ROWS + 1] = { key = "ankle_ppa_stance", name = "P_PA stance", unit = "-" }
 
 -- E.table_markdown(results) where results = {ref = r, nms1 = r, ...} (any may be missing)
 function E.table_markdown(results)

@@ -55,6 +55,10 @@
 --   ankle_e_pos_stance_J, ankle_e_neg_stance_J  the same integrals over the
 --                       stance only (the table caption says "for stance
 --                       phase" but "over one stride"; the stride is the default)
+--   ankle_p_min_stance_W, ankle_ppa_stance  Pmin and |Pmax / Pmin| with Pmin
+--                       taken over the stance only (a foot that swings into
+--                       its stop after a spring lets go makes the stride's
+--                       minimum a swing-phase impact)
 --   ankle_double_hump   1 when M.double_hump finds two push-off maxima, else 0
 --
 -- Percent of stride everywhere = 100 (t - t_start) / (t_end - t_start).
@@ -338,6 +342,12 @@ function M.metrics(s, stride, opts)
     end
     m.ankle_p_max_W, m.ankle_p_min_W = p[imax], p[imin]
     m.ankle_ppa = (p[imin] ~= 0) and math.abs(p[imax] / p[imin]) or math.huge
+    if toi then
+      local js = i0
+      for i = i0, toi do if p[i] < p[js] then js = i end end
+      m.ankle_p_min_stance_W = p[js]
+      m.ankle_ppa_stance = (p[js] ~= 0) and math.abs(p[imax] / p[js]) or math.huge
+    end
     m.ankle_peak_pct = pct(t[imax])
     m.ankle_p_min_pct = pct(t[imin])
     if p[imax] > 0 then
