@@ -103,6 +103,18 @@ T.near("ankle e_tot = 0", m.ankle_e_tot_J, 0, 1e-6)
 T.near("ankle P_max = A", m.ankle_p_max_W, A, 1e-6)
 T.near("ankle P_min = -A", m.ankle_p_min_W, -A, 1e-6)
 T.near("ankle PPA = 1", m.ankle_ppa, 1, 1e-6)
+T.near("stance-only P_min = -A (min at 25 %, toe-off at 60 %)", m.ankle_p_min_stance_W, -A, 1e-6)
+do -- a swing-phase spike of -3 A at 80 % sets the stride's Pmin, not the stance's
+  local s3 = series()
+  local col = s3["ankle_power_" .. st.side .. "_W"]
+  local ispike = st.i0 + math.floor(0.8 * (st.i1 - st.i0))
+  col[ispike] = -3 * A
+  local m3 = gait.metrics(s3, st)
+  T.near("spike: stride P_min = -3 A", m3.ankle_p_min_W, -3 * A, 1e-9)
+  T.near("spike: stride PPA = 1/3", m3.ankle_ppa, 1 / 3, 1e-6)
+  T.near("spike: stance P_min stays -A", m3.ankle_p_min_stance_W, -A, 1e-6)
+  T.near("spike: stance PPA stays 1", m3.ankle_ppa_stance, 1, 1e-6)
+end
 T.near("ankle peak at 75 %", m.ankle_peak_pct, 75, 1e-6)
 T.near("APO onset = zero crossing at 50 %", m.apo_onset_pct, 50, 0.1)
 -- P > 5 % A first where sin > 0.05: asin(0.05)/(2 pi) of the stride after 50 %
