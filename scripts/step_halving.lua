@@ -4,6 +4,7 @@
 -- Writes halving.json to the output folder. dt defaults to the scene's.
 -- (scripts/dt_ladder.lua goes further down, to see convergence.)
 --   nms run scripts/step_halving.lua [-D gains=nms_ref_robust] [-D dt=0.000125] [-D duration=30]
+--                                    [-D config=NMS-ref|NMS-1|NMS-2|NMS-3]
 local W = nms.walker
 local dt = nms.param("dt", nms.scene("human").dt)
 local gains = nms.param("gains", W.DEFAULT_GAINS)
@@ -11,10 +12,18 @@ local duration = nms.param("duration", 30)
 local steps = { nms.param("step", 6), nms.param("steady", 14) }
 local navg = nms.param("average", 10) -- the steady figure: mean over this many strides
 local KEYS = { "v_hat_mps", "stride_time_s", "duty_factor", "metabolic_w_per_kg", "ankle_e_pos_J",
-  "ankle_e_neg_J", "ankle_e_tot_J", "ankle_p_max_W", "ankle_p_min_W", "ankle_ppa", "apo_onset_pct", "toe_off_pct" }
+  "ankle_e_neg_J", "ankle_e_tot_J", "ankle_p_max_W", "ankle_p_min_W", "ankle_ppa", "ankle_p_min_stance_W",
+  "ankle_ppa_stance", "apo_onset_pct", "toe_off_pct" }
+-- -D config=NMS-1|NMS-2|NMS-3: the paper's spring replacements (default NMS-ref)
+local config = nms.param("config", "NMS-ref")
+local muscles, known = nil, false
+for _, c in ipairs(W.configs()) do
+  if c.name == config then muscles, known = c.muscles, true end
+end
+if not known then error(("-D config=%s: must be NMS-ref, NMS-1, NMS-2 or NMS-3"):format(config), 0) end
 
 local function run(h)
-  local sim = W.build({ gains = gains, dt = h })
+  local sim = W.build({ gains = gains, dt = h, muscles = muscles })
   W.record(sim)
   sim:run(duration)
   local out = {}
@@ -35,7 +44,7 @@ end
 
 local a, sa = run(dt)
 local b, sb = run(dt / 2)
-local result = { dt_s = dt, gains = gains, walked = { sa == "running", sb == "running" }, strides = {} }
+local result = { dt_s = dt, config = config, gains = gains, walked = { sa == "running", sb == "running" }, strides = {} }
 print(("%-20s %8s %12s %12s %9s"):format("metric", "stride", ("dt=%g"):format(dt), ("dt=%g"):format(dt / 2), "change"))
 for _, st in ipairs(steps) do
   local rows = {}
