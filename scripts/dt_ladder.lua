@@ -7,7 +7,7 @@
 local W = nms.walker
 local dt0 = nms.param("dt", 0.0005)
 local levels = nms.param("levels", 4)
-local gains = nms.param("gains", "nms_ref_robust")
+local gains = nms.param("gains", W.DEFAULT_GAINS)
 local duration = nms.param("duration", 40)
 local step, steady, navg = nms.param("step", 6), nms.param("steady", 14), nms.param("average", 10)
 local KEYS = { "v_hat_mps", "stride_time_s", "duty_factor", "metabolic_w_per_kg", "ankle_e_pos_J",
@@ -34,8 +34,7 @@ local function copy(t) local r = {} for k, v in pairs(t) do r[k] = v end return 
 
 -- -D config=NMS-1|NMS-2|NMS-3: the paper's spring replacements (default NMS-ref)
 local config = nms.param("config", "NMS-ref")
-local muscles
-for _, c in ipairs(W.configs()) do if c.name == config then muscles = c.muscles end end
+local muscles = W.config_muscles(config, "-D config")
 
 local function run(h)
   local o = copy(over)
@@ -44,17 +43,8 @@ local function run(h)
   W.record(sim)
   sim:run(duration)
   local one = W.measure(sim, { step = step })
-  local mean, n = {}, 0
-  for k = 0, navg - 1 do
-    local m = W.measure(sim, { step = steady + 2 * k })
-    if m then
-      n = n + 1
-      for key, v in pairs(m) do if type(v) == "number" then mean[key] = (mean[key] or 0) + v end end
-    end
-  end
-  for key, v in pairs(mean) do mean[key] = v / n end
-  local st, t_fall = sim:status()
-  return { step = one, steady = n == navg and mean or nil, status = st, time = sim:time() }
+  local mean, n = W.measure_steady(sim, { from = steady, average = navg })
+  return { step = one, steady = n == navg and mean or nil, status = (sim:status()), time = sim:time() }
 end
 
 local res, dts = {}, {}

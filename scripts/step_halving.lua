@@ -16,11 +16,7 @@ local KEYS = { "v_hat_mps", "stride_time_s", "duty_factor", "metabolic_w_per_kg"
   "ankle_ppa_stance", "apo_onset_pct", "toe_off_pct" }
 -- -D config=NMS-1|NMS-2|NMS-3: the paper's spring replacements (default NMS-ref)
 local config = nms.param("config", "NMS-ref")
-local muscles, known = nil, false
-for _, c in ipairs(W.configs()) do
-  if c.name == config then muscles, known = c.muscles, true end
-end
-if not known then error(("-D config=%s: must be NMS-ref, NMS-1, NMS-2 or NMS-3"):format(config), 0) end
+local muscles = W.config_muscles(config, "-D config")
 
 local function run(h)
   local sim = W.build({ gains = gains, dt = h, muscles = muscles })
@@ -28,17 +24,7 @@ local function run(h)
   sim:run(duration)
   local out = {}
   out[steps[1]] = (W.measure(sim, { step = steps[1] }))
-  -- steady: the mean of navg strides of the same leg from the steady step on
-  local mean, n = {}, 0
-  for k = 0, navg - 1 do
-    local m = W.measure(sim, { step = steps[2] + 2 * k })
-    if m then
-      n = n + 1
-      for key, v in pairs(m) do if type(v) == "number" then mean[key] = (mean[key] or 0) + v end end
-    end
-  end
-  for key, v in pairs(mean) do mean[key] = v / n end
-  out[steps[2]] = n > 0 and mean or nil
+  out[steps[2]] = (W.measure_steady(sim, { from = steps[2], average = navg }))
   return out, sim:status()
 end
 

@@ -213,12 +213,9 @@ end
 -- after the third step, as scripts/nms3.lua does.
 function R.source_run(fit)
   local source = fit.source or "nms3"
-  local muscles = nil
-  if source == "nms3" then
-    muscles = { GAS = nms.muscles.spring("GAS"), SOL = nms.muscles.spring("SOL") }
-  elseif source ~= "nms_ref" then
-    error("robot.source_run: source " .. tostring(source) .. ": must be nms_ref or nms3", 2)
-  end
+  local config = ({ nms3 = "NMS-3", nms_ref = "NMS-ref" })[source]
+  if not config then error("robot.source_run: source " .. tostring(source) .. ": must be nms_ref or nms3", 2) end
+  local muscles = nms.walker_lua.config_muscles(config)
   -- the engine settings the patterns were fitted with (scenes/robot.lua CPG_FIT)
   local sim = nms.walker_lua.build({ gains = fit.gains, muscles = muscles, scene_overrides = fit.scene_overrides })
   nms.walker_lua.record(sim)

@@ -34,6 +34,25 @@ function W.measure(sim, opts)
   return m, stride, s
 end
 
+-- The steady gait: the mean of each numeric metric over `average` strides of
+-- one leg from step `from` on (steps from, from + 2, ...). Returns the mean
+-- (nil when no stride was found) and how many strides went into it.
+function W.measure_steady(sim, opts)
+  opts = opts or {}
+  local from, navg = opts.from or 14, opts.average or 10
+  local mean, n = {}, 0
+  for k = 0, navg - 1 do
+    local m = W.measure(sim, { step = from + 2 * k })
+    if m then
+      n = n + 1
+      for key, v in pairs(m) do if type(v) == "number" then mean[key] = (mean[key] or 0) + v end end
+    end
+  end
+  if n == 0 then return nil, 0 end
+  for key, v in pairs(mean) do mean[key] = v / n end
+  return mean, n
+end
+
 -- W.run{name =, gains =, muscles =, duration = 10, dt =, frames = bool,
 --       step = 6, out = dir, quiet = bool} -> summary table
 function W.run(opts)
@@ -93,6 +112,15 @@ end
 -- The early stops of the seed's optimisation: CoM below 1 m, the trunk moving
 -- backwards, a joint out of its range.
 W.SEED_FALL = { com_min_y = 1.0, hat_vx_min = 0, joint_ranges = true }
+
+-- The muscles option of a configuration of the paper by name ("NMS-ref",
+-- "NMS-1", "NMS-2", "NMS-3"); an unknown name is an error naming the flag.
+function W.config_muscles(name, flag)
+  for _, c in ipairs(W.configs()) do
+    if c.name == name then return c.muscles end
+  end
+  error(("%s=%s: must be NMS-ref, NMS-1, NMS-2 or NMS-3"):format(flag or "config", tostring(name)), 2)
+end
 
 -- The configurations of the paper, by their spring replacements.
 function W.configs()
