@@ -450,13 +450,13 @@ static void geyer_contacts(nms_sim *s) {
     nms_ground_probe(&m->ground, p, &depth, n, t, &sc);
     double vn = v[0] * n[0] + v[1] * n[1];           /* + = leaving the ground */
     int implicit = m->ground.integration != NMS_INTEGRATE_EXPLICIT;
+    int dragged = m->ground.friction == NMS_FRICTION_DRAGGED;
+    /* dragged friction: a point arriving this step is anchored where it is now */
+    if (dragged && !cs->in_contact) cs->anchor = sc;
     /* explicit forces act only in contact; implicit rows also for points
      * within reach of the ground this step (speculative contact: the solver
      * gives them zero force unless they arrive), so a point resting at the
      * surface does not chatter in and out of contact from step to step */
-    int dragged = m->ground.friction == NMS_FRICTION_DRAGGED;
-    /* dragged friction: a point arriving this step is anchored where it is now */
-    if (dragged && !cs->in_contact) cs->anchor = sc;
     if (!cs->in_contact && (!implicit || depth < -(0.001 + fabs(vn) * h))) continue;
     double vt = v[0] * t[0] + v[1] * t[1] + vb;       /* relative to the belt (moving -x) */
     double dx = sc - cs->anchor;
