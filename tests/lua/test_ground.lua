@@ -67,10 +67,20 @@ end
 -- loaded at the bound when the sled stops, so it springs back (at most
 -- mu F_n / k_x = 8 cm for this sled; measured 9 mm); the latch re-anchors
 -- at the stop and stays put.
-local function launched(fr)
-  local sc = sled({ model = "geyer", friction = fr }, { 0, -0.0123 })
-  sc.dt, sc.initial.vx = 0.000125, 1.0
+local function launched(fr, integration, dt)
+  local sc = sled({ model = "geyer", friction = fr, integration = integration }, { 0, -0.0123 })
+  sc.dt, sc.initial.vx = dt or 0.000125, 1.0
   return nms.load(sc)
+end
+do -- the dragged anchor applied as explicit forces (0.05 ms, as explicit contact needs)
+  local sim = launched("dragged", "explicit", 0.00005)
+  local x0 = sim:segment("sled").x
+  sim:run(0.05)
+  T.near("dragged, explicit: decelerates at mu_slide g", sim:segment("sled").vx, 1 - 0.8 * 9.81 * 0.05, 0.01)
+  local xmax = x0
+  sim:on_step(function(s) xmax = math.max(xmax, s:segment("sled").x) end, 1)
+  sim:run(0.25)
+  T.near("dragged, explicit: stops after 6.37 cm", xmax - x0, 1 / (2 * 0.8 * 9.81), 0.004)
 end
 for _, fr in ipairs({ "dragged", "latch" }) do
   local sim = launched(fr)
