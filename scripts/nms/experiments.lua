@@ -17,17 +17,17 @@
 -- metrics_error saying why. E.findings says "did not hold" for every finding
 -- that needs a configuration that fell.
 local E = {}
+local W = nms.walker_lua or require("nms.walker")
 
--- The gain set every script uses unless -D gains= says otherwise. Change it
--- here when the re-optimised set (e.g. "nms_ref_opt") becomes the reference.
-E.DEFAULT_GAINS = "nms_ref_robust"
+-- The gain set every script uses unless -D gains= says otherwise: the
+-- walker's (scripts/nms/walker.lua W.DEFAULT_GAINS, the one place to change it).
+E.DEFAULT_GAINS = W.DEFAULT_GAINS
 E.DEFAULT_SPRINGS = "paper"   -- "paper" | "fit"
 E.STEADY_STEP = 14            -- the steady stride for the spring fit (ref settles by step ~12)
 E.AFTER_STEPS = 3             -- the paper: springs on after the third step
 E.SPRING_FIT_JSON = "out/spring_fit/springs.json"
 E.MIN_STRIDE_S = 0.4          -- shorter analysed "strides" (contact flicker in a fall) give no metrics
 
-local W = nms.walker_lua or require("nms.walker")
 local gait = nms.gait_lua or require("nms.gait")
 local muscles = nms.muscles_lua or require("nms.muscles")
 
