@@ -23,6 +23,18 @@ TEST_OBJ := $(TEST_SRC:%.c=$(BUILD)/%.o)
 
 all: $(BUILD)/nms $(BUILD)/nms_test
 
+# The compiler flags come from pkg-config when make reads this file, so a
+# target that installs the packages (deps) must build in a second make that
+# reads it afresh: demo, test, bench and paper run "$(MAKE) all" after deps.
+# A plain "make" on a machine without the packages stops here, naming them.
+PKG_MISSING := $(shell for p in $(PKGS); do pkg-config --exists $$p 2>/dev/null || printf '%s ' $$p; done)
+BUILD_GOALS := $(filter-out deps clean demo test bench paper check-asan,$(or $(MAKECMDGOALS),all))
+ifneq ($(strip $(PKG_MISSING)),)
+ifneq ($(BUILD_GOALS),)
+$(error pkg-config finds no $(strip $(PKG_MISSING)): run "make deps" (as root it installs them), or "make demo" / "make test", which do it first)
+endif
+endif
+
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  CC      $<")
@@ -43,16 +55,22 @@ $(BUILD)/nms_test: $(TEST_OBJ) $(BUILD)/libnms.a
 deps:
 	$(Q)sh tools/deps.sh
 
-test: deps all
+SUBMAKE = $(MAKE) --no-print-directory BUILD=$(BUILD) all
+
+test: deps
+	$(Q)$(SUBMAKE)
 	$(Q)sh tests/run.sh $(BUILD)
 
-demo: deps all
+demo: deps
+	$(Q)$(SUBMAKE)
 	$(Q)sh tools/demo.sh $(BUILD)
 
-bench: deps all
+bench: deps
+	$(Q)$(SUBMAKE)
 	$(Q)sh tools/bench.sh $(BUILD)
 
-paper: deps all
+paper: deps
+	$(Q)$(SUBMAKE)
 	$(Q)$(BUILD)/nms run scripts/paper.lua
 	$(Q)$(BUILD)/nms run scripts/robot.lua
 
@@ -69,7 +87,7 @@ paper: deps all
 # the flags the objects were built with; a change rebuilds everything.
 ASAN_SAN := -fsanitize=address,undefined,float-cast-overflow
 ASAN_CFLAGS := -O1 -g $(ASAN_SAN) -fno-omit-frame-pointer
-check-asan:
+check-asan: deps
 	$(Q)if [ "$$(cat build/asan/.flags 2>/dev/null)" != "$(ASAN_CFLAGS)" ]; then \
 	  rm -rf build/asan && mkdir -p build/asan && echo "$(ASAN_CFLAGS)" > build/asan/.flags; fi
 	$(Q)$(MAKE) --no-print-directory BUILD=build/asan CFLAGS="$(ASAN_CFLAGS)" \
