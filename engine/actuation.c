@@ -161,7 +161,13 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
     nmn_sensors sn;
     memset(&sn, 0, sizeof sn);
     for (int l = 0; l < 2; l++) {
-      sn.load[l] = fy[l] > 0 ? fy[l] : 0;
+      int js = m->leg_sheet[l];
+      /* the sheet's signed spring force: [SL] filters the compression and
+       * rectifies after the filter and delay (nmn_reflex_step) */
+      if (a->load_sensor == NMS_LOAD_SHEET && js >= 0)
+        sn.load[l] = m->joint[js].sheet_k * k->sheet_x[js];
+      else
+        sn.load[l] = fy[l] > 0 ? fy[l] : 0;
       sn.contact[l] = any[l];
       for (int mu = 0; mu < 7; mu++) {
         sn.F[l][mu] = as->force[l][mu];

@@ -19,6 +19,11 @@ struct nms_sim;
 
 enum { NMS_MTU_HILL = 0, NMS_MTU_SPRING = 1, NMS_MTU_REMOVED = 2 };
 enum { NMS_ENGAGE_PAPER = 0, NMS_ENGAGE_ALWAYS = 1, NMS_ENGAGE_PREDICATE = 2 };
+/* What the reflexes' leg-load signal measures (geyer2010.md 7.3). */
+enum {
+  NMS_LOAD_GRF = 0,  /* the leg's vertical ground force, N ([NMM]) */
+  NMS_LOAD_SHEET = 1 /* the thigh sheet: k x, signed, N ([SL]: x / dTh_ref in m_HAT g) */
+};
 
 typedef struct nms_mtu_def {
   int present;                 /* the muscle exists on this leg */
@@ -54,6 +59,7 @@ typedef struct nms_actuation {
   nms_mtu_def mtu[2][NMM_MUSCLE_COUNT];
   int reflex;                  /* stimulation from the reflex layer (else fixed) */
   nmn_gains gains;
+  int load_sensor;             /* NMS_LOAD_GRF or NMS_LOAD_SHEET */
   int nservo;
   nms_servo_def servo[8];
   int cpg;

@@ -334,7 +334,7 @@ static int l_new(lua_State *L) {
   u->a = a;
   nms_actuation_default(a);
   static const char *const cfg_keys[] = {"muscles", "gains", "gains_source", "reflex", "servos",
-                                         "cables", "cpg", NULL};
+                                         "cables", "cpg", "load_sensor", NULL};
   nms_check_keys(L, 2, "actuation", cfg_keys);
   read_muscles(L, 2, a);
   lua_getfield(L, 2, "gains");
@@ -348,6 +348,15 @@ static int l_new(lua_State *L) {
   }
   lua_pop(L, 1);
   a->reflex = nms_field_bool(L, 2, "reflex", "reflex", a->muscles);
+  /* the leg-load sensor: the thigh sheets where the model has them ([SL]) */
+  int sheets = m->leg_sheet[0] >= 0 && m->leg_sheet[1] >= 0;
+  const char *ls = nms_field_string(L, 2, "load_sensor", "load_sensor", sheets ? "sheet" : "grf");
+  if (!strcmp(ls, "grf")) a->load_sensor = NMS_LOAD_GRF;
+  else if (!strcmp(ls, "sheet")) a->load_sensor = NMS_LOAD_SHEET;
+  else nms_scene_error(L, "load_sensor", "must be \"grf\" or \"sheet\" (got \"%s\")", ls);
+  if (a->load_sensor == NMS_LOAD_SHEET && !sheets)
+    nms_scene_error(L, "load_sensor", "\"sheet\" needs a sheet joint in each thigh (scene %s has none)",
+                    m->name);
   char err[200];
   if (nmn_gains_check(&a->gains, m->dt, err, sizeof err)) nms_scene_error(L, "gains", "%s", err);
   read_servos(L, 2, m, a);

@@ -138,6 +138,12 @@ static void std_columns(lua_State *L, lsim *s) {
              SIDE[cd->leg]);
     add_col(L, s, n);
   }
+  for (int l = 0; l < 2; l++) {
+    if (m->leg_sheet[l] < 0) continue;
+    snprintf(n, sizeof n, "sheet_x_%s_m", SIDE[l]), add_col(L, s, n);
+    snprintf(n, sizeof n, "sheet_v_%s_mps", SIDE[l]), add_col(L, s, n);
+    snprintf(n, sizeof n, "sheet_F_%s_N", SIDE[l]), add_col(L, s, n);
+  }
   s->nstd = s->rec.ncol;
 }
 
@@ -188,6 +194,13 @@ static void std_sample(lsim *s, double *row) {
     int t;
     nms_sim_contact_force(sim, c, f, &t);
     row[i++] = t;
+  }
+  for (int l = 0; l < 2; l++) {
+    int j = m->leg_sheet[l];
+    if (j < 0) continue;
+    row[i++] = k->sheet_x[j];
+    row[i++] = k->sheet_rate[j];
+    row[i++] = nms_sim_state(sim)->sheet_force[j];
   }
 }
 

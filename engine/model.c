@@ -26,8 +26,15 @@ void nms_model_finish(nms_model *m) {
   for (int i = 0; i < m->nseg; i++) m->total_mass += m->seg[i].mass;
   for (int l = 0; l < 2; l++)
     for (int k = 0; k < 3; k++) m->leg_joint[l][k] = -1;
+  m->leg_sheet[0] = m->leg_sheet[1] = -1;
   for (int j = 0; j < m->njoint; j++) {
     const nms_joint_def *jd = &m->joint[j];
+    if (jd->type == NMS_JOINT_SHEET) {
+      if (jd->leg >= 0) m->leg_sheet[jd->leg] = j;
+      m->joint_child_inertia[j] = 0;
+      m->joint_center[j] = 0; /* a locked relative angle of about 0 */
+      continue;
+    }
     if (jd->leg >= 0 && jd->kind >= 0) m->leg_joint[jd->leg][jd->kind] = j;
     /* the reduced inertia of the two segments about the pivot: the smallest
      * inertia the joint's relative rotation can have, so a damping torque

@@ -25,13 +25,24 @@ typedef struct nms_segment_def {
   nms_point_def points[NMS_MAX_POINTS];
 } nms_segment_def;
 
-/* A hinge about z. Its angle is offset + alpha_a - alpha_b (Geyer's inner
- * angles for ankle, knee and hip); a torque M > 0 increases it: +M on a,
- * -M on b. */
+/* Joint types. A pin is a hinge about z. A sheet is Geyer's thigh load
+ * sheet ([MI]/[SL], geyer2010.md 2.1): a prismatic joint along segment a's
+ * x axis (rotation locked) whose axial spring-damper is
+ *   F = k x (1 + sgn(x) x'/v_p),  x = compression (> 0: b pushed towards a),
+ * F > 0 pushing the two apart; x = 0 in the initial pose. */
+enum { NMS_JOINT_PIN = 0, NMS_JOINT_SHEET = 1 };
+
+/* A joint between segments a and b. A pin's angle is offset + alpha_a -
+ * alpha_b (Geyer's inner angles for ankle, knee and hip); a torque M > 0
+ * increases it: +M on a, -M on b. A sheet's angle is the same expression
+ * (constant: the joint locks it); its coordinate is the compression. */
 typedef struct nms_joint_def {
   char name[NMS_NAME];
+  int type;           /* NMS_JOINT_PIN or NMS_JOINT_SHEET */
+  double sheet_k;     /* sheet: axial stiffness, N/m */
+  double sheet_v;     /* sheet: v_p of the damping factor, m/s */
   int a, b;           /* segment indices */
-  int pa, pb;         /* point index on a and on b: the pivot */
+  int pa, pb;         /* point index on a and on b: the pivot (sheet: the cut) */
   double offset;      /* rad */
   int kind;           /* 0 ankle, 1 knee, 2 hip, -1 other */
   int leg;            /* 0 left, 1 right, -1 none */
@@ -102,6 +113,7 @@ typedef struct nms_model {
   nms_initial_def init;
   double total_mass;
   int leg_joint[2][3]; /* joint index per leg and kind (ankle, knee, hip), -1 if none */
+  int leg_sheet[2];    /* the sheet joint of each leg (its leg-load sensor), -1 if none */
   double joint_child_inertia[NMS_MAX_JOINTS]; /* reduced inertia of a and b about the pivot */
   double joint_center[NMS_MAX_JOINTS]; /* angles are read in [c - pi, c + pi) */
 } nms_model;

@@ -249,6 +249,32 @@ static void read_deg_pair(lua_State *L, int tidx, const char *key, const char *p
   lua_pop(L, 1);
 }
 
+/* type = "pin" (default) or "sheet" with sheet = {k = N/m, v_p = m/s}
+ * (Geyer's thigh load sheet, model.h) */
+static void read_sheet(lua_State *L, int ti, const char *p, nms_joint_def *jd) {
+  char f[96];
+  snprintf(f, sizeof f, "%s.type", p);
+  const char *type = nms_field_string(L, ti, "type", f, "pin");
+  jd->type = !strcmp(type, "pin") ? NMS_JOINT_PIN : !strcmp(type, "sheet") ? NMS_JOINT_SHEET
+             : nms_scene_error(L, f, "must be \"pin\" or \"sheet\" (got \"%s\")", type);
+  snprintf(f, sizeof f, "%s.sheet", p);
+  int has = push_table(L, ti, "sheet", f, jd->type == NMS_JOINT_SHEET);
+  if (!has) return;
+  if (jd->type != NMS_JOINT_SHEET) nms_scene_error(L, f, "only a joint of type \"sheet\" has one");
+  if (jd->kind >= 0 || !isnan(jd->lim_lo) || !isnan(jd->lim_hi) || !isnan(jd->range_lo) ||
+      !isnan(jd->range_hi))
+    nms_scene_error(L, p, "a sheet has no kind, limits_deg or range_deg");
+  int st = lua_gettop(L);
+  static const char *const sheet_keys[] = {"k", "v_p", NULL};
+  nms_check_keys(L, st, f, sheet_keys);
+  char g[128];
+  snprintf(g, sizeof g, "%s.k", f);
+  jd->sheet_k = nms_field_number(L, st, "k", g, 0, 1.0, 1e9, 1);
+  snprintf(g, sizeof g, "%s.v_p", f);
+  jd->sheet_v = nms_field_number(L, st, "v_p", g, 0, 1e-6, 1e6, 1);
+  lua_pop(L, 1);
+}
+
 static void read_joints(lua_State *L, int sidx, nms_model *m) {
   push_table(L, sidx, "joints", "joints", 1);
   int t = lua_gettop(L);
@@ -264,8 +290,8 @@ static void read_joints(lua_State *L, int sidx, nms_model *m) {
     if (!lua_istable(L, -1)) nms_scene_error(L, p, "must be a table");
     int ti = lua_gettop(L);
     nms_joint_def *jd = &m->joint[j];
-    static const char *const joint_keys[] = {"name", "a", "pa", "b", "pb", "offset_deg", "kind", "leg",
-                                             "limits_deg", "range_deg", NULL};
+    static const char *const joint_keys[] = {"name", "type", "a", "pa", "b", "pb", "offset_deg", "kind", "leg",
+                                             "limits_deg", "range_deg", "sheet", NULL};
     nms_check_keys(L, ti, p, joint_keys);
     snprintf(f, sizeof f, "%s.name", p);
     const char *name = nms_field_string(L, ti, "name", f, NULL);
@@ -294,6 +320,7 @@ static void read_joints(lua_State *L, int sidx, nms_model *m) {
     read_deg_pair(L, ti, "limits_deg", f, &jd->lim_lo, &jd->lim_hi);
     snprintf(f, sizeof f, "%s.range_deg", p);
     read_deg_pair(L, ti, "range_deg", f, &jd->range_lo, &jd->range_hi);
+    read_sheet(L, ti, p, jd);
     lua_pop(L, 1);
   }
   lua_pop(L, 1);
@@ -411,6 +438,14 @@ static void read_initial(lua_State *L, int sidx, nms_model *m) {
   for (int j = 0; j < m->njoint; j++) {
     char f[96];
     snprintf(f, sizeof f, "initial.joints_deg.%s", m->joint[j].name);
+    if (m->joint[j].type == NMS_JOINT_SHEET) {
+      /* a sheet starts unloaded, its two segments in line */
+      in->joint_angle[j] = m->joint[j].offset;
+      if (lua_getfield(L, jt, m->joint[j].name) != LUA_TNIL)
+        nms_scene_error(L, f, "a sheet's angle is fixed by its joint (leave it out)");
+      lua_pop(L, 1);
+      continue;
+    }
     in->joint_angle[j] = nms_field_number(L, jt, m->joint[j].name, f, 0, 0, 360, 1) * DEG;
   }
   lua_pushnil(L);

@@ -96,6 +96,8 @@ static void set_planar_angle(dBodyID b, double a) {
 
 /* ---- kinematics ---- */
 
+static void sheet_kin(nms_sim *s, int j);
+
 static void update_kin(nms_sim *s) {
   const nms_model *m = &s->m;
   nms_kin *k = &s->kin;
@@ -126,11 +128,29 @@ static void update_kin(nms_sim *s) {
     k->joint_angle[j] = wrap_around(jd->offset + k->seg_angle[jd->a] - k->seg_angle[jd->b], m->joint_center[j]);
     k->joint_rate[j] = k->seg_omega[jd->a] - k->seg_omega[jd->b];
   }
+  for (int j = 0; j < m->njoint; j++)
+    if (m->joint[j].type == NMS_JOINT_SHEET) sheet_kin(s, j);
   for (int c = 0; c < m->ncontact; c++) {
     const nms_contact_def *cd = &m->contact[c];
     nms_sim_point(s, cd->segment, m->seg[cd->segment].points[cd->point].p, k->contact_pos[c],
                   k->contact_vel[c]);
   }
+}
+
+/* a sheet's compression x = -(p_b - p_a) . u_a and its rate, with u_a the
+ * axis of segment a and p_a, p_b the cut points on a and b (equal at x = 0) */
+static void sheet_kin(nms_sim *s, int j) {
+  const nms_model *m = &s->m;
+  const nms_joint_def *jd = &m->joint[j];
+  nms_kin *k = &s->kin;
+  double pa[2], va[2], pb[2], vb[2];
+  nms_sim_point(s, jd->a, m->seg[jd->a].points[jd->pa].p, pa, va);
+  nms_sim_point(s, jd->b, m->seg[jd->b].points[jd->pb].p, pb, vb);
+  double ang = k->seg_angle[jd->a], w = k->seg_omega[jd->a];
+  double u[2] = {cos(ang), sin(ang)}, du[2] = {-w * u[1], w * u[0]};
+  double d[2] = {pb[0] - pa[0], pb[1] - pa[1]};
+  k->sheet_x[j] = -(d[0] * u[0] + d[1] * u[1]);
+  k->sheet_rate[j] = -((vb[0] - va[0]) * u[0] + (vb[1] - va[1]) * u[1] + d[0] * du[0] + d[1] * du[1]);
 }
 
 void nms_sim_point(const nms_sim *s, int seg, const double local[2], double pos[2],
@@ -299,7 +319,13 @@ nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen) {
     rot(alpha[jd->a], m->seg[jd->a].points[jd->pa].p, pw);
     double ax = origin[jd->a][0] + pw[0], ay = origin[jd->a][1] + pw[1];
     dJointID h;
-    if (m->joint_rows == NMS_JOINTS_POINT) {
+    if (jd->type == NMS_JOINT_SHEET) {
+      /* a slider along a's axis: rotation locked, the axial spring applied
+       * as forces (apply_joint_torques) */
+      h = dJointCreateSlider(s->world, 0);
+      dJointAttach(h, s->body[jd->a], s->body[jd->b]);
+      dJointSetSliderAxis(h, cos(alpha[jd->a]), sin(alpha[jd->a]), 0);
+    } else if (m->joint_rows == NMS_JOINTS_POINT) {
       /* a pin: 3 position rows; the planar projection removes the rotations
        * out of the plane that a hinge's two extra rows would */
       h = dJointCreateBall(s->world, 0);
@@ -412,12 +438,38 @@ static void read_limit_motors(nms_sim *s) {
   }
 }
 
+/* Geyer's sheet law (model.h) from the start-of-step state, as equal and
+ * opposite axial forces at the two cut points. Explicit: with k = 1.05e5
+ * N/m on the 1.7 kg upper thigh, sqrt(k/m) dt = 0.03 at 0.125 ms and the
+ * damping k |x| / v_p is at most about 2 kN s/m (c dt / m = 0.15): far from
+ * the stability bound of the step. */
+static void apply_sheet(nms_sim *s, int j) {
+  const nms_model *m = &s->m;
+  const nms_joint_def *jd = &m->joint[j];
+  double x = s->kin.sheet_x[j], xd = s->kin.sheet_rate[j];
+  double sg = x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0;
+  double f = jd->sheet_k * x * (1.0 + sg * xd / jd->sheet_v);
+  s->st.sheet_force[j] = f;
+  s->st.joint_torque[j] = 0;
+  s->st.limit_torque[j] = 0;
+  double ang = s->kin.seg_angle[jd->a], u[2] = {cos(ang), sin(ang)};
+  double pa[2], pb[2];
+  nms_sim_point(s, jd->a, m->seg[jd->a].points[jd->pa].p, pa, NULL);
+  nms_sim_point(s, jd->b, m->seg[jd->b].points[jd->pb].p, pb, NULL);
+  dBodyAddForceAtPos(s->body[jd->b], f * u[0], f * u[1], 0, pb[0], pb[1], 0);
+  dBodyAddForceAtPos(s->body[jd->a], -f * u[0], -f * u[1], 0, pa[0], pa[1], 0);
+}
+
 static void apply_joint_torques(nms_sim *s) {
   const nms_model *m = &s->m;
   double tau[NMS_MAX_JOINTS] = {0};
   if (s->act) nms_actuation_torques(s->act, s, tau);
   for (int j = 0; j < m->njoint; j++) {
     const nms_joint_def *jd = &m->joint[j];
+    if (jd->type == NMS_JOINT_SHEET) {
+      apply_sheet(s, j);
+      continue;
+    }
     double phi = s->kin.joint_angle[j], dphi = s->kin.joint_rate[j];
     double cap = m->limits.implicit_clamp ? m->joint_child_inertia[j] * fabs(dphi) / m->dt
                                           : INFINITY;

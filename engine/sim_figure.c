@@ -54,7 +54,9 @@ static const struct {
 static void leg_segments(const nms_model *m, int l, int seg[4]) {
   int hip = m->leg_joint[l][2], knee = m->leg_joint[l][1], ankle = m->leg_joint[l][0];
   seg[HAT] = hip >= 0 ? m->joint[hip].a : -1;
-  seg[THIGH] = hip >= 0 ? m->joint[hip].b : -1;
+  /* the thigh below the hip: the knee's proximal segment (with Geyer's
+   * split thigh the hip holds only its upper fifth) */
+  seg[THIGH] = knee >= 0 ? m->joint[knee].b : hip >= 0 ? m->joint[hip].b : -1;
   seg[SHANK] = knee >= 0 ? m->joint[knee].a : -1;
   seg[FOOT] = ankle >= 0 ? m->joint[ankle].b : -1;
 }
@@ -132,6 +134,8 @@ int nms_sim_fill_figure(const nms_sim *s, nmv_figure *f) {
   int hip = m->leg_joint[0][2], knee = m->leg_joint[0][1];
   if (hip >= 0) height += m->seg[m->joint[hip].b].length;
   if (knee >= 0) height += m->seg[m->joint[knee].a].length;
+  if (hip >= 0 && knee >= 0 && m->joint[knee].b != m->joint[hip].b)
+    height += m->seg[m->joint[knee].b].length; /* a split thigh */
   f->camera.center[0] = k->seg_pos[h][0];
   f->camera.center[1] = 0.5 * height;
   f->camera.m_per_height = 1.3 * height;

@@ -26,6 +26,7 @@ typedef struct nms_state {
   double ext_torque[NMS_MAX_JOINTS];            /* from scripts, N m */
   double limit_torque[NMS_MAX_JOINTS];          /* soft limits, last step, N m */
   double joint_torque[NMS_MAX_JOINTS];          /* total applied, last step, N m */
+  double sheet_force[NMS_MAX_JOINTS];           /* sheet joints: axial force, last step, N (> 0 compressive) */
   double body_angle[NMS_MAX_SEGMENTS];         /* planar angle set after the last step, rad */
   double belt_pos;                              /* belt travel, m (drawing, anchors) */
   int status;                                   /* NMS_RUNNING, NMS_FELL, NMS_DIVERGED */

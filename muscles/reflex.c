@@ -71,8 +71,8 @@ double nmn_gain_get(const nmn_gains *g, int i) {
 void nmn_gains_default(nmn_gains *g) {
   memset(g, 0, sizeof *g);
   for (int i = 0; i < nmn_gain_count; i++) *nmn_gain_ptr(g, i) = nmn_gain_table[i].def;
-  g->hip_wiring = NMN_WIRING_PAPER;
-  g->load_norm = NMN_LOAD_BODYWEIGHT;
+  g->hip_wiring = NMN_WIRING_SIMULINK;
+  g->load_norm = NMN_LOAD_HAT;
   g->delay_prefill = 0;
 }
 

@@ -51,8 +51,9 @@ enum {
 
 /* load_norm: what the leg-load signal is normalised by. */
 enum {
-  NMN_LOAD_BODYWEIGHT = 0, /* vertical GRF / body_weight × k_bw, as [NMM] */
-  NMN_LOAD_HAT = 1         /* vertical GRF / hat_weight, gain 1 (k_bw unused), as [SL] */
+  NMN_LOAD_BODYWEIGHT = 0, /* load / body_weight × k_bw, as [NMM] (the load: vertical GRF) */
+  NMN_LOAD_HAT = 1         /* load / hat_weight, gain 1 (k_bw unused), as [SL] (the load:
+                            * sheet force k x = m_HAT g x / dTh_ref, so this is x / dTh_ref) */
 };
 
 /* One double per Table I parameter plus the delays and the load filter.
@@ -60,13 +61,13 @@ enum {
  * offset; angles in rad, times in s. Delays and load_tau are read by
  * nmn_reflex_init only; every other field is read at each step.
  *
- * Defaults (nmn_gains_default): Table I values; hip_wiring = PAPER and
- * load_norm = BODYWEIGHT, because Table I's gains (k_bw = 1.2 in
- * particular) belong to the paper's appendix laws, and that combination is
- * what [NMM] walks with on ODE (Webots). The [SL] wiring with HAT
- * normalisation reproduces Geyer's Simulink plant (the one the seed paper
- * ran) and stays selectable. delay_prefill = 0: delay lines output 0 until
- * filled, as [SL]. */
+ * Defaults (nmn_gains_default): Table I values; hip_wiring = SIMULINK and
+ * load_norm = HAT: Geyer's Simulink model [SL], the one the seed paper ran
+ * (scenes/human.lua, whose load signal is the thigh sheet's compression).
+ * The paper appendix's form, PAPER with BODYWEIGHT (k_bw times the ground
+ * force per body weight, as [NMM] on Webots/ODE), stays selectable
+ * (scenes/human_appendix.lua). delay_prefill = 0: delay lines output 0
+ * until filled, as [SL]. */
 typedef struct nmn_gains {
   double G_SOL;     /* SOL force gain, stance */
   double G_TA;      /* TA length gain, stance and swing */
@@ -134,7 +135,8 @@ int nmn_gains_check(const nmn_gains *g, double dt, char *err, size_t errlen);
 /* Sensor sample of one control step (index [leg], leg 0 left, 1 right). */
 typedef struct nmn_sensors {
   int contact[2];      /* heel OR ball touches the ground, 0/1 */
-  double load[2];      /* vertical GRF of the leg, N (>= 0) */
+  double load[2];      /* leg load, N: vertical GRF (>= 0) or the thigh sheet's
+                        * signed spring force (rectified after filter and delay) */
   double F[2][7];      /* MTU force, N (spring force for a replaced muscle) */
   double lce[2][7];    /* CE length, m */
   double phi_knee[2];  /* knee inner angle, rad (pi = straight) */

@@ -1,14 +1,27 @@
--- The Geyer & Herr 2010 body as data (shared/model/geyer2010.md; numbers from
--- Geyer's own nms_model_MechInit.m [MI] and ControlInit.m [CI]).
+-- The Geyer & Herr 2010 model as Geyer's own Simulink file builds it, the
+-- model the seed paper ran (shared/model/geyer2010.md; numbers from
+-- nms_model_MechInit.m [MI], ControlInit.m [CI], nms_model.mdl [SL]):
+-- * each thigh is two bodies joined at 4/5 of its length by the "thigh
+--   pressure sheet", a stiff axial spring-damper (2.1); the leg-load signal
+--   of the reflexes is its compression / dTh_ref (7.3);
+-- * the stance hip muscles are wired as [SL] wires them (8.4): the
+--   prestimulation inside the load product, each term clipped, GLU x 0.7.
+-- The other variant, scenes/human_appendix.lua, is the paper appendix's
+-- wiring with a one-piece thigh and the ground force as the load signal.
 -- Segment frames: origin at the distal joint (the ball for the foot), x along
 -- the segment towards its proximal end, so a segment's world angle is Geyer's
 -- alpha (foot: heel -> ball; shank: ankle -> knee; thigh: knee -> hip;
 -- HAT: hip -> HAT centre of mass).
 local function leg(side)
   local s = side == "left" and "l" or "r"
+  -- [MI] ThPos = 4/5: the lower 0.4 m (0.8 m_T, CoM 0.24 m from the knee,
+  -- 0.15 x 0.8^3 kg m^2) and the upper 0.1 m (0.2 m_T, CoM 0.06 m above the
+  -- cut, 0.15 x 0.2^3 kg m^2): together CoM 0.284 m, 0.144 kg m^2 about it
   return {
-    { name = "thigh_" .. s, mass = 8.5, inertia = 0.15, length = 0.5, com = { 0.30, 0 },
-      side = side, points = { knee = { 0, 0 }, hip = { 0.5, 0 } } },
+    { name = "thigh_" .. s, mass = 0.8 * 8.5, inertia = 0.15 * 0.8 ^ 3, length = 0.4,
+      com = { 0.24, 0 }, side = side, points = { knee = { 0, 0 }, cut = { 0.4, 0 } } },
+    { name = "thigh_top_" .. s, mass = 0.2 * 8.5, inertia = 0.15 * 0.2 ^ 3, length = 0.1,
+      com = { 0.06, 0 }, side = side, points = { cut = { 0, 0 }, hip = { 0.1, 0 } } },
     { name = "shank_" .. s, mass = 3.5, inertia = 0.05, length = 0.5, com = { 0.30, 0 },
       side = side, points = { ankle = { 0, 0 }, knee = { 0.5, 0 } } },
     -- the foot is a line: ball 0, CoM 0.14, ankle 0.16, heel 0.20 m behind the ball
@@ -25,14 +38,19 @@ for _, side in ipairs({ "left", "right" }) do
   for _, seg in ipairs(leg(side)) do segments[#segments + 1] = seg end
 end
 
+-- the sheet: k = m_HAT g / dTh_ref with dTh_ref = 5 mm, v_p = 0.5 m/s [MI]
+local SHEET = { k = 53.5 * 9.81 / 0.005, v_p = 0.5 }
+
 local joints = {}
 for _, s in ipairs({ "l", "r" }) do
   local side = s == "l" and "left" or "right"
   -- angles: ankle = a_shank - a_foot; knee = 180 + a_shank - a_thigh;
   -- hip = 180 + a_hat - a_thigh. Soft limits 2.3 [MI]; fall ranges [SL].
   joints[#joints + 1] = { name = "hip_" .. s, kind = "hip", leg = side,
-    a = "hat", pa = "hip", b = "thigh_" .. s, pb = "hip", offset_deg = 180,
+    a = "hat", pa = "hip", b = "thigh_top_" .. s, pb = "hip", offset_deg = 180,
     limits_deg = { false, 230 }, range_deg = { 10, 260 } }
+  joints[#joints + 1] = { name = "sheet_" .. s, type = "sheet", leg = side,
+    a = "thigh_" .. s, pa = "cut", b = "thigh_top_" .. s, pb = "cut", sheet = SHEET }
   joints[#joints + 1] = { name = "knee_" .. s, kind = "knee", leg = side,
     a = "shank_" .. s, pa = "knee", b = "thigh_" .. s, pb = "knee", offset_deg = 180,
     limits_deg = { false, 175 }, range_deg = { 40, 185 } }
@@ -71,6 +89,9 @@ return {
   -- in dt (README "Step size"); "clamp" and "law" stay selectable
   limits = { k = 0.3 * 180 / math.pi, w_max = math.pi / 180, damping = "motor" },
   fall = { joint_ranges = true, com_min_y = 0.5, trunk = "hat" },
+  -- the reflexes read the sheets; the stance hip muscles wired as [SL]
+  actuation = { load_sensor = "sheet",
+                wiring = { hip_wiring = "simulink", load_norm = "hat" } },
   -- 2.4 [CI]: left leg in stance, foot flat with the ball at the origin,
   -- everything moving forward at 1.3 m/s
   initial = {

@@ -52,6 +52,15 @@ local header = ("Gains %s, springs %s (GAS %.0f N/mm / %.4f m, SOL %.0f N/mm / %
   o.gains, springs.source, springs.GAS.k_N_per_m / 1000, springs.GAS.l0_m, springs.SOL.k_N_per_m / 1000,
   springs.SOL.l0_m, o.duration, o.step)
 local md = E.table_markdown(results)
+-- which reading of the ankle columns is the paper's: stride or stance
+local by = {}
+for _, c in ipairs(E.CONFIGS) do if results[c.key].has_metrics then by[c.name] = results[c.key].metrics end end
+local way = gait.ankle_way(by)
+local way_line = way.best and ("Ankle columns: mean |rel. err.| of dE+, dE-, Pmax, Pmin, PPA against the paper's" ..
+  " Table is %.1f %% over the stride and %.1f %% over the stance (%d cells): the paper's numbers read as %s values" ..
+  " (its caption: \"ankle power analysis for stance phase\").\n"):format(100 * way.stride, 100 * way.stance, way.n, way.best)
+  or "Ankle columns: no configuration has both readings.\n"
+md = md .. "\n" .. way_line
 E.write_text(root .. "/table.md", "# Global gait measures and ankle power analysis\n\n" .. header .. "\n\n" .. md)
 E.write_text(root .. "/table.csv", E.table_csv(results))
 
@@ -120,6 +129,7 @@ for _, c in ipairs(E.CONFIGS) do
 end
 
 nms.write_json(root .. "/paper.json", { options = E.plain(o), springs = springs, results = results, findings = F,
+  ankle_way = way,
   wall_s = E.now() - t0, runs_wall_s = t_runs })
 
 print()

@@ -94,8 +94,9 @@ NMT_TEST(engine_initial_state_matches_geyer_table) {
   CHECK_POINT(s, "foot_l", "heel", -0.200, 0);
   CHECK_POINT(s, "foot_l", "ankle", -0.160, 0);
   CHECK_POINT(s, "shank_l", "knee", -0.1164, 0.4981);
-  CHECK_POINT(s, "thigh_l", "hip", -0.1164, 0.9981);
-  CHECK_POINT(s, "thigh_r", "hip", -0.1164, 0.9981);
+  CHECK_POINT(s, "thigh_top_l", "hip", -0.1164, 0.9981);
+  CHECK_POINT(s, "thigh_top_r", "hip", -0.1164, 0.9981);
+  CHECK_POINT(s, "thigh_l", "cut", -0.1164, 0.8981); /* 4/5 up the thigh */
   CHECK_POINT(s, "hat", "hip", -0.1164, 0.9981);
   CHECK_POINT(s, "shank_r", "knee", 0.1704, 0.5885);
   CHECK_POINT(s, "shank_r", "ankle", 0.4204, 0.1555);
@@ -104,8 +105,13 @@ NMT_TEST(engine_initial_state_matches_geyer_table) {
   int hat = nms_model_find_segment(m, "hat");
   CHECK_NEAR(k->seg_pos[hat][0], -0.0859, 1e-4);
   CHECK_NEAR(k->seg_pos[hat][1], 1.3468, 1e-4);
-  CHECK_NEAR(k->com[0], -0.0594, 1e-4);
-  CHECK_NEAR(k->com[1], 1.1079, 1e-4);
+  /* geyer2010.md's -0.0594, 1.1079 is for a one-piece thigh (CoM 0.30 m);
+   * the split thigh's CoM is 0.284 m from the knee: each thigh's 8.5 kg moves
+   * 0.016 m towards its knee, along 90 deg (left) and 125 deg (right):
+   * dx = 8.5 (0.016 cos 55) / 80 = +0.000975, dy = -8.5 (0.016 + 0.016 sin 55) / 80
+   * = -0.003093 */
+  CHECK_NEAR(k->com[0], -0.0594 + 0.000975, 1e-4);
+  CHECK_NEAR(k->com[1], 1.1079 - 0.003093, 1e-4);
   CHECK_NEAR(m->total_mass, 80, 1e-12); /* geyer2010.md 2.1 */
   /* world angles: left shank 85, left thigh 90, HAT 85, right thigh 125,
    * right shank 120 deg; left foot flat, right foot 30 deg toes-up */
@@ -299,5 +305,6 @@ NMT_TEST(engine_scene_errors_name_file_and_field) {
   char err[512];
   int rc = load_human(NULL, &m, err, sizeof err);
   if (rc) nmt_fail(__FILE__, __LINE__, "%s", err);
-  CHECK(rc == 0 && m.nseg == 7 && m.njoint == 6 && m.ncontact == 4);
+  /* HAT, 2 x (lower thigh, upper thigh, shank, foot); 6 pins and 2 sheets */
+  CHECK(rc == 0 && m.nseg == 9 && m.njoint == 8 && m.ncontact == 4);
 }

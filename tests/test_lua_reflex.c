@@ -55,7 +55,7 @@ NMT_TEST(lua_reflex_defaults_and_seed) {
   int ok = run_lua(L,
                    "local d, s = reflex.defaults(), reflex.seed_ref()\n"
                    "assert(d.G_SOL == 1.2 and d.k_phi == 2 and d.G_HAMHFL == 4)\n"
-                   "assert(d.hip_wiring == 'paper' and d.load_norm == 'bodyweight')\n"
+                   "assert(d.hip_wiring == 'simulink' and d.load_norm == 'hat')\n"
                    "assert(d.delay_prefill == false and d.t_l == 0.02)\n"
                    "assert(s.k_phi == 4.25 and s.G_HAMHFL == 3 and s.G_SOL == 1.2)\n"
                    "local info = reflex.info()\n"
@@ -64,8 +64,8 @@ NMT_TEST(lua_reflex_defaults_and_seed) {
                    "  assert(d[e.name] == e.default and e.lo <= e.default and e.default <= e.hi)\n"
                    "  assert(type(e.unit) == 'string' and type(e.doc) == 'string')\n"
                    "end\n"
-                   "local r = reflex.resolve({k_p = 2.5, hip_wiring = 'simulink'}, 'seed_ref')\n"
-                   "assert(r.k_p == 2.5 and r.k_phi == 4.25 and r.hip_wiring == 'simulink')\n"
+                   "local r = reflex.resolve({k_p = 2.5, hip_wiring = 'paper'}, 'seed_ref')\n"
+                   "assert(r.k_p == 2.5 and r.k_phi == 4.25 and r.hip_wiring == 'paper')\n"
                    "assert(reflex.resolve().G_VAS == 1.15)\n",
                    err, sizeof err);
   if (!ok) fprintf(stderr, "  %s\n", err);

@@ -43,8 +43,13 @@ static void run(nmn_reflex *r, const nmn_gains *g, const nmn_sensors *s, int n,
   for (int k = 0; k < n; k++) nmn_reflex_step(r, g, s, stim);
 }
 
+/* the paper appendix's wiring (8.1), which most tests below compute by
+ * hand; reflex_hip_simulink_wiring and reflex_default_is_simulink cover the
+ * default [SL] form */
 static void gains(nmn_gains *g) {
   nmn_gains_default(g);
+  g->hip_wiring = NMN_WIRING_PAPER;
+  g->load_norm = NMN_LOAD_BODYWEIGHT;
   g->load_tau = 0.0; /* exact loads unless a test is about the filter */
 }
 
@@ -61,7 +66,7 @@ NMT_TEST(reflex_gains_table_values) {
   CHECK(g.G_GLU == 0.4 && g.G_HFL == 0.35 && g.l_off_HFL == 0.6 && g.G_HAMHFL == 4.0);
   CHECK(g.l_off_HAM == 0.85 && g.k_lean == 1.15 && g.S0 == 0.01);
   CHECK(g.t_l == 0.020 && g.t_m == 0.010 && g.t_s == 0.005 && g.stance_delay == 0.010);
-  CHECK(g.hip_wiring == NMN_WIRING_PAPER && g.load_norm == NMN_LOAD_BODYWEIGHT);
+  CHECK(g.hip_wiring == NMN_WIRING_SIMULINK && g.load_norm == NMN_LOAD_HAT); /* [SL], the seed's model */
   nmn_gains_seed_ref(&s);
   CHECK(s.k_phi == 4.25 && s.G_HAMHFL == 3.0);
   /* the other 8 seed gains equal Table I; nothing else changes */
@@ -266,13 +271,40 @@ NMT_TEST(reflex_hip_simulink_wiring) {
   CHECK_NEAR(st[0][NMN_HFL], 0.05, 1e-12);
 }
 
+/* the default is Geyer's Simulink wiring [SL] 8.4 with the load in m_HAT g:
+ * a sheet force of 1.5 m_HAT g, lean 0.1 rad (PD 0.191):
+ * HAM = clip01(1.5 (0.05 + 0.191)) = 0.3615, HFL = clip01(1.5 * 0.05) = 0.075 */
+NMT_TEST(reflex_default_is_simulink) {
+  nmn_gains g;
+  nmn_sensors s;
+  double st[2][7];
+  nmn_gains_default(&g);
+  CHECK(g.hip_wiring == NMN_WIRING_SIMULINK && g.load_norm == NMN_LOAD_HAT);
+  g.load_tau = 0.0;
+  neutral(&s, &g);
+  s.contact[0] = 1;
+  s.load[0] = 1.5 * HATW;
+  s.theta = g.theta_ref + 0.1;
+  start(&R, &g, DT);
+  run(&R, &g, &s, 20, st);
+  CHECK_NEAR(st[0][NMN_HAM], 1.5 * (0.05 + 0.191), 1e-12);
+  CHECK_NEAR(st[0][NMN_GLU], 0.7 * 1.5 * (0.05 + 0.191), 1e-12);
+  CHECK_NEAR(st[0][NMN_HFL], 1.5 * 0.05, 1e-12);
+  /* the sheet's tension (a negative load) is rectified: no balance drive */
+  s.load[0] = -0.2 * HATW;
+  run(&R, &g, &s, 20, st);
+  CHECK_NEAR(st[0][NMN_HAM], NMN_STIM_MIN, 1e-12);
+  CHECK_NEAR(st[0][NMN_HFL], NMN_STIM_MIN, 1e-12);
+}
+
 /* leg-load low-pass τ = 20 ms, exact discretisation: after k steps of a
  * step input L the filter holds L(1 - e^{-k dt/τ}); HAM reads it 5 ms late */
 NMT_TEST(reflex_load_filter) {
   nmn_gains g;
   nmn_sensors s;
   double st[2][7];
-  nmn_gains_default(&g);
+  gains(&g);
+  g.load_tau = 0.020;
   neutral(&s, &g);
   s.contact[0] = 1;
   s.load[0] = BW;
@@ -466,7 +498,8 @@ NMT_TEST(reflex_prefill_option) {
   nmn_gains g;
   nmn_sensors s;
   double st[2][7];
-  nmn_gains_default(&g);
+  gains(&g);
+  g.load_tau = 0.020;
   g.delay_prefill = 1;
   neutral(&s, &g);
   s.contact[0] = 1;

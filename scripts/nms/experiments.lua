@@ -228,7 +228,7 @@ function E.springs(opts)
     local path = opts.springs_json or E.SPRING_FIT_JSON
     if file_exists(path) then
       local ok, j = pcall(nms.read_json, path)
-      local dt = opts.dt or nms.scene("human").dt
+      local dt = opts.dt or nms.scene(W.scene()).dt
       if ok and type(j) == "table" and j.gains == (opts.gains or E.DEFAULT_GAINS) and j.springs
         and type(j.dt_s) == "number" and math.abs(j.dt_s - dt) < 1e-12 then
         fit = j
@@ -353,7 +353,7 @@ end
 -- ---------------------------------------------------------------- run one
 -- E.run(key, opts) -> plain summary table (never raises because the walker
 -- falls; a Lua error in the engine comes back as r.error with walked = false).
---   opts: gains, springs / springs_table, duration, dt, frames, step,
+--   opts: scene (default W.scene()), gains, springs / springs_table, duration, dt, frames, step,
 --   after_steps, extra (muscle overrides), out (folder), filmstrip,
 --   keep_timeseries (true)
 function E.run(key, opts)
@@ -373,6 +373,7 @@ function E.run(key, opts)
     frames, frames_skipped = false, "frames: this build has no sim:figure() yet (video skipped)"
   end
   local ok, summary, _, series, stride = pcall(W.run, {
+    scene = opts.scene,
     gains = opts.gains or E.DEFAULT_GAINS,
     muscles = E.muscles(cfg, springs, opts),
     duration = opts.duration or 10,
@@ -465,17 +466,31 @@ end
 E.TABLE_ROWS = {}
 for _, r in ipairs(gait.ROWS) do E.TABLE_ROWS[#E.TABLE_ROWS + 1] = r end
 E.TABLE_ROWS[#E.TABLE_ROWS + 1] = { key = "ankle_double_hump", name = "double hump", unit = "0/1" }
--- Pmin over the stance only (see nms.gait): the NMS-2/3 stride minimum is a swing-phase stop impact
-E.TABLE_ROWS[#E.TABLE_ROWS + 1] = { key = "ankle_p_min_stance_W", name = "P_min stance", unit = "W" }
-E.TABLE_ROWS[#E.TABLE_ROWS + 1] = { key = "ankle_ppa_stance", name = "P_PA stance", unit = "-" }
+-- the ankle columns over the stance only (see nms.gait.ankle_way: the caption
+-- says stance, the text says stride), each held against the same printed number
+for _, r in ipairs({
+  { key = "ankle_e_pos_stance_J", name = "dE+ stance", unit = "J", paper = "ankle_e_pos_J" },
+  { key = "ankle_e_neg_stance_J", name = "dE- stance", unit = "J", paper = "ankle_e_neg_J" },
+  { key = "ankle_e_tot_stance_J", name = "dE_tot stance", unit = "J", paper = "ankle_e_tot_J" },
+  { key = "ankle_p_max_stance_W", name = "P_max stance", unit = "W", paper = "ankle_p_max_W" },
+  { key = "ankle_p_min_stance_W", name = "P_min stance", unit = "W", paper = "ankle_p_min_W" },
+  { key = "ankle_ppa_stance", name = "P_PA stance", unit = "-", paper = "ankle_ppa" },
+}) do E.TABLE_ROWS[#E.TABLE_ROWS + 1] = r end
+
+-- relative error of ours against the paper's value, "%+.1f %%" or "-"
+local function relerr(ours, paper)
+  if type(ours) ~= "number" or type(paper) ~= "number" or paper == 0 then return "-" end
+  return ("%+.0f %%"):format(100 * (ours / paper - 1))
+end
+E.relerr = relerr
 
 -- E.table_markdown(results) where results = {ref = r, nms1 = r, ...} (any may be missing)
 function E.table_markdown(results)
   local head = { "| measure | unit |" }
   local sep = { "|---|---|" }
   for _, c in ipairs(E.CONFIGS) do
-    head[#head + 1] = (" %s ours | paper |"):format(c.name)
-    sep[#sep + 1] = "---:|---:|"
+    head[#head + 1] = (" %s ours | paper | err |"):format(c.name)
+    sep[#sep + 1] = "---:|---:|---:|"
   end
   local out = { table.concat(head), table.concat(sep) }
   local st = { "| status | |" }
@@ -485,7 +500,7 @@ function E.table_markdown(results)
     if r then
       s = r.walked and E.status(r) or (r.fall_time_s and ("fell at %.2f s"):format(r.fall_time_s) or E.status(r))
     end
-    st[#st + 1] = (" %s | walked |"):format((s:gsub("|", "/")))
+    st[#st + 1] = (" %s | walked | |"):format((s:gsub("|", "/")))
   end
   out[#out + 1] = table.concat(st)
   for _, row in ipairs(E.TABLE_ROWS) do
@@ -493,10 +508,10 @@ function E.table_markdown(results)
     for _, c in ipairs(E.CONFIGS) do
       local r = results[c.key]
       local ours = r and r.metrics and r.metrics[row.key]
-      local paper = gait.paper[c.name] and gait.paper[c.name][row.key]
+      local paper = gait.paper[c.name] and gait.paper[c.name][row.paper or row.key]
       local d = (row.key == "apo_onset_pct" or row.key == "toe_off_pct") and 1 or 2
       if row.key == "ankle_double_hump" then d = 0 end
-      line[#line + 1] = (" %s | %s |"):format(fmtnum(ours, d), fmtnum(paper, d))
+      line[#line + 1] = (" %s | %s | %s |"):format(fmtnum(ours, d), fmtnum(paper, d), relerr(ours, paper))
     end
     out[#out + 1] = table.concat(line)
   end
@@ -526,7 +541,7 @@ function E.table_csv(results)
   add("fall_time_s", "fall time", "s", function(_, r) return r and r.fall_time_s or nil, nil end)
   for _, row in ipairs(E.TABLE_ROWS) do
     add(row.key, row.name, row.unit, function(c, r)
-      return r and r.metrics and r.metrics[row.key], gait.paper[c.name] and gait.paper[c.name][row.key]
+      return r and r.metrics and r.metrics[row.key], gait.paper[c.name] and gait.paper[c.name][row.paper or row.key]
     end)
   end
   return table.concat(out, "\n") .. "\n"

@@ -55,10 +55,11 @@
 --   ankle_e_pos_stance_J, ankle_e_neg_stance_J  the same integrals over the
 --                       stance only (the table caption says "for stance
 --                       phase" but "over one stride"; the stride is the default)
---   ankle_p_min_stance_W, ankle_ppa_stance  Pmin and |Pmax / Pmin| with Pmin
---                       taken over the stance only (a foot that swings into
---                       its stop after a spring lets go makes the stride's
---                       minimum a swing-phase impact)
+--   ankle_e_tot_stance_J  their sum
+--   ankle_p_max_stance_W, ankle_p_min_stance_W, ankle_ppa_stance  Pmax, Pmin
+--                       and |Pmax / Pmin| over the stance only (a foot that
+--                       swings into its stop after a spring lets go makes
+--                       the stride's minimum a swing-phase impact)
 --   ankle_double_hump   1 when M.double_hump finds two push-off maxima, else 0
 --
 -- Percent of stride everywhere = 100 (t - t_start) / (t_end - t_start).
@@ -334,6 +335,7 @@ function M.metrics(s, stride, opts)
     m.ankle_e_tot_J = m.ankle_e_pos_J + m.ankle_e_neg_J
     if toi then
       m.ankle_e_pos_stance_J, m.ankle_e_neg_stance_J = M.integrate_parts(t, p, i0, toi)
+      m.ankle_e_tot_stance_J = m.ankle_e_pos_stance_J + m.ankle_e_neg_stance_J
     end
     local imax, imin = i0, i0
     for i = i0, i1 do
@@ -345,8 +347,11 @@ function M.metrics(s, stride, opts)
     if toi then
       local js = i0
       for i = i0, toi do if p[i] < p[js] then js = i end end
+      local ks = i0
+      for i = i0, toi do if p[i] > p[ks] then ks = i end end
       m.ankle_p_min_stance_W = p[js]
-      m.ankle_ppa_stance = (p[js] ~= 0) and math.abs(p[imax] / p[js]) or math.huge
+      m.ankle_p_max_stance_W = p[ks]
+      m.ankle_ppa_stance = (p[js] ~= 0) and math.abs(p[ks] / p[js]) or math.huge
     end
     m.ankle_peak_pct = pct(t[imax])
     m.ankle_p_min_pct = pct(t[imin])
@@ -531,6 +536,39 @@ M.paper = {
   human = { apo_onset_pct = 45, ankle_e_pos_J = 14.6, v_hat_mps = 1.3, mass_kg = 70.9 },
 }
 M.CONFIGS = { "NMS-ref", "NMS-1", "NMS-2", "NMS-3" }
+
+-- The paper's ankle columns read two ways: its caption says "ankle power
+-- analysis for stance phase", its text "integral over one stride". The
+-- same printed numbers are held against our stride and our stance values.
+M.ANKLE_WAYS = {
+  stride = { "ankle_e_pos_J", "ankle_e_neg_J", "ankle_p_max_W", "ankle_p_min_W", "ankle_ppa" },
+  stance = { "ankle_e_pos_stance_J", "ankle_e_neg_stance_J", "ankle_p_max_stance_W",
+             "ankle_p_min_stance_W", "ankle_ppa_stance" },
+}
+M.ANKLE_PAPER_KEYS = { "ankle_e_pos_J", "ankle_e_neg_J", "ankle_p_max_W", "ankle_p_min_W", "ankle_ppa" }
+
+-- M.ankle_way(by_config) -> {stride = mean |rel err|, stance = ..., best = "stride"|"stance", n}
+-- by_config: {["NMS-ref"] = metrics, ...}; the mean runs over dE+, dE-,
+-- Pmax, Pmin, PPA of every configuration that has both values.
+function M.ankle_way(by_config)
+  local out = { n = 0 }
+  for way, keys in pairs(M.ANKLE_WAYS) do
+    local sum, n = 0, 0
+    for _, c in ipairs(M.CONFIGS) do
+      local m, p = by_config[c], M.paper[c]
+      for i, k in ipairs(keys) do
+        local ours, ref = m and m[k], p[M.ANKLE_PAPER_KEYS[i]]
+        if type(ours) == "number" and type(ref) == "number" and ref ~= 0 then
+          sum, n = sum + math.abs(ours / ref - 1), n + 1
+        end
+      end
+    end
+    out[way] = n > 0 and sum / n or nil
+    out.n = n
+  end
+  if out.stride and out.stance then out.best = out.stance <= out.stride and "stance" or "stride" end
+  return out
+end
 -- the paper's spring fit of its NMS-ref
 M.paper_springs = {
   GAS = { l0_m = 0.440, k_N_per_m = 60e3 },

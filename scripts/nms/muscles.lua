@@ -29,6 +29,21 @@ function M.attach(sim, opts)
   local cfg = nms.merge(scene.actuation or {}, opts)
   if cfg.muscles == nil then cfg.muscles = {} end
   if cfg.muscles ~= false then cfg.gains, cfg.gains_source = M.gains(cfg.gains) end
+  -- the scene's reflex wiring (hip_wiring, load_norm: a property of the
+  -- model, scenes/human.lua) unless the gain set names its own
+  local wiring = cfg.wiring
+  cfg.wiring = nil
+  if wiring ~= nil and type(wiring) ~= "table" then
+    error("actuation.wiring must be a table {hip_wiring = ..., load_norm = ...}", 2)
+  end
+  if wiring and type(cfg.gains) == "table" then
+    local g = {}
+    for k, v in pairs(cfg.gains) do g[k] = v end
+    for _, k in ipairs({ "hip_wiring", "load_norm" }) do
+      if g[k] == nil then g[k] = wiring[k] end
+    end
+    cfg.gains = g
+  end
   local ok, act = pcall(nms.actuation.new, sim, cfg, "muscle layer (scene actuation + options)")
   if not ok then error(act, 2) end -- blame the script line that called attach
   sim:set_actuation(act)

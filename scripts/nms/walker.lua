@@ -3,17 +3,21 @@
 -- one stride as the seed paper does, and write the outputs.
 local W = {}
 
--- The gains NMS-ref walks with by default: the optimiser's nms_ref_robust.
--- The seed's own gains ("seed_ref") fall at 3.4 s once the step is small
--- enough for the results to converge (README "Step size"); they stay selectable.
-W.DEFAULT_GAINS = "nms_ref_robust"
+-- The gains NMS-ref walks with by default: the seed paper's ("seed_ref",
+-- scenes/gains/seed_ref.lua), on Geyer's Simulink model (scenes/human.lua).
+W.DEFAULT_GAINS = "seed_ref"
+
+-- The human model every walker run builds: -D model=NAME picks another scene
+-- ("human_appendix": the paper appendix's wiring, one-piece thigh, ground-
+-- force load; README "Model variants"), else "human".
+function W.scene() return nms.params.model or "human" end
 
 -- W.build{gains =, muscles =, dt =, scene_overrides =} -> sim
 function W.build(opts)
   opts = opts or {}
   local over = opts.scene_overrides or {}
   if opts.dt then over.dt = opts.dt end
-  local sim = nms.load(opts.scene or "human", over)
+  local sim = nms.load(opts.scene or W.scene(), over)
   nms.muscles_lua.attach(sim, { gains = opts.gains or W.DEFAULT_GAINS, muscles = opts.muscles })
   return sim
 end
