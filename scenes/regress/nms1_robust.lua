@@ -1,10 +1,10 @@
--- Regression scene nms1_robust (NMS-1: GAS MTU replaced by a spring (paper springs, 10 s)): run by tests/lua/test_regress.lua; every metric must stay in
+-- Regression scene nms1_robust (NMS-1: GAS MTU replaced by a spring (paper springs, 10 s), appendix model, gains nms_ref_robust): run by tests/lua/test_regress.lua; every metric must stay in
 -- its band {value, tol_rel} and the state hash must match. Re-measure after an intended change
 -- of the science with: build/nms run scripts/regress_update.lua [-D only=nms1_robust]
 -- (the format is described in scripts/nms/experiments.lua, section regression)
 return {
   config = "nms1",
-  description = "NMS-1: GAS MTU replaced by a spring (paper springs, 10 s)",
+  description = "NMS-1: GAS MTU replaced by a spring (paper springs, 10 s), appendix model, gains nms_ref_robust",
   expected = {
     metrics = {
       ankle_double_hump = { 1, 0 },
@@ -22,13 +22,14 @@ return {
       toe_off_pct = { 61.19281046, 0.02 },
       v_hat_mps = { 1.102791971, 0.02 },
     },
-    state_hash = "e2171373ccd180cb",
+    state_hash = "9e757efcb9afedab",
     walked = true,
   },
   name = "nms1_robust",
   run = {
     duration = 10,
     gains = "nms_ref_robust",
+    scene = "human_appendix",
     springs = "paper",
   },
   runner = "experiment",

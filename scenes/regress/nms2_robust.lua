@@ -1,10 +1,10 @@
--- Regression scene nms2_robust (NMS-2: SOL MTU replaced by a spring (paper springs, 10 s)): run by tests/lua/test_regress.lua; every metric must stay in
+-- Regression scene nms2_robust (NMS-2: SOL MTU replaced by a spring (paper springs, 10 s), appendix model, gains nms_ref_robust): run by tests/lua/test_regress.lua; every metric must stay in
 -- its band {value, tol_rel} and the state hash must match. Re-measure after an intended change
 -- of the science with: build/nms run scripts/regress_update.lua [-D only=nms2_robust]
 -- (the format is described in scripts/nms/experiments.lua, section regression)
 return {
   config = "nms2",
-  description = "NMS-2: SOL MTU replaced by a spring (paper springs, 10 s)",
+  description = "NMS-2: SOL MTU replaced by a spring (paper springs, 10 s), appendix model, gains nms_ref_robust",
   expected = {
     metrics = {
       ankle_double_hump = { 1, 0 },
@@ -22,13 +22,14 @@ return {
       toe_off_pct = { 60.65705128, 0.02 },
       v_hat_mps = { 1.230172662, 0.02 },
     },
-    state_hash = "891e7b0b2b957d6f",
+    state_hash = "3dd4fe28ff33702f",
     walked = true,
   },
   name = "nms2_robust",
   run = {
     duration = 10,
     gains = "nms_ref_robust",
+    scene = "human_appendix",
     springs = "paper",
   },
   runner = "experiment",

@@ -1,10 +1,10 @@
--- Regression scene nms3_robust (NMS-3: GAS and SOL MTUs replaced by springs (paper springs, 10 s)): run by tests/lua/test_regress.lua; every metric must stay in
+-- Regression scene nms3_robust (NMS-3: GAS and SOL MTUs replaced by springs (paper springs, 10 s), appendix model, gains nms_ref_robust): run by tests/lua/test_regress.lua; every metric must stay in
 -- its band {value, tol_rel} and the state hash must match. Re-measure after an intended change
 -- of the science with: build/nms run scripts/regress_update.lua [-D only=nms3_robust]
 -- (the format is described in scripts/nms/experiments.lua, section regression)
 return {
   config = "nms3",
-  description = "NMS-3: GAS and SOL MTUs replaced by springs (paper springs, 10 s)",
+  description = "NMS-3: GAS and SOL MTUs replaced by springs (paper springs, 10 s), appendix model, gains nms_ref_robust",
   expected = {
     metrics = {
       ankle_double_hump = { 1, 0 },
@@ -22,13 +22,14 @@ return {
       toe_off_pct = { 66.07407407, 0.02 },
       v_hat_mps = { 0.994111712, 0.02 },
     },
-    state_hash = "d4ce84c66a1d197c",
+    state_hash = "3fb09e631f60cbbc",
     walked = true,
   },
   name = "nms3_robust",
   run = {
     duration = 10,
     gains = "nms_ref_robust",
+    scene = "human_appendix",
     springs = "paper",
   },
   runner = "experiment",

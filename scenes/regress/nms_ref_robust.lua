@@ -1,10 +1,10 @@
--- Regression scene nms_ref_robust (NMS-ref: the Geyer & Herr reflex walker (paper springs, 10 s)): run by tests/lua/test_regress.lua; every metric must stay in
+-- Regression scene nms_ref_robust (NMS-ref: the Geyer & Herr reflex walker (paper springs, 10 s), appendix model, gains nms_ref_robust): run by tests/lua/test_regress.lua; every metric must stay in
 -- its band {value, tol_rel} and the state hash must match. Re-measure after an intended change
 -- of the science with: build/nms run scripts/regress_update.lua [-D only=nms_ref_robust]
 -- (the format is described in scripts/nms/experiments.lua, section regression)
 return {
   config = "ref",
-  description = "NMS-ref: the Geyer & Herr reflex walker (paper springs, 10 s)",
+  description = "NMS-ref: the Geyer & Herr reflex walker (paper springs, 10 s), appendix model, gains nms_ref_robust",
   expected = {
     metrics = {
       ankle_double_hump = { 1, 0 },
@@ -22,13 +22,14 @@ return {
       toe_off_pct = { 63.06555863, 0.02 },
       v_hat_mps = { 1.274995897, 0.02 },
     },
-    state_hash = "646cb978d98e0361",
+    state_hash = "c7be0f8db51f5c21",
     walked = true,
   },
   name = "nms_ref_robust",
   run = {
     duration = 10,
     gains = "nms_ref_robust",
+    scene = "human_appendix",
     springs = "paper",
   },
   runner = "experiment",

@@ -15,7 +15,7 @@ return {
       speed_mps = { 0.5503888981, 0.02 },
       stride_time_s = { 0.99425, 0.02 },
     },
-    state_hash = "e37a45f4f3dfed20",
+    state_hash = "7115825c3176d360",
     walked = true,
   },
   name = "robot",

@@ -113,7 +113,11 @@ do -- a swing-phase spike of -3 A at 80 % sets the stride's Pmin, not the stance
   T.near("spike: stride P_min = -3 A", m3.ankle_p_min_W, -3 * A, 1e-9)
   T.near("spike: stride PPA = 1/3", m3.ankle_ppa, 1 / 3, 1e-6)
   T.near("spike: stance P_min stays -A", m3.ankle_p_min_stance_W, -A, 1e-6)
-  T.near("spike: stance PPA stays 1", m3.ankle_ppa_stance, 1, 1e-6)
+  -- P = -A sin(2 pi t / T): over the stance (toe-off at 60 %) the largest
+  -- value is at the toe-off, A sin(0.2 pi) = 0.5878 A
+  T.near("spike: stance P_max = A sin(0.2 pi) (the stance ends at 60 %)", m3.ankle_p_max_stance_W,
+    A * math.sin(0.2 * math.pi), 1e-3 * A)
+  T.near("spike: stance PPA = sin(0.2 pi), both peaks over the stance", m3.ankle_ppa_stance, math.sin(0.2 * math.pi), 1e-3)
 end
 T.near("ankle peak at 75 %", m.ankle_peak_pct, 75, 1e-6)
 T.near("APO onset = zero crossing at 50 %", m.apo_onset_pct, 50, 0.1)

@@ -1,25 +1,27 @@
--- NMS-ref (the default gains, nms_ref_robust) walks 10 s, and its metrics
--- of the paper's analysed stride lie in bands around the paper's values
--- (issue 5 item 7). The bands are wide where this engine's gait differs from
--- the paper's for reasons the README explains; the exact values and the
--- state hash are pinned by test_regress.lua. The seed's own gains fall at
--- 3.42 s at the default step: that is pinned too.
+-- NMS-ref with the default gains (the seed's, scenes/gains/seed_ref.lua) on
+-- the default model (Geyer's Simulink model, scenes/human.lua) walks 10 s,
+-- and its metrics of the paper's analysed stride lie in bands around the
+-- paper's values (issue 12). Measured at the default step (0.125 ms): v
+-- 1.25, stride 1.32, DF 0.60, 4.95 W/kg, dE+ 20.8, dE- -14.7, Pmax 108,
+-- Pmin -66, PPA 1.63. The bands hold the paper's value and say how far this
+-- engine is from it; README "NMS-ref against the paper" says why (the sixth
+-- step is still in the start-up transient; its Pmin is the heel-strike foot
+-- slap). The exact values and the state hash are pinned by test_regress.lua;
+-- the old model with the seed's gains falls at 3.42 s, pinned there too.
 local T = require("nms.test")
 local W = nms.walker
 local gait = nms.gait
 
+T.check("the default gain set is the seed's", W.DEFAULT_GAINS == "seed_ref")
 local summary = W.run({ duration = 10, out = nms.out_dir })
 T.check("NMS-ref walks 10 s", summary.walked, tostring(summary.fall_reason))
 local m = summary.metrics
 local p = gait.paper["NMS-ref"]
--- {metric, paper value, relative band}. Measured (dt 0.125 ms): v 1.27,
--- stride 1.08, DF 0.63, 4.95 W/kg, dE+ 22.0, dE- -22.8, Pmax 207, Pmin -98,
--- PPA 2.10. The ankle absorbs twice the paper's work in early stance
--- (README "NMS-ref against the paper"), hence the wide dE- and Pmin bands.
+-- {metric, paper value, relative band}
 local bands = {
-  { "v_hat_mps", 1.3, 0.05 }, { "stride_time_s", 1.2, 0.15 }, { "duty_factor", 0.6, 0.10 },
-  { "metabolic_w_per_kg", 5.9, 0.20 }, { "ankle_e_pos_J", 15.9, 0.45 }, { "ankle_e_neg_J", -10.8, 1.25 },
-  { "ankle_p_max_W", 157.5, 0.40 }, { "ankle_p_min_W", -57.3, 0.80 }, { "ankle_ppa", 2.8, 0.30 },
+  { "v_hat_mps", 1.3, 0.05 }, { "stride_time_s", 1.2, 0.12 }, { "duty_factor", 0.6, 0.05 },
+  { "metabolic_w_per_kg", 5.9, 0.20 }, { "ankle_e_pos_J", 15.9, 0.35 }, { "ankle_e_neg_J", -10.8, 0.40 },
+  { "ankle_p_max_W", 157.5, 0.35 }, { "ankle_p_min_W", -57.3, 0.20 }, { "ankle_ppa", 2.8, 0.45 },
 }
 for _, b in ipairs(bands) do
   T.rel(("%s within %d %% of the paper's %g"):format(b[1], b[3] * 100, b[2]), m[b[1]], b[2], b[3])
