@@ -477,10 +477,11 @@ for _, r in ipairs({
   { key = "ankle_ppa_stance", name = "P_PA stance", unit = "-", paper = "ankle_ppa" },
 }) do E.TABLE_ROWS[#E.TABLE_ROWS + 1] = r end
 
--- relative error of ours against the paper's value, "%+.1f %%" or "-"
+-- relative error of ours against the paper's value, (ours - paper) / |paper|
+-- as in nms.gait.compare: "+8 %", or "-"
 local function relerr(ours, paper)
   if type(ours) ~= "number" or type(paper) ~= "number" or paper == 0 then return "-" end
-  return ("%+.0f %%"):format(100 * (ours / paper - 1))
+  return ("%+.0f %%"):format(100 * (ours - paper) / math.abs(paper))
 end
 E.relerr = relerr
 

@@ -559,7 +559,7 @@ function M.ankle_way(by_config)
       for i, k in ipairs(keys) do
         local ours, ref = m and m[k], p[M.ANKLE_PAPER_KEYS[i]]
         if type(ours) == "number" and type(ref) == "number" and ref ~= 0 then
-          sum, n = sum + math.abs(ours / ref - 1), n + 1
+          sum, n = sum + math.abs((ours - ref) / ref), n + 1
         end
       end
     end

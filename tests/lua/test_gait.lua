@@ -236,4 +236,21 @@ local md = gait.markdown_table(rows)
 T.check("markdown: v row", md:find("| v_HAT | m/s | 1.25 | 1.30 | -3.8 % |", 1, true) ~= nil, md)
 T.check("markdown: header and 12 rows", select(2, md:gsub("\n", "")) == 14)
 
+-- which reading of the paper's ankle columns fits: stance values equal to
+-- the paper's and stride values 10 % larger give 0 % and 10 %: "stance"
+do
+  local by = {}
+  for _, c in ipairs(gait.CONFIGS) do
+    local p, m = gait.paper[c], {}
+    for i, k in ipairs(gait.ANKLE_PAPER_KEYS) do
+      m[gait.ANKLE_WAYS.stance[i]] = p[k]
+      m[gait.ANKLE_WAYS.stride[i]] = 1.1 * p[k]
+    end
+    by[c] = m
+  end
+  local w = gait.ankle_way(by)
+  T.near("ankle_way: stance 0 %", w.stance, 0, 1e-12)
+  T.near("ankle_way: stride 10 %", w.stride, 0.1, 1e-12)
+  T.check("ankle_way: 4 configurations x 5 columns, best = stance", w.n == 20 and w.best == "stance", w.n)
+end
 T.finish()

@@ -91,7 +91,8 @@ T.check("markdown: v_HAT row ours = paper = 1.30 for NMS-ref", md:find("| v_HAT 
 T.check("markdown: the fallen NMS-2 shows its fall and dashes", lines[3]:find("fell at 4.10 s", 1, true)
   and md:find("| P_max | W | 157.50 | 157.50 | +0 % | 142.00 | 142.00 | +0 % | - | 288.80 | - |", 1, true), lines[3])
 T.check("markdown: the relative error of a cell, by hand: 1.30 against 1.20 is +8 %",
-  E.relerr(1.3, 1.2) == "+8 %" and E.relerr(nil, 1) == "-" and E.relerr(1, 0) == "-", E.relerr(1.3, 1.2))
+  E.relerr(1.3, 1.2) == "+8 %" and E.relerr(-14.7, -10.8) == "-36 %" and E.relerr(nil, 1) == "-"
+  and E.relerr(1, 0) == "-", E.relerr(1.3, 1.2))
 for _, r in ipairs({ "v_HAT", "t_s", "DF", "E_metab", "dE+", "dE-", "dE_tot", "P_max", "P_min", "P_PA" }) do
   T.check("markdown: row " .. r, md:find("| " .. r .. " |", 1, true) ~= nil)
 end
