@@ -408,6 +408,14 @@ static int l_joint(lua_State *L) {
   setnum(L, "torque", nms_sim_joint_torque(s->sim, j));
   setnum(L, "limit_torque", nms_sim_limit_torque(s->sim, j));
   setnum(L, "power", nms_sim_joint_torque(s->sim, j) * k->joint_rate[j]);
+  if (m->joint[j].type == NMS_JOINT_SHEET) {
+    /* a load sheet: its coordinate is a length, its load a force */
+    lua_pushstring(L, "sheet");
+    lua_setfield(L, -2, "type");
+    setnum(L, "compression", k->sheet_x[j]);
+    setnum(L, "compression_rate", k->sheet_rate[j]);
+    setnum(L, "force", nms_sim_state(s->sim)->sheet_force[j]);
+  }
   return 1;
 }
 
@@ -485,6 +493,8 @@ static int l_set_torque(lua_State *L) {
   int j = find_joint(L, nms_sim_model(s->sim), 2);
   double t = luaL_checknumber(L, 3);
   if (!isfinite(t)) return luaL_argerror(L, 3, "torque must be finite (N m)");
+  if (nms_sim_model(s->sim)->joint[j].type == NMS_JOINT_SHEET)
+    return luaL_argerror(L, 2, "a sheet joint locks its rotation: it takes no torque");
   nms_sim_set_torque(s->sim, j, t);
   return 0;
 }

@@ -21,6 +21,10 @@ local VARIANTS = {
     over = { limits = { damping = "law" } } },
   { name = "grf_load", text = "leg load from the vertical ground force (/ m_HAT g) instead of the sheet",
     actuation = { load_sensor = "grf" } },
+  { name = "pe_subtracted", text = "Hill MTU: PE force not scaled by f_v (the form the appendix may print)",
+    all_muscles = { pe_mode = "subtracted" } },
+  { name = "fv_song", text = "Hill MTU: Song's eccentric f_v inverse instead of Geyer's (N - 1) form",
+    all_muscles = { fv_inverse = "song" } },
   { name = "appendix", text = "the paper appendix's model (scenes/human_appendix.lua)", scene = "human_appendix" },
 }
 local only = nms.params.only
@@ -49,6 +53,15 @@ local function one(job)
   for k, x in pairs(v.over or {}) do over[k] = x end
   local sim = nms.load(v.scene or W.scene(), over)
   local cfg = { gains = gains, muscles = W.config_muscles(job.config) }
+  if v.all_muscles then
+    -- the variant's Hill options on every muscle the configuration keeps
+    local m = {}
+    for k, x in pairs(cfg.muscles or {}) do m[k] = x end
+    for _, name in ipairs(gait.MUSCLES) do
+      if m[name] == nil then m[name] = v.all_muscles end
+    end
+    cfg.muscles = m
+  end
   for k, x in pairs(v.actuation or {}) do cfg[k] = x end
   nms.muscles_lua.attach(sim, cfg)
   W.record(sim)

@@ -57,11 +57,18 @@ function nms.load(scene, overrides)
   if not ok then error(sim, 2) end -- blame the script line that called nms.load
   nms._scene_tables = nms._scene_tables or setmetatable({}, { __mode = "k" })
   nms._scene_tables[sim] = tbl
+  nms._scene_sources = nms._scene_sources or setmetatable({}, { __mode = "k" })
+  nms._scene_sources[sim] = source
   return sim
 end
 
--- The scene table a sim was built from (after overrides).
+-- The scene table a sim was built from (after overrides), and its file.
 function nms.scene_of(sim) return nms._scene_tables and nms._scene_tables[sim] end
+function nms.scene_source(sim)
+  local src = nms._scene_sources and nms._scene_sources[sim]
+  if src and nms.home and src:sub(1, #nms.home + 1) == nms.home .. "/" then src = src:sub(#nms.home + 2) end
+  return src
+end
 
 -- A -D parameter with a default; a wrong type is an error naming the flag.
 function nms.param(name, default)
@@ -106,6 +113,12 @@ function nms.summary(sim, extra)
     state_hash = sim:hash(),
     metrics = {},
   }
+  -- which model: the scene's name and file (human = Geyer's Simulink model,
+  -- human_appendix = the paper appendix's; README "Model variants")
+  local ok, model = pcall(sim.model, sim)
+  if ok and type(model) == "table" then s.model = model.name end
+  local src = nms.scene_source and nms.scene_source(sim)
+  if src then s.scene_source = src end
   for k, v in pairs(extra or {}) do s[k] = v end
   return s
 end

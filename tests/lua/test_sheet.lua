@@ -72,6 +72,13 @@ T.near("every recorded sheet force follows the law of the previous state", worst
 T.check("both legs load their sheets in stance (x > 4 mm, about 0.8 m_HAT g)", loaded > 1000, loaded)
 T.check("the swinging leg hangs from its sheet (x < 0)", tension > 1000, tension)
 
+-- the joint accessor tells a sheet's state; a torque on it is an error
+local js = walker:joint("sheet_l")
+T.check("sim:joint on a sheet: type, compression, force", js.type == "sheet" and type(js.compression) == "number"
+  and type(js.force) == "number")
+local ok, err = pcall(walker.set_torque, walker, "sheet_l", 1)
+T.check("set_torque on a sheet is refused", not ok and tostring(err):find("takes no torque", 1, true), tostring(err))
+
 -- 3. the split thigh -----------------------------------------------------
 local model = walker:model()
 T.near("total mass still 80 kg", model.mass, 80, 1e-9)
