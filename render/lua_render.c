@@ -534,6 +534,22 @@ static int l_pixels_hash(lua_State *L) {
   return 3;
 }
 
+/* read_png(path) -> width, height, pixels: the image as one string of 8-bit
+ * RGBA bytes, row after row from the top (what a test compares a screenshot
+ * region with); a file that is no PNG is an error naming it. */
+static int l_read_png(lua_State *L) {
+  const char *path = luaL_checkstring(L, 1);
+  unsigned char *px;
+  int w, h;
+  char err[512];
+  if (nmr_read_png(path, &px, &w, &h, err, sizeof err)) return luaL_error(L, "%s", err);
+  lua_pushinteger(L, w);
+  lua_pushinteger(L, h);
+  lua_pushlstring(L, (const char *)px, (size_t)w * h * 4);
+  free(px);
+  return 3;
+}
+
 static int l_info(lua_State *L) {
   render_state *st = get_state(L);
   nmr_context *ctx =
@@ -568,6 +584,7 @@ int nms_open_render(lua_State *L) {
                                  {"drawlist", l_drawlist},
                                  {"render_hash", l_render_hash},
                                  {"pixels_hash", l_pixels_hash},
+                                 {"read_png", l_read_png},
                                  {"info", l_info},
                                  {"bench_fps", l_bench_fps},
                                  {"mkdirs", l_mkdirs},

@@ -11,8 +11,9 @@
 --                            stride, human mean +- SD band
 --   fig4_ankle_power.png     ankle power (W/kg), human band
 --   paper.json               every result and the springs used
+--   index.html, <config>/report.html  with -D report=1: pages to look at (nms.report)
 --   build/nms run scripts/paper.lua [-D gains=NAME] [-D springs=paper|fit]
---       [-D duration=10|60] [-D filmstrip=0|1] [-D frames=0|1] [-D workers=N]
+--       [-D duration=10|60] [-D filmstrip=0|1] [-D frames=0|1] [-D report=0|1] [-D workers=N]
 --       [-D k_GAS= -D l0_GAS= -D k_SOL= -D l0_SOL=]
 -- A configuration that falls is reported (walked = false, fall time and
 -- reason); its findings did not hold; nothing else stops.
@@ -32,7 +33,7 @@ print(("  GAS spring k %.0f N/mm l0 %.4f m; SOL spring k %.0f N/mm l0 %.4f m (pa
 if springs.note then print("  note: " .. springs.note) end
 
 local list, errs = nms.parallel.map(function(c)
-  return E.run(c.key, E.merge(o, { out = root .. "/" .. c.key, springs_table = springs }))
+  return E.run(c.key, E.merge(o, { out = root .. "/" .. c.key, springs_table = springs, report_index = "../index.html" }))
 end, E.CONFIGS, { workers = o.workers, timeout_s = 60 + 20 * o.duration })
 local results = {}
 for i, c in ipairs(E.CONFIGS) do
@@ -119,6 +120,21 @@ for _, c in ipairs(E.CONFIGS) do
   elseif o.filmstrip then skipped[#skipped + 1] = c.key .. "/filmstrip.png: " .. tostring(r.filmstrip_skipped) end
 end
 
+-- index.html: the four runs side by side, the Table and the findings (-D report=1)
+local report = require("nms.report")
+local index
+if report.enabled() then
+  local cfgs = {}
+  for _, c in ipairs(E.CONFIGS) do
+    local r = results[c.key]
+    cfgs[#cfgs + 1] = { key = c.key, name = c.name, colour = E.COLOURS[c.key], summary = r,
+      cycle = r.has_metrics and E.read_cycle(root .. "/" .. c.key) or nil }
+  end
+  local bytes
+  index, bytes = report.write_index(root, { configs = cfgs, rows = E.TABLE_ROWS, findings = F, header = header })
+  figs[#figs + 1] = ("%s (%.0f kB)"):format(index, bytes / 1000)
+end
+
 nms.write_json(root .. "/paper.json", { options = E.plain(o), springs = springs, results = results, findings = F,
   wall_s = E.now() - t0, runs_wall_s = t_runs })
 
@@ -132,3 +148,4 @@ print()
 print("figures: " .. table.concat(figs, ", "))
 for _, s in ipairs(skipped) do print("skipped " .. s) end
 print(("outputs in %s/ (runs %.1f s, total %.1f s wall)"):format(root, t_runs, E.now() - t0))
+if index then print("report: " .. index) end

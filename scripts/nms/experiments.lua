@@ -355,7 +355,8 @@ end
 -- falls; a Lua error in the engine comes back as r.error with walked = false).
 --   opts: gains, springs / springs_table, duration, dt, frames, step,
 --   after_steps, extra (muscle overrides), out (folder), filmstrip,
---   keep_timeseries (true)
+--   keep_timeseries (true), report (report.html; default -D report),
+--   report_index (a link from the report to the page of all runs)
 function E.run(key, opts)
   opts = opts or {}
   local cfg = E.config(key)
@@ -372,7 +373,7 @@ function E.run(key, opts)
   if frames and not (nms.core.sim_methods and nms.core.sim_methods.figure and nms.render_lua) then
     frames, frames_skipped = false, "frames: this build has no sim:figure() yet (video skipped)"
   end
-  local ok, summary, _, series, stride = pcall(W.run, {
+  local ok, summary, wsim, series, stride = pcall(W.run, {
     gains = opts.gains or E.DEFAULT_GAINS,
     muscles = E.muscles(cfg, springs, opts),
     duration = opts.duration or 10,
@@ -380,6 +381,7 @@ function E.run(key, opts)
     frames = frames,
     step = opts.step or 6,
     out = dir,
+    report = false, -- written below, once summary.json is complete
   })
   if not ok then
     return { config = key, name = cfg.name, walked = false, error = tostring(summary), metrics = {},
@@ -410,6 +412,8 @@ function E.run(key, opts)
   r.out = dir
   r.frames_skipped = frames_skipped
   nms.write_json(dir .. "/summary.json", r)
+  local rep = require("nms.report")
+  if rep.wanted(opts.report) then rep.write_sim(dir, wsim, r, { index = opts.report_index }) end
   if opts.keep_timeseries == false then os.remove(dir .. "/timeseries.csv") end
   if opts.filmstrip then
     local st = r.has_metrics and stride or nil

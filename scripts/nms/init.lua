@@ -110,13 +110,18 @@ function nms.summary(sim, extra)
   return s
 end
 
--- Writes timeseries.csv (if recorded) and summary.json into the output folder.
-function nms.write_outputs(sim, extra, dir)
+-- Writes timeseries.csv (if recorded) and summary.json into the output folder,
+-- and report.html beside them with -D report=1 (scripts/nms/report.lua) unless
+-- opts.report == false (a caller that writes the report itself, later).
+function nms.write_outputs(sim, extra, dir, opts)
   dir = dir or nms.out_dir
   nms.mkdir(dir)
   if #sim:columns() > 0 then sim:write_timeseries(dir .. "/timeseries.csv") end
   local s = nms.summary(sim, extra)
   nms.write_json(dir .. "/summary.json", s)
+  if not (opts and opts.report == false) and nms.param("report", false) then
+    require("nms.report").write_sim(dir, sim, s)
+  end
   return s
 end
 

@@ -47,12 +47,25 @@ function M.record(sim, opts)
   local c = C()
   rec.every_steps = steps_every(sim, opts.every_ms or 1000 / 30, "render.record")
   c.mkdirs(rec.dir)
+  -- when the frames were taken, for the report page (scripts/nms/report.lua)
+  rec.every_s = rec.every_steps * sim:dt()
+  if nms.write_json then
+    nms.write_json(rec.dir .. "/frames.json", { every_steps = rec.every_steps, dt_s = sim:dt(), every_s = rec.every_s,
+      t0_s = sim:time() })
+  end
   local ropts = {
     width = opts.width or 640, height = opts.height or 480,
     follow = opts.follow ~= false, scale = opts.scale, center = opts.center,
     title = opts.title,
   }
+  -- the engine runs on_step callbacks before the step whose counter is a
+  -- multiple of every_steps, so the first one comes at the current time again:
+  -- one frame per simulated time (frame k is then at k * every_s)
+  local last_t
   local function shoot(s)
+    local t = s:time()
+    if t == last_t then return end
+    last_t = t
     local fig = s:figure()
     if not ropts.follow and not ropts.center then
       -- a fixed camera: where the first frame's camera was

@@ -54,7 +54,7 @@ function W.measure_steady(sim, opts)
 end
 
 -- W.run{name =, gains =, muscles =, duration = 10, dt =, frames = bool,
---       step = 6, out = dir, quiet = bool} -> summary table
+--       step = 6, out = dir, quiet = bool, report = false (none; default: -D report)} -> summary table
 function W.run(opts)
   local dir = opts.out or nms.out_dir
   local sim = W.build(opts)
@@ -75,7 +75,7 @@ function W.run(opts)
     extra.analysed_stride = nms.json.null
     extra.metrics_error = why
   end
-  local summary = nms.write_outputs(sim, extra, dir)
+  local summary = nms.write_outputs(sim, extra, dir, { report = opts.report })
   if opts.frames and nms.render_lua and nms.render_lua.video then
     nms.render_lua.video(dir .. "/frames", { mp4 = true, fps = 30 })
   end
