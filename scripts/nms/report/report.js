@@ -99,7 +99,8 @@ Plot.prototype.X = function (x) { return this.ml + (x - this.x0) / (this.x1 - th
 Plot.prototype.Y = function (y) { return this.mt + (this.y1 - y) / (this.y1 - this.y0) * (this.h - this.mt - this.mb); };
 Plot.prototype.clip = function () {
   var g = this.g;
-  g.save(); g.beginPath(); g.rect(this.ml, this.mt, this.w - this.ml - this.mr, this.h - this.mt - this.mb); g.clip();
+  /* inside the border, which stays visible */
+  g.save(); g.beginPath(); g.rect(this.ml + 1, this.mt + 1, this.w - this.ml - this.mr - 2, this.h - this.mt - this.mb - 2); g.clip();
 };
 Plot.prototype.unclip = function () { this.g.restore(); };
 Plot.prototype.line = function (xs, ys, i0, i1, colour, dash, width) {
@@ -234,7 +235,9 @@ function nmsReport(D) {
       var px = P.cursor(t);
       if (qi === 0) {
         var r = pageRect(P.c);
-        cur = { panel: p.id, x: r[0] + px, top: r[1] + P.mt + 1, bottom: r[1] + P.h - P.mb - 2 };
+        /* area: the page x of the plot's left and right edges and the time window they span */
+        cur = { panel: p.id, x: r[0] + px, top: r[1] + P.mt + 1, bottom: r[1] + P.h - P.mb - 2,
+          area: { x0: r[0] + P.ml, x1: r[0] + P.w - P.mr, v0: v[0], v1: v[1] } };
       }
     });
     return cur;

@@ -1,0 +1,251 @@
+-- Tests of the report pages (scripts/nms/report.lua, issue 18): the page's
+-- data from a synthetic series, bad input, then a real run (NMS-ref, 5.2 s,
+-- frames and -D report=1) opened in headless Debian chromium at #t=5.0: the
+-- rendered DOM and a screenshot must show the frame at 5.0 s, the plot cursor
+-- at 5.0 s and the paper's numbers in the table; the same for the paper's
+-- index page (index.html) laid over that run. Without a browser the browser
+-- checks are skipped with a message saying so.
+local T = require("nms.test")
+local report = require("nms.report")
+local gait = nms.gait_lua
+local OUT = nms.out_dir or "out/tests/test_report"
+local BIN = nms.params.nms_bin or (nms.home .. "/build/nms")
+nms.mkdir(OUT)
+
+local function exists(p) local f = io.open(p, "rb"); if f then f:close() end; return f ~= nil end
+local function read(p) local f = assert(io.open(p, "rb")); local s = f:read("a"); f:close(); return s end
+local function shq(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
+
+-- ---------------------------------------------------------------- data
+-- a 2 s synthetic series at 1 ms: hip angle 170 deg (10 deg flexion), left
+-- contact 0.1-0.7 s and 1.1-1.7 s (heel strikes at 0.1, 1.1 s)
+local s = { t_s = {}, hip_angle_l_deg = {}, ankle_power_l_W = {}, grf_y_l_N = {}, contact_l = {}, contact_r = {},
+  act_SOL_l = {} }
+for i = 1, 2001 do
+  local t = (i - 1) * 0.001
+  s.t_s[i] = t
+  s.hip_angle_l_deg[i] = 170
+  s.ankle_power_l_W[i] = 160        -- 2 W/kg at 80 kg
+  s.grf_y_l_N[i] = 784.8            -- one body weight (80 kg, 9.81)
+  s.act_SOL_l[i] = 0.25
+  local ph = t % 1.0
+  s.contact_l[i] = (ph >= 0.1 and ph < 0.7) and 1 or 0
+  s.contact_r[i] = 0
+end
+local d = report.series_data(s, { mass = 80, weight = 784.8 })
+T.check("series: 100 Hz (every 10 ms)", d and math.abs(d.h - 0.01) < 1e-12, d and d.h)
+T.check("series: 201 samples", d and d.n == 201, d and d.n)
+local byid = {}
+for _, p in ipairs(d.panels) do byid[p.id] = p end
+T.near("hip 170 deg -> 10 deg flexion", byid.hip and byid.hip.lines[1].v[5], 10, 1e-9)
+T.near("ankle power 160 W -> 2 W/kg", byid.ankle_power and byid.ankle_power.lines[1].v[5], 2, 1e-9)
+T.near("GRF 784.8 N -> 100 % body weight", byid.grf_y and byid.grf_y.lines[1].v[5], 100, 1e-9)
+T.near("SOL activation kept", byid.act and byid.act.lines[1].v[5], 0.25, 1e-9)
+T.check("no knee panel without knee columns", byid.knee == nil)
+T.check("the hip panel has the human band (100 points)", byid.hip.band and #byid.hip.band.mean == 100)
+T.near("band hip mean at heel strike = the file's first row", byid.hip.band.mean[1],
+  nms.plot_lua.read_csv(nms.home .. "/" .. report.REFERENCE.file).rows[1][2], 0.05)
+T.check("heel strikes of the left leg at 0.1 and 1.1 s", d.heel_strikes and #d.heel_strikes.l == 2
+  and math.abs(d.heel_strikes.l[1] - 0.1) < 1e-9 and math.abs(d.heel_strikes.l[2] - 1.1) < 1e-9)
+-- 60 s at 1 ms: at most R.MAX_SAMPLES per channel
+local long = { t_s = {}, hip_angle_l_deg = {} }
+for i = 1, 60001 do long.t_s[i] = (i - 1) * 0.001; long.hip_angle_l_deg[i] = 170 end
+local dl = report.series_data(long, { mass = 80, weight = 784.8 })
+T.check("60 s: at most 3000 samples per channel, 50 Hz or finer", dl.n <= report.MAX_SAMPLES and dl.h <= 0.021,
+  dl.n .. " samples every " .. dl.h .. " s")
+
+-- bad input names what is wrong
+local ok, err = pcall(report.write, OUT .. "/missing")
+T.check("a folder without summary.json is an error naming it", not ok and tostring(err):find("missing/summary.json", 1, true), err)
+ok, err = pcall(report.write_index, OUT, {})
+T.check("write_index without configs names the field", not ok and tostring(err):find("opts.configs", 1, true), err)
+
+-- ---------------------------------------------------------------- a real run
+local RUN = OUT .. "/run"
+os.execute("rm -rf " .. shq(RUN))
+local rc, log = T.sh(("%s run %s/scripts/nms_ref.lua -o %s -D duration=5.2 -D frames=1 -D report=1"):format(shq(BIN),
+  shq(nms.home), shq(RUN)))
+T.check("nms_ref with -D report=1 runs", rc == 0, log:sub(-400))
+T.check("it prints where the page is", log:find("report: " .. RUN .. "/report.html", 1, true) ~= nil)
+local page = exists(RUN .. "/report.html") and read(RUN .. "/report.html") or ""
+local summary = nms.read_json(RUN .. "/summary.json")
+T.check("report.html written", #page > 10000, #page)
+T.check("self-contained: no http(s) link, no external script", not page:find("https?://") and not page:find("<script src", 1, true))
+T.check("the page names the state hash", page:find(summary.state_hash, 1, true) ~= nil)
+T.check("no date in the page", not page:find("20%d%d%-%d%d%-%d%d") and not page:find("UTC", 1, true))
+local fj = nms.read_json(RUN .. "/frames/frames.json")
+-- the engine: frames every round(1/30 s / dt) steps from t = 0
+local every = math.floor(1 / 30 / summary.dt_s + 0.5) * summary.dt_s
+T.near("frames.json: one frame every round(1/30 s / dt) steps", fj.every_s, every, 1e-12)
+local K = math.floor(5.0 / every + 0.5)   -- the frame at 5.0 s: 150 at dt 0.125 ms
+T.check("frames are not doubled at t = 0",
+  nms.render.pixels_hash(RUN .. "/frames/frame_00000.png") ~= nms.render.pixels_hash(RUN .. "/frames/frame_00001.png"))
+-- the page again from the same outputs gives the same bytes (nothing time-dependent)
+local again = report.write(RUN, { summary = summary })
+local b1 = read(RUN .. "/report.html")
+report.write(RUN, { summary = summary })
+T.check("report.write returns the path", again == RUN .. "/report.html")
+T.check("the same outputs give the same page, byte for byte", read(RUN .. "/report.html") == b1)
+nms.write_file(RUN .. "/report.html", page) -- the run's own page (with its series) back
+
+-- the paper's index over this one run (four links to it)
+local IDX = OUT .. "/paper"
+os.execute("rm -rf " .. shq(IDX) .. " && mkdir -p " .. shq(IDX))
+local cfgs = {}
+for _, c in ipairs({ { "ref", "NMS-ref" }, { "nms1", "NMS-1" }, { "nms2", "NMS-2" }, { "nms3", "NMS-3" } }) do
+  os.execute(("ln -s ../run %s/%s"):format(shq(IDX), c[1]))
+  cfgs[#cfgs + 1] = { key = c[1], name = c[2], colour = "#336699", summary = summary }
+end
+local E = require("nms.experiments")
+local ipath, ibytes = report.write_index(IDX, { configs = cfgs, rows = E.TABLE_ROWS, findings = {
+  { text = "a finding", held = true, detail = "why" } }, header = "test" })
+T.check("index.html written", exists(ipath) and ibytes > 5000, ibytes)
+
+-- ---------------------------------------------------------------- the browser
+local function find_browser()
+  for _, b in ipairs({ "chromium", "chromium-browser" }) do
+    if os.execute("command -v " .. b .. " >/dev/null 2>&1") == true then return b end
+  end
+end
+local browser = find_browser()
+if not browser then
+  print("skip: no chromium installed (apt-get install chromium): the report pages were not opened in a browser")
+  T.finish()
+  return
+end
+local PROFILE = OUT .. "/chromium-profile"
+local function chrome(url, what, extra)
+  os.execute("rm -rf " .. shq(PROFILE))
+  local cmd = ("%s --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking" ..
+    " --disable-component-update --disable-sync --user-data-dir=%s --force-device-scale-factor=1" ..
+    " --window-size=1400,1500 --virtual-time-budget=4000 --hide-scrollbars %s %s %s 2>/dev/null"):format(browser,
+    shq(PROFILE), what, extra or "", shq(url))
+  local p = io.popen(cmd)
+  local out = p:read("a")
+  p:close()
+  return out
+end
+local function state_of(dom)
+  local j = dom:match('<pre id="nms%-state"[^>]*>([^<]*)</pre>')
+  if not j then return nil end
+  j = j:gsub("&quot;", '"'):gsub("&amp;", "&")
+  local ok2, st = pcall(nms.json.decode, j)
+  return ok2 and st or nil
+end
+local abs = io.popen("cd " .. shq(RUN) .. " && pwd"):read("l")
+local url = "file://" .. abs .. "/report.html#t=5.0"
+-- one browser run: the DOM after the page's script and a screenshot of it
+local shot = OUT .. "/shot.png"
+os.remove(shot)
+local dom = chrome(url, "--dump-dom --screenshot=" .. shq(shot))
+local st = state_of(dom)
+T.check("chromium renders the page (state block filled)", st ~= nil, dom:sub(1, 200))
+st = st or {}
+T.near("selected time from the URL: 5.0 s", st.t, 5.0, 1e-9)
+T.check(("the frame shown is frame %d (the one at 5.0 s)"):format(K), st.frame == K, tostring(st.frame))
+T.check("the img's src is that frame", dom:find(('<img id="frame" [^>]*src="frames/frame_%05d.png"'):format(K)) ~= nil
+  or dom:find(('src="frames/frame_%05d.png"'):format(K), 1, true) ~= nil)
+T.check("the time shown reads t = 5.000 s", dom:find('id="time" class="time">t = 5.000 s<', 1, true) ~= nil)
+T.near("the cursor is at 5.0 s", st.cursor_t, 5.0, 1e-9)
+-- the table: ours from summary.json, the paper's from nms.gait.paper
+local paper = gait.paper["NMS-ref"]
+local tbl = (dom:match('<table class="metrics" id="metrics">(.-)</table>') or ""):gsub(' class="num rel [a-z]+"', ' class="num rel"')
+local rows_ok, rows_n = 0, 0
+for _, r in ipairs(gait.ROWS) do
+  if type(paper[r.key]) == "number" then
+    rows_n = rows_n + 1
+    local dg = (r.key == "apo_onset_pct" or r.key == "toe_off_pct") and 1 or 2
+    local o, p = summary.metrics[r.key], paper[r.key]
+    -- rel. err. = (ours - paper) / |paper| (gait.compare), shown in percent;
+    -- summary.json keeps 15 digits, so ours and rel. err. may round the other
+    -- way at a last-digit tie: compared within half a unit of the last digit
+    local rel = 100 * (o - p) / math.abs(p)
+    local po, pp, pr = tbl:match("<td>" .. r.name:gsub("%p", "%%%0") .. "</td><td>" .. r.unit:gsub("%p", "%%%0") ..
+      '</td><td class="num ours">([^<]*)</td><td class="num paper">([^<]*)</td><td class="num rel">([^<]*) %%</td>')
+    local good = po and pp == ("%." .. dg .. "f"):format(p) and math.abs(tonumber(po) - o) <= 0.5 * 10 ^ -dg + 1e-9
+      and math.abs(tonumber(pr) - rel) <= 0.05 + 1e-6
+    if good then rows_ok = rows_ok + 1
+    else print(("  row %s: page ours %s paper %s rel %s; want %.4f, %." .. dg .. "f, %.2f %%"):format(r.name,
+      tostring(po), tostring(pp), tostring(pr), o, p, rel)) end
+  end
+end
+T.check(("the table has the paper's %d NMS-ref numbers beside ours with the rel. error"):format(rows_n), rows_n == 11 and rows_ok == rows_n,
+  rows_ok .. "/" .. rows_n)
+
+-- the screenshot: the frame's pixels where the page says it is, and the cursor's
+T.check("screenshot written", exists(shot))
+if exists(shot) and st.frame_rect and st.cursor then
+  local W, H, px = nms.render.read_png(shot)
+  local function at(x, y) local i = (y * W + x) * 4; return px:byte(i + 1), px:byte(i + 2), px:byte(i + 3) end
+  -- the mean absolute difference between the shown region and frame k
+  local fx, fy = st.frame_rect[1], st.frame_rect[2]
+  local function diff(k)
+    local w, h, fp = nms.render.read_png(("%s/frames/frame_%05d.png"):format(RUN, k))
+    local sum, n = 0, 0
+    for y = 0, h - 1, 3 do
+      for x = 0, w - 1, 3 do
+        local i = (y * w + x) * 4
+        local r, g, b = at(fx + x, fy + y)
+        sum = sum + math.abs(r - fp:byte(i + 1)) + math.abs(g - fp:byte(i + 2)) + math.abs(b - fp:byte(i + 3))
+        n = n + 3
+      end
+    end
+    return sum / n
+  end
+  local best, bestd = nil, math.huge
+  local ds = {}
+  for k = K - 3, K + 3 do
+    local dk = diff(k)
+    ds[#ds + 1] = ("%d: %.3f"):format(k, dk)
+    if dk < bestd then best, bestd = k, dk end
+  end
+  print("  mean |screenshot - frame| per channel: " .. table.concat(ds, ", "))
+  T.check(("the screenshot shows frame %d (best match of %d..%d)"):format(K, K - 3, K + 3), best == K and bestd < 1.0,
+    table.concat(ds, ", "))
+  -- the cursor: the 2 px column the page reports, in the cursor's red, inside the plot
+  local red, n = 0, 0
+  for y = st.cursor.top + 2, st.cursor.bottom - 2, 4 do
+    for dx = 0, 1 do
+      local r, g, b = at(st.cursor.x + dx, y)
+      n = n + 1
+      if r > 200 and g < 40 and b < 60 then red = red + 1 end
+    end
+  end
+  T.check("the cursor column is red over the plot's height", n > 10 and red == n, red .. "/" .. n)
+  -- and it sits at 5.0 s on the plot's axis: the plot area's frame (grey
+  -- border) spans [x0, x1] for the window [v0, v1] the page reports
+  local a = st.cursor.area or {}
+  local xb0 = a.x0 and select(1, at(a.x0, st.cursor.top + 10))
+  T.check("the plot area's left border is where the page says", xb0 and xb0 > 140 and xb0 < 170, tostring(xb0))
+  if a.x0 then
+    local want = a.x0 + (5.0 - a.v0) / (a.v1 - a.v0) * (a.x1 - a.x0)
+    T.near("the red column is at 5.0 s on the time axis (px)", st.cursor.x + 1, want, 1.5)
+  end
+end
+
+-- the index: the four panels at 5.0 s, the paper's numbers of all four columns
+local iabs = io.popen("cd " .. shq(IDX) .. " && pwd"):read("l")
+local idom = chrome("file://" .. iabs .. "/index.html#t=5.0", "--dump-dom")
+local ist = state_of(idom) or { shown = {} }
+local all = #ist.shown == 4
+for _, x in ipairs(ist.shown) do all = all and x.frame == K and math.abs(x.t - 5.0) < 1e-9 end
+T.check(("index: the four panels show frame %d at 5.0 s"):format(K), all, idom:match('<pre id="nms%-state"[^>]*>([^<]*)') or "")
+local itbl = idom:match('<table class="metrics big" id="table">(.-)</table>') or ""
+local found, want = 0, 0
+for _, c in ipairs(gait.CONFIGS) do
+  for _, r in ipairs(gait.ROWS) do
+    local v = gait.paper[c][r.key]
+    if type(v) == "number" then
+      want = want + 1
+      local dg = (r.key == "apo_onset_pct" or r.key == "toe_off_pct") and 1 or 2
+      if itbl:find('<td class="num paper">' .. ("%." .. dg .. "f"):format(v) .. "</td>", 1, true) then found = found + 1 end
+    end
+  end
+end
+T.check(("index: the Table has the paper's %d numbers"):format(want), want == 42 and found == want, found .. "/" .. want)
+local pdom = chrome("file://" .. iabs .. "/index.html#phase=50", "--dump-dom")
+local pst = state_of(pdom) or { shown = {} }
+local st1 = summary.analysed_stride
+T.near("index at #phase=50: the middle of the analysed stride", pst.shown[1] and pst.shown[1].t,
+  st1.t_start_s + 0.5 * (st1.t_end_s - st1.t_start_s), 1e-6)
+T.finish()
