@@ -71,7 +71,7 @@ bench: deps
 
 paper: deps
 	$(Q)$(SUBMAKE)
-	$(Q)$(BUILD)/nms run scripts/paper.lua
+	$(Q)$(BUILD)/nms run scripts/paper.lua -D frames=1 -D report=1
 	$(Q)$(BUILD)/nms run scripts/robot.lua
 
 # check-asan: every test under ASan+UBSan+LSan. ASan and LSan reports go to one

@@ -17,8 +17,8 @@
 -- The viewer's code is scripts/nms/report/report.js and report.css, inlined
 -- into each page. Everything on the page comes from the run's outputs: no
 -- dates, no host names, so the same run gives the same bytes.
--- In the page: #t=5.0 in the URL selects a time; the hidden <pre id="nms-state">
--- holds what is shown (time, frame, cursor position) for tests.
+-- In the page: #t=5.0 in the URL selects a time; the hidden pre element
+-- nms-state holds what is shown (time, frame, cursor position) for tests.
 local R = {}
 
 local gait = nms.gait_lua or require("nms.gait")
@@ -282,7 +282,8 @@ function R.metrics_rows(summary, name)
   local pp = type(summary.paper) == "table" and summary.paper or {}
   for _, k in ipairs(nms.sorted_keys(m)) do
     local v = m[k]
-    if type(v) == "number" then
+    -- wall-clock figures (real-time factor) differ from run to run: not on the page
+    if type(v) == "number" and k ~= "rtf" and not k:find("wall") then
       local p = type(pp[k]) == "number" and pp[k] or nil
       local txt, rel = rel_text(v, p)
       rows[#rows + 1] = { name = k, unit = "", ours = ("%.4g"):format(v), paper = p and ("%.4g"):format(p) or "-",
@@ -295,7 +296,7 @@ end
 local function metrics_html(rows, col)
   if #rows == 0 then return "<p class=\"note\">no metrics (no complete analysed stride)</p>" end
   local h = { "<table class=\"metrics\" id=\"metrics\"><thead><tr><th>measure</th><th>unit</th><th>ours</th>" }
-  if col then h[#h + 1] = ("<th>paper (%s)</th><th>rel. err.</th>"):format(esc(col)) end
+  if col then h[#h + 1] = ("<th>%s</th><th>rel. err.</th>"):format(col == "paper" and "paper" or ("paper (" .. esc(col) .. ")")) end
   h[#h + 1] = "</tr></thead><tbody>"
   for _, r in ipairs(rows) do
     h[#h + 1] = ("<tr><td>%s</td><td>%s</td><td class=\"num ours\">%s</td>"):format(esc(r.name), esc(r.unit), esc(r.ours))
@@ -448,7 +449,7 @@ function R.write(dir, opts)
       opts.index and (" &middot; <a href=\"%s\">all configurations, the Table and the findings</a>"):format(esc(opts.index)) or ""),
     VIEWER,
     "<div class=\"cols\"><section><h2>Metrics",
-    col and (" beside the paper's (%s)"):format(esc(col)) or "", "</h2>",
+    col and (col == "paper" and " beside the paper's" or (" beside the paper's (%s)"):format(esc(col))) or "", "</h2>",
     summary.analysed_stride and type(summary.analysed_stride) == "table"
       and ("<p class=\"note\">analysed stride: step %s, the paper's sixth step; cells: |rel. err.| &le; 15 %%, &le; 50 %%, more</p>")
         :format(tostring(nms.param("step", 6))) or "",
@@ -467,9 +468,10 @@ end
 function R.write_sim(dir, sim, summary, opts)
   opts = opts or {}
   local model = sim:model()
+  local c0 = os.clock()
   local path, bytes = R.write(dir, { summary = summary, series = sim:series(), mass = model.mass,
     gravity = type(model.gravity) == "number" and model.gravity or nil, index = opts.index, name = opts.name })
-  print(("report: %s (%.0f kB)"):format(path, bytes / 1000))
+  print(("report: %s (%.0f kB, written in %.2f s CPU)"):format(path, bytes / 1000, os.clock() - c0))
   return path, bytes
 end
 

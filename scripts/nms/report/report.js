@@ -3,7 +3,7 @@
  * <script id="nms-data">, the frames are relative links loaded one at a time.
  * nmsReport(data): one run. nmsIndex(data): the paper's four configurations.
  * The URL's #t=5.0 (or #phase=40 on the index) selects what is shown; the
- * hidden <pre id="nms-state"> holds what is on screen, for tests. */
+ * hidden pre element nms-state holds what is on screen, for tests. */
 'use strict';
 
 var CURSOR = '#e0001b';
@@ -299,7 +299,27 @@ function nmsReport(D) {
   });
 
   var h0 = hashParams();
-  show(h0.t !== undefined && isFinite(Number(h0.t)) ? Number(h0.t) : 0);
+  var t_start = h0.t !== undefined && isFinite(Number(h0.t)) ? Number(h0.t) : 0;
+  show(t_start);
+  var ready = performance.now();
+  /* time ten redraws of the plots (a slider move; the frame loads apart) */
+  for (var m = 0; m < 10; m++) { draw(); }
+  perf(img, Number(((performance.now() - ready) / 10).toFixed(2)), ready);
+}
+
+/* how long the page took (ms from navigation): its script done, the first
+ * frame decoded, and one slider move (step_ms: redraw of frame and plots);
+ * in the hidden pre element nms-perf (the README's load-time figures) */
+function perf(img, step_ms, ready) {
+  var el = document.createElement('pre');
+  el.id = 'nms-perf'; el.hidden = true;
+  var p = { script_ms: Math.round(ready || performance.now()), frame_ms: null, step_ms: step_ms === undefined ? null : step_ms };
+  el.textContent = JSON.stringify(p);
+  document.body.appendChild(el);
+  if (img && img.getAttribute('src')) {
+    var done = function () { p.frame_ms = Math.round(performance.now()); el.textContent = JSON.stringify(p); };
+    if (img.complete && img.naturalWidth) done(); else img.addEventListener('load', done);
+  }
 }
 
 /* ------------------------------------------------------------------ the paper */
@@ -412,4 +432,5 @@ function nmsIndex(D) {
   var h = hashParams();
   if (h.phase !== undefined && isFinite(Number(h.phase))) { mode.value = 'phase'; setRange(); show(Number(h.phase)); }
   else { setRange(); show(h.t !== undefined && isFinite(Number(h.t)) ? Number(h.t) : 0); }
+  perf($('frame1'));
 }
