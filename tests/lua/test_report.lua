@@ -223,6 +223,14 @@ if exists(shot) and st.frame_rect and st.cursor then
   end
 end
 
+-- keyboard stepping: two frames on, then a second back (from the frame shown)
+local kdom = chrome(url .. "&keys=ArrowRight,ArrowRight,Shift+ArrowLeft", "--dump-dom")
+local kst = state_of(kdom) or {}
+local K2 = math.floor(((K + 2) * every - 1.0) / every + 0.5)
+T.check(("keys: right, right, shift+left from frame %d show frame %d"):format(K, K2), kst.frame == K2,
+  tostring(kst.frame))
+T.near("keys: the cursor follows (t = frame time - 1 s)", kst.t, (K + 2) * every - 1.0, 1e-6)
+
 -- the index: the four panels at 5.0 s, the paper's numbers of all four columns
 local iabs = io.popen("cd " .. shq(IDX) .. " && pwd"):read("l")
 local idom = chrome("file://" .. iabs .. "/index.html#t=5.0", "--dump-dom")

@@ -301,10 +301,21 @@ function nmsReport(D) {
   var h0 = hashParams();
   var t_start = h0.t !== undefined && isFinite(Number(h0.t)) ? Number(h0.t) : 0;
   show(t_start);
+  pressKeys(h0.keys);
   var ready = performance.now();
   /* time ten redraws of the plots (a slider move; the frame loads apart) */
   for (var m = 0; m < 10; m++) { draw(); }
   perf(img, Number(((performance.now() - ready) / 10).toFixed(2)), ready);
+}
+
+/* #keys=ArrowRight,Shift+ArrowLeft,...: the keys pressed once the page is up
+ * (what a test uses to step through frames in a headless browser) */
+function pressKeys(list) {
+  if (!list) return;
+  list.split(',').forEach(function (k) {
+    var shift = k.indexOf('Shift+') === 0;
+    document.dispatchEvent(new KeyboardEvent('keydown', { key: shift ? k.slice(6) : k, shiftKey: shift, bubbles: true }));
+  });
 }
 
 /* how long the page took (ms from navigation): its script done, the first
