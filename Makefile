@@ -72,7 +72,7 @@ bench: deps
 paper: deps
 	$(Q)$(SUBMAKE)
 	$(Q)$(BUILD)/nms run scripts/paper.lua -D frames=1 -D report=1
-	$(Q)$(BUILD)/nms run scripts/robot.lua
+	$(Q)$(BUILD)/nms run scripts/robot.lua -D report=1
 
 # check-asan: every test under ASan+UBSan+LSan. ASan and LSan reports go to one
 # file per process (out/asan/asan.PID, log_path), so a report from a child nms

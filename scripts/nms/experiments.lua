@@ -382,6 +382,7 @@ function E.run(key, opts)
     step = opts.step or 6,
     out = dir,
     report = false, -- written below, once summary.json is complete
+    title = cfg.name, -- on the frames
   })
   if not ok then
     return { config = key, name = cfg.name, walked = false, error = tostring(summary), metrics = {},

@@ -299,6 +299,8 @@ function nmsReport(D) {
   });
 
   var h0 = hashParams();
+  /* #window=0 (whole run), 3, 6 or 20 (s): the plots' window */
+  if (h0.window !== undefined && $('window').querySelector('option[value="' + Number(h0.window) + '"]')) $('window').value = String(Number(h0.window));
   var t_start = h0.t !== undefined && isFinite(Number(h0.t)) ? Number(h0.t) : 0;
   show(t_start);
   pressKeys(h0.keys);
