@@ -125,6 +125,9 @@ function nms.write_outputs(sim, extra, dir, opts)
   return s
 end
 
+-- -D report=yes fails here, before the run, not when the outputs are written
+if nms.params and nms.params.report ~= nil then nms.param("report", false) end
+
 -- Pretty printer for the interactive prompt.
 local function show_value(v, indent, seen)
   indent = indent or ""

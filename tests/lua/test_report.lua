@@ -11,6 +11,7 @@ local gait = nms.gait_lua
 local OUT = nms.out_dir or "out/tests/test_report"
 local BIN = nms.params.nms_bin or (nms.home .. "/build/nms")
 nms.mkdir(OUT)
+os.execute("rm -rf '" .. OUT:gsub("'", "'\\''") .. "/drop'")
 
 local function exists(p) local f = io.open(p, "rb"); if f then f:close() end; return f ~= nil end
 local function read(p) local f = assert(io.open(p, "rb")); local s = f:read("a"); f:close(); return s end
@@ -60,6 +61,16 @@ T.check("a folder without summary.json is an error naming it", not ok and tostri
 ok, err = pcall(report.write_index, OUT, {})
 T.check("write_index without configs names the field", not ok and tostring(err):find("opts.configs", 1, true), err)
 
+-- -D report=yes is refused before the run; another scenario (the passive
+-- drop: no muscles, no paper column) writes its page too
+local rc0, log0 = T.sh(("%s run %s/scripts/drop.lua -o %s/drop -D duration=0.2 -D report=yes"):format(shq(BIN),
+  shq(nms.home), shq(OUT)))
+T.check("-D report=yes: an error naming the flag", rc0 ~= 0 and log0:find("-D report=yes: must be 0 or 1", 1, true) ~= nil, log0:sub(1, 200))
+T.check("... before the run wrote anything", not exists(OUT .. "/drop/summary.json"))
+rc0, log0 = T.sh(("%s run %s/scripts/drop.lua -o %s/drop -D duration=0.2 -D report=1"):format(shq(BIN), shq(nms.home), shq(OUT)))
+local dpage = exists(OUT .. "/drop/report.html") and read(OUT .. "/drop/report.html") or ""
+T.check("drop.lua -D report=1 writes its page", rc0 == 0 and dpage:find("grf_over_weight", 1, true) ~= nil, log0:sub(-300))
+
 -- ---------------------------------------------------------------- a real run
 local RUN = OUT .. "/run"
 os.execute("rm -rf " .. shq(RUN))
@@ -102,14 +113,19 @@ local ipath, ibytes = report.write_index(IDX, { configs = cfgs, rows = E.TABLE_R
 T.check("index.html written", exists(ipath) and ibytes > 5000, ibytes)
 
 -- ---------------------------------------------------------------- the browser
+-- NMS_BROWSER=none skips the browser checks; NMS_BROWSER=PATH picks one
 local function find_browser()
+  local env = os.getenv("NMS_BROWSER")
+  if env == "none" then return nil end
+  if env and env ~= "" then return env end
   for _, b in ipairs({ "chromium", "chromium-browser" }) do
     if os.execute("command -v " .. b .. " >/dev/null 2>&1") == true then return b end
   end
 end
 local browser = find_browser()
 if not browser then
-  print("skip: no chromium installed (apt-get install chromium): the report pages were not opened in a browser")
+  print("skip: no chromium installed (apt-get install chromium" .. (os.getenv("NMS_BROWSER") == "none" and "; NMS_BROWSER=none" or "") ..
+    "): the report pages were not opened in a browser")
   T.finish()
   return
 end

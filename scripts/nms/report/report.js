@@ -398,7 +398,8 @@ function nmsIndex(D) {
         ph = 100 * (tc - c.stride.t_start_s) / (c.stride.t_end_s - c.stride.t_start_s);
         if (ph < 0 || ph > 100) ph = null;
       }
-      info.textContent = (tc === null ? 'no analysed stride' : ('t = ' + tc.toFixed(3) + ' s')) +
+      info.textContent = (c.frames ? '' : 'no frames (-D frames=1 records them); ') +
+        (tc === null ? 'no analysed stride' : ('t = ' + tc.toFixed(3) + ' s')) +
         (k === null ? (tc !== null && tc > c.duration_s ? ' (after the run ended)' : '') : ', frame ' + k) +
         (ph === null ? '' : ', ' + ph.toFixed(1) + ' % of the analysed stride');
       if (ph !== null && c.cycle) {
