@@ -321,7 +321,13 @@ local function params_html(summary)
   add("dt", summary.dt_s and ("%.6g s"):format(summary.dt_s))
   add("seed", summary.seed)
   add("state hash", summary.state_hash)
-  add("gain set", summary.gains_name)
+  -- the gain set's name: experiments.run records it; a walker run of its own
+  -- (nms_ref.lua) took -D gains or the walker's default
+  local gname = summary.gains_name
+  if not gname and type(summary.gains) == "table" then
+    gname = nms.params.gains or (nms.walker_lua and nms.walker_lua.DEFAULT_GAINS)
+  end
+  add("gain set", gname)
   local st = summary.analysed_stride
   if type(st) == "table" and st.t_start_s then
     add("analysed stride", ("%.3f-%.3f s, %s leg"):format(st.t_start_s, st.t_end_s, st.side == "l" and "left" or "right"))
@@ -436,8 +442,11 @@ function R.write(dir, opts)
   local frames = R.frames(dir, summary.dt_s, summary.sim_time_s)
   local name = opts.name or summary.name
   local rows, col = R.metrics_rows(summary, name)
-  local title = opts.title or ("%s: %s"):format(name or summary.scenario or "run", summary.walked and "walked" or "fell")
   local duration = type(summary.sim_time_s) == "number" and summary.sim_time_s or 0
+  -- "NMS-ref: walked 10 s", "robot: walked 60 s", "drop: ran 4 s", "NMS-3: fell at 4.57 s"
+  local who = name or (col ~= "paper" and col) or summary.scenario or "run"
+  local title = opts.title or ("%s: %s"):format(who, summary.walked and ((col and "walked %g s" or "ran %g s"):format(round(duration, 2)))
+    or ("fell at %s s"):format(fmt(summary.fall_time_s, 2)))
   local data = {
     title = title, duration_s = round(duration, 6), frames = frames or nms.json.null,
     series = (opts.series and R.series_data(opts.series, { mass = mass, weight = weight })) or nms.json.null,
