@@ -310,10 +310,11 @@ local function metrics_html(rows, col)
 end
 
 -- the run's parameters: scene, status, dt, seed, hash, -D flags, springs, gains
-local function params_html(summary)
+local function params_html(summary, scene)
   local rows = {}
   local function add(k, v) if v ~= nil and type(v) ~= "userdata" then rows[#rows + 1] = { k, tostring(v) } end end
   add("scenario", summary.scenario)
+  add("scene", scene)
   if summary.name then add("configuration", summary.name .. (summary.description and (": " .. summary.description) or "")) end
   add("status", summary.walked and ("walked %.2f s"):format(summary.sim_time_s or 0)
     or ("fell at %s s (%s)"):format(fmt(summary.fall_time_s, 3), tostring(summary.fall_reason)))
@@ -426,7 +427,8 @@ local VIEWER = [[
 -- R.write(dir, opts) -> path, bytes. opts.summary (default dir/summary.json),
 -- opts.series (a series table; default: none, no plots), opts.mass (kg),
 -- opts.gravity (m/s^2), opts.name (the paper's column), opts.title,
--- opts.index (a link to the page this run belongs to, e.g. "../index.html").
+-- opts.index (a link to the page this run belongs to, e.g. "../index.html"),
+-- opts.scene (a line naming the scene, R.scene_text).
 function R.write(dir, opts)
   opts = opts or {}
   if type(dir) ~= "string" or dir == "" then error("report.write: dir must be a folder name", 2) end
@@ -463,12 +465,21 @@ function R.write(dir, opts)
       and ("<p class=\"note\">analysed stride: step %s, the paper's sixth step; cells: |rel. err.| &le; 15 %%, &le; 50 %%, more</p>")
         :format(tostring(nms.param("step", 6))) or "",
     metrics_html(rows, col), "</section>",
-    "<section><h2>Parameters</h2>", params_html(summary), "</section></div>",
+    "<section><h2>Parameters</h2>", params_html(summary, opts.scene), "</section></div>",
     figures_html(figures(dir)),
   }
   local text = page(title, table.concat(body), data, "nmsReport")
   local path = write_atomic(dir .. "/report.html", text)
   return path, #text
+end
+
+-- "human (scenes/human.lua), 80 kg": the scene's name and file (relative to
+-- the nms home, so the page does not depend on where the tree is)
+function R.scene_text(model)
+  local src = tostring(model.source or "")
+  local home = nms.home and (nms.home .. "/") or nil
+  if home and src:sub(1, #home) == home then src = src:sub(#home + 1) end
+  return ("%s (%s), %.2f kg"):format(tostring(model.name or "?"), src, model.mass or 0)
 end
 
 -- R.write_sim(dir, sim, summary, opts) -> path: the report of a sim that has
@@ -479,7 +490,8 @@ function R.write_sim(dir, sim, summary, opts)
   local model = sim:model()
   local c0 = os.clock()
   local path, bytes = R.write(dir, { summary = summary, series = sim:series(), mass = model.mass,
-    gravity = type(model.gravity) == "number" and model.gravity or nil, index = opts.index, name = opts.name })
+    gravity = type(model.gravity) == "number" and model.gravity or nil, index = opts.index, name = opts.name,
+    scene = R.scene_text(model) })
   print(("report: %s (%.0f kB, written in %.2f s CPU)"):format(path, bytes / 1000, os.clock() - c0))
   return path, bytes
 end
