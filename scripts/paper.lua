@@ -131,7 +131,8 @@ if report.enabled() then
       cycle = r.has_metrics and E.read_cycle(root .. "/" .. c.key) or nil }
   end
   local bytes
-  index, bytes = report.write_index(root, { configs = cfgs, rows = E.TABLE_ROWS, findings = F, header = header })
+  index, bytes = report.write_index(root, { configs = cfgs, rows = E.TABLE_ROWS, findings = F, header = header,
+    frames = o.frames and true or false })
   figs[#figs + 1] = ("%s (%.0f kB)"):format(index, bytes / 1000)
 end
 

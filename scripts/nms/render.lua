@@ -14,6 +14,9 @@
 --   render.filmstrip_from_samples(figs, path, {mode="overlay"|"side",
 --       count=, spread=, width=, height=}) -> path, hash
 local M = {}
+-- the folders record() wrote frames to in this process (dir -> rec): the
+-- report page shows frames only from these, never those of an earlier run
+M.recorded = {}
 
 local function C()
   local c = rawget(_G, "nms") and nms.render
@@ -49,6 +52,7 @@ function M.record(sim, opts)
   c.mkdirs(rec.dir)
   -- when the frames were taken, for the report page (scripts/nms/report.lua)
   rec.every_s = rec.every_steps * sim:dt()
+  M.recorded[rec.dir] = rec
   if nms.write_json then
     nms.write_json(rec.dir .. "/frames.json", { every_steps = rec.every_steps, dt_s = sim:dt(), every_s = rec.every_s,
       t0_s = sim:time() })

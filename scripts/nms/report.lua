@@ -428,7 +428,8 @@ local VIEWER = [[
 -- opts.series (a series table; default: none, no plots), opts.mass (kg),
 -- opts.gravity (m/s^2), opts.name (the paper's column), opts.title,
 -- opts.index (a link to the page this run belongs to, e.g. "../index.html"),
--- opts.scene (a line naming the scene, R.scene_text).
+-- opts.scene (a line naming the scene, R.scene_text), opts.frames = false (do
+-- not show the frames in dir/frames, e.g. an earlier run's).
 function R.write(dir, opts)
   opts = opts or {}
   if type(dir) ~= "string" or dir == "" then error("report.write: dir must be a folder name", 2) end
@@ -441,7 +442,7 @@ function R.write(dir, opts)
   if type(summary) ~= "table" then error("report.write: opts.summary must be a table", 2) end
   local mass = opts.mass or 80
   local weight = mass * (opts.gravity or 9.81)
-  local frames = R.frames(dir, summary.dt_s, summary.sim_time_s)
+  local frames = opts.frames ~= false and R.frames(dir, summary.dt_s, summary.sim_time_s) or nil
   local name = opts.name or summary.name
   local rows, col = R.metrics_rows(summary, name)
   local duration = type(summary.sim_time_s) == "number" and summary.sim_time_s or 0
@@ -489,7 +490,10 @@ function R.write_sim(dir, sim, summary, opts)
   opts = opts or {}
   local model = sim:model()
   local c0 = os.clock()
-  local path, bytes = R.write(dir, { summary = summary, series = sim:series(), mass = model.mass,
+  -- frames only when this run recorded them (a folder may hold an earlier run's)
+  local rl = nms.render_lua
+  local recorded = rl and rawget(rl, "recorded") and rl.recorded[dir .. "/frames"] ~= nil
+  local path, bytes = R.write(dir, { summary = summary, series = sim:series(), mass = model.mass, frames = recorded,
     gravity = type(model.gravity) == "number" and model.gravity or nil, index = opts.index, name = opts.name,
     scene = R.scene_text(model) })
   print(("report: %s (%.0f kB, written in %.2f s CPU)"):format(path, bytes / 1000, os.clock() - c0))
@@ -503,7 +507,8 @@ end
 -- findings and the figures.
 --   opts.configs = {{key, name, colour, summary, cycle = {col = list}}} (summary.analysed_stride, dt_s, sim_time_s)
 --   opts.rows = {{key, name, unit}} (the Table's rows), opts.paper = gait.paper,
---   opts.findings = {{text, held, detail}}, opts.header = text, opts.title
+--   opts.findings = {{text, held, detail}}, opts.header = text, opts.title,
+--   opts.frames = false: the runs recorded none (frames in the folders are older)
 function R.write_index(root, opts)
   opts = opts or {}
   if type(opts.configs) ~= "table" or #opts.configs == 0 then error("report.write_index: opts.configs must list the runs", 2) end
@@ -512,7 +517,7 @@ function R.write_index(root, opts)
   local band = ref_band(R.PANELS[4].band, 2)
   for _, c in ipairs(opts.configs) do
     local s = c.summary or {}
-    local fr = R.frames(root .. "/" .. c.key, s.dt_s, s.sim_time_s)
+    local fr = opts.frames ~= false and R.frames(root .. "/" .. c.key, s.dt_s, s.sim_time_s) or nil
     local st = type(s.analysed_stride) == "table" and s.analysed_stride.t_start_s and s.analysed_stride or nil
     local cyc
     if c.cycle and st then

@@ -70,6 +70,14 @@ T.check("... before the run wrote anything", not exists(OUT .. "/drop/summary.js
 rc0, log0 = T.sh(("%s run %s/scripts/drop.lua -o %s/drop -D duration=0.2 -D report=1"):format(shq(BIN), shq(nms.home), shq(OUT)))
 local dpage = exists(OUT .. "/drop/report.html") and read(OUT .. "/drop/report.html") or ""
 T.check("drop.lua -D report=1 writes its page", rc0 == 0 and dpage:find("grf_over_weight", 1, true) ~= nil, log0:sub(-300))
+-- frames left in the folder by an earlier run are not this run's: not shown
+rc0 = T.sh(("%s run %s/scripts/drop.lua -o %s/drop -D duration=0.2 -D report=1 -D frames=1"):format(shq(BIN), shq(nms.home), shq(OUT)))
+local with = rc0 == 0 and read(OUT .. "/drop/report.html") or ""
+T.check("drop with frames: the page has them", with:find('"frames":{"dir":"frames"', 1, true) ~= nil)
+rc0 = T.sh(("%s run %s/scripts/drop.lua -o %s/drop -D duration=0.2 -D report=1"):format(shq(BIN), shq(nms.home), shq(OUT)))
+local without = rc0 == 0 and read(OUT .. "/drop/report.html") or ""
+T.check("a later run without frames does not show the earlier run's", without:find('"frames":null', 1, true) ~= nil
+  and exists(OUT .. "/drop/frames/frame_00000.png"))
 
 -- ---------------------------------------------------------------- a real run
 local RUN = OUT .. "/run"
