@@ -2,7 +2,7 @@
 -- the metrics of the analysed stride (-D step=6) and of the steady gait (mean of
 -- -D average=10 strides of one leg from -D steady=14 on), and the change per halving.
 -- Writes ladder.json to the output folder.
---   nms run scripts/dt_ladder.lua [-D gains=nms_ref_robust] [-D dt=0.0005] [-D levels=4]
+--   nms run scripts/dt_ladder.lua [-D gains=seed_ref] [-D model=human] [-D dt=0.0005] [-D levels=4]
 --     [-D duration=40] [-D limit_damping=clamp|motor|law] [-D over='{ground={mu_stick=5}}']
 local W = nms.walker
 local dt0 = nms.param("dt", 0.0005)

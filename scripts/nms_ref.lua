@@ -1,8 +1,9 @@
--- NMS-ref: the Geyer & Herr 2010 reflex walker from the initial state of
--- geyer2010.md 2.4 at 1.3 m/s, with the optimiser's gains nms_ref_robust
--- (scenes/gains/nms_ref_robust.lua says how they were found); the seed
--- paper's gains are -D gains=seed_ref (they fall at 3.4 s at the converged step).
---   nms run scripts/nms_ref.lua [-D duration=10] [-D frames=0|1] [-D gains=nms_ref_robust]
+-- NMS-ref: the Geyer & Herr 2010 reflex walker (Geyer's Simulink model,
+-- scenes/human.lua) from the initial state of geyer2010.md 2.4 at 1.3 m/s,
+-- with the seed paper's gains (seed_ref); -D model=human_appendix runs the
+-- paper appendix's model instead (with -D gains=nms_ref_robust, the set tuned
+-- for it).
+--   nms run scripts/nms_ref.lua [-D duration=10] [-D frames=0|1] [-D gains=seed_ref] [-D model=human]
 --                               [-D dt=0.000125] [-D step=6]
 local W = nms.walker_lua
 local summary = W.run({

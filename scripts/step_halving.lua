@@ -3,7 +3,7 @@
 -- -D average=10 strides from -D steady=14 on), and their relative change.
 -- Writes halving.json to the output folder. dt defaults to the scene's.
 -- (scripts/dt_ladder.lua goes further down, to see convergence.)
---   nms run scripts/step_halving.lua [-D gains=nms_ref_robust] [-D dt=0.000125] [-D duration=30]
+--   nms run scripts/step_halving.lua [-D gains=seed_ref] [-D model=human] [-D dt=0.000125] [-D duration=30]
 --                                    [-D config=NMS-ref|NMS-1|NMS-2|NMS-3]
 local W = nms.walker
 local dt = nms.param("dt", nms.scene(nms.walker_lua.scene()).dt)

@@ -93,7 +93,7 @@ T.check("self-contained: no http(s) link, no external script", not page:find("ht
 T.check("the page names the state hash", page:find(summary.state_hash, 1, true) ~= nil)
 T.check("... the scene, dt, seed and gain set", page:find("<th>scene</th><td>human (scenes/human.lua), 80.00 kg</td>", 1, true)
   and page:find("<th>dt</th><td>0.000125 s</td>", 1, true) and page:find("<th>seed</th><td>1</td>", 1, true)
-  and page:find("<th>gain set</th><td>nms_ref_robust</td>", 1, true))
+  and page:find("<th>gain set</th><td>seed_ref</td>", 1, true))
 T.check("no date in the page", not page:find("20%d%d%-%d%d%-%d%d") and not page:find("UTC", 1, true))
 local fj = nms.read_json(RUN .. "/frames/frames.json")
 -- the engine: frames every round(1/30 s / dt) steps from t = 0
