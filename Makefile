@@ -16,6 +16,31 @@ ALL_CFLAGS := $(CFLAGS) -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wa
 ALL_LDLIBS := $(LDLIBS) $(shell pkg-config --libs $(PKGS) 2>/dev/null) -lm
 
 BUILD ?= build
+
+# MPI is optional (the "mpi" backend of nms.parallel.map, engine/lua_mpi.c):
+# found through pkg-config's ompi or an mpicc wrapper; NMS_MPI=0 builds
+# without. Its headers are -isystem so the warning flags judge only our code.
+# $(BUILD)/mpi.flags records the choice, so finding or losing MPI rebuilds
+# lua_mpi.o and relinks.
+.DEFAULT_GOAL := all
+NMS_MPI ?= auto
+MPI_CFLAGS :=
+MPI_LIBS :=
+ifneq ($(NMS_MPI),0)
+ifeq ($(shell pkg-config --exists ompi 2>/dev/null && echo y),y)
+MPI_CFLAGS := -DNMS_HAVE_MPI $(patsubst -I%,-isystem %,$(shell pkg-config --cflags ompi))
+MPI_LIBS := $(shell pkg-config --libs ompi)
+else ifneq ($(shell command -v mpicc 2>/dev/null),)
+MPI_CFLAGS := -DNMS_HAVE_MPI $(patsubst -I%,-isystem %,$(shell mpicc --showme:compile 2>/dev/null))
+MPI_LIBS := $(shell mpicc --showme:link 2>/dev/null)
+endif
+endif
+ALL_LDLIBS += $(MPI_LIBS)
+MPI_STAMP := $(BUILD)/mpi.flags
+$(shell mkdir -p $(BUILD) && (echo '$(MPI_CFLAGS) $(MPI_LIBS)' | cmp -s - $(MPI_STAMP) || \
+  echo '$(MPI_CFLAGS) $(MPI_LIBS)' > $(MPI_STAMP)))
+$(BUILD)/engine/lua_mpi.o: ALL_CFLAGS += $(MPI_CFLAGS)
+$(BUILD)/engine/lua_mpi.o: $(MPI_STAMP)
 LIB_SRC := $(filter-out engine/main.c,$(wildcard engine/*.c muscles/*.c render/*.c))
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
 TEST_SRC := $(wildcard tests/*.c)

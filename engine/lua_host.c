@@ -145,6 +145,7 @@ lua_State *nms_host_new(const nms_host_opts *o) {
   open_module(L, nms, "reflex", nms_open_reflex);
   open_module(L, nms, "render", nms_open_render);
   open_module(L, nms, "parallel", nms_open_parallel);
+  open_module(L, nms, "mpi", nms_open_mpi);
   open_module(L, nms, "actuation", nms_open_actuation);
 
   /* the global `nms`, also what require("nms") returns */

@@ -31,6 +31,7 @@ int nms_open_mtu(lua_State *L);
 int nms_open_reflex(lua_State *L);
 int nms_open_render(lua_State *L);
 int nms_open_parallel(lua_State *L);
+int nms_open_mpi(lua_State *L); /* engine/lua_mpi.h */
 int nms_open_json(lua_State *L);
 int nms_open_actuation(lua_State *L);
 

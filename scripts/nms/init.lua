@@ -170,4 +170,7 @@ for _, name in ipairs({ "cost", "rng", "serialize" }) do
   if ok then nms[name] = mod end
 end
 
+-- the backend of nms.parallel.map: -D backend=fork (default) | mpi
+require("nms.mpi_map").install(nms.parallel, nms.params.backend)
+
 return nms

@@ -260,7 +260,7 @@ local function evaluate_batch(ctx, us)
   local P = parallel()
   local res, errs
   if P and ctx.isolate then
-    res, errs = P.map(wrapped, xs, { workers = ctx.workers, timeout_s = ctx.timeout_s })
+    res, errs = P.map(wrapped, xs, { workers = ctx.workers, timeout_s = ctx.timeout_s, backend = ctx.backend })
   elseif P then
     res, errs = P.map(wrapped, xs, { inline = true })
   else
@@ -579,7 +579,11 @@ function M.optimize(spec)
     stall_generations = spec.stall_generations or 50,
     ftol = spec.function_tolerance or 1e-6,
     budget = spec.budget, target = spec.target,
+    backend = spec.backend,
   }
+  -- under the mpi backend every rank runs this; rank 0 alone reads the
+  -- checkpoint (and shares it), writes it and logs (scripts/nms/mpi_map.lua)
+  local worker = P and P.is_worker and P.is_worker()
   local alg
   if method == "ga" then
     alg = GA
@@ -610,7 +614,9 @@ function M.optimize(spec)
   -- state: fresh, or from the checkpoint
   local st
   if spec.checkpoint and spec.resume then
-    local saved = ser.read_file(spec.checkpoint)
+    local function read() return (ser.read_file(spec.checkpoint)) end
+    local saved
+    if P and P.share then saved = P.share(read, ctx.backend) else saved = read() end
     if saved then
       assert(saved.version == CHECKPOINT_VERSION, "optimize: checkpoint " .. spec.checkpoint .. " has another version")
       assert(saved.fingerprint == fp, "optimize: checkpoint " .. spec.checkpoint
@@ -631,13 +637,14 @@ function M.optimize(spec)
   if st.done then return result_of(ctx, st) end
 
   local function save()
-    if not spec.checkpoint then return end
+    if not spec.checkpoint or worker then return end
     st.rng = ctx.rng:state()
     ser.write_file(spec.checkpoint, st)
   end
 
   local log = spec.log
   if log == nil then log = true end
+  if worker then log = false end
   local t_session, evals_session, gens_session = now(), 0, 0
   local elapsed0 = st.elapsed_s
 

@@ -1,0 +1,351 @@
+-- nms.mpi_map: the "mpi" backend of nms.parallel.map (and so of
+-- nms.optimize), on the primitives of nms.mpi (engine/lua_mpi.c).
+--
+--   mpirun -n N build/nms run SCRIPT.lua -D backend=mpi ...
+--   (as root: mpirun --allow-run-as-root; to survive a lost rank OpenMPI 4
+--    needs --enable-recovery, or OMPI_MCA_orte_enable_recovery=1)
+--
+-- Every rank runs the same script (SPMD). Rank 0 is the master: its
+-- nms.parallel.map hands the items out one at a time to ranks 1..N-1 and
+-- gathers the results in item order. A rank > 0 is a worker: its own call of
+-- nms.parallel.map does not evaluate its items itself; it announces itself
+-- (READY, with a hash of its items), evaluates the items the master sends
+-- (each in a forked child through nms.mpi.eval, as the fork backend does: a
+-- crash or a timeout is an error value with the same words), and returns the
+-- master's results, so the script goes on exactly as on rank 0 and reaches
+-- the same next call with the same function.
+--
+-- Why replicated control and not shipped functions: fn is a closure (the
+-- optimiser's cost over the script's gains, terms, model); Lua cannot send
+-- one. Every rank builds the same closure by running the same script, and
+-- the master's results drive every rank's optimiser the same way. A rank
+-- that reaches a call with other items (a script whose control flow depends
+-- on something besides map results: the clock, a file only rank 0 reads) is
+-- stopped with a message naming the call. Rules that follow:
+--   * rank 0 alone writes: nms.optimize saves its checkpoint and logs only
+--     there; nms.parallel.share(f) gives every rank rank 0's f() (the
+--     optimiser reads its checkpoint through it);
+--   * the master sends a call's results (DONE) only when it reaches its next
+--     call or share, or ends; at the end it sends END and the workers leave
+--     from inside their last call, so what a script does after its last map
+--     (write best_gains.lua, plot) runs on rank 0 only.
+--   * stdout of ranks > 0 goes to /dev/null (prints appear once); stderr is
+--     kept for errors.
+--
+-- Lost ranks: a busy worker sends a heartbeat every lost_after_s / 5 while
+-- its child evaluates; one silent for lost_after_s (default 10 s; option
+-- lost_after_s, or -D mpi_lost_after_s) is given up and its item goes back
+-- into the queue for another rank. A late result from it is still taken if
+-- nobody has delivered that item yet (evaluations are deterministic, so it
+-- is the same value). With no worker left the master evaluates the rest
+-- itself (fork backend, one child at a time). The result does not depend on
+-- which rank evaluated what, so losing ranks changes the time, not the
+-- answer. With N = 1 the master evaluates everything itself the same way.
+--
+-- Messages (tags; integers little-endian int64, "<i8"):
+--   1 READY  w->m  call, items hash        2 TASK  m->w  call, item, timeout, beat
+--   3 RESULT w->m  call, item, ok, bytes   4 BEAT  w->m  call, item
+--   5 DONE   m->w  call, ser {res, errs, nfailed}
+--   6 SHARE  m->w  ser {value}             9 END   m->w  (nms.mpi: finalize, exit)
+local ser = require("nms.serialize")
+
+local M = {}
+local READY, TASK, RESULT, BEAT, DONE, SHARE = 1, 2, 3, 4, 5, 6
+
+local S = {
+  started = false, rank = 0, size = 1, call = 0,
+  pending_done = nil, -- {call, bytes}: results of the last call, not yet sent
+  lost = {},          -- lost[r] = true: given up
+  lost_after_s = 10,
+  stats = { evals = 0, lost = 0, requeued = 0, local_evals = 0, t_start = nil, cpu0 = 0, eval_s = 0 },
+}
+
+local function mpi() return nms.mpi end
+
+-- FNV-1a (64-bit) of a string, 8 bytes at a time folded as one word
+local function hash(s)
+  local h = -3750763034362895579 -- 14695981039346656037 as int64
+  local n = #s
+  local i = 1
+  while i + 7 <= n do
+    h = (h ~ string.unpack("<i8", s, i)) * 1099511628211
+    i = i + 8
+  end
+  while i <= n do
+    h = (h ~ s:byte(i)) * 1099511628211
+    i = i + 1
+  end
+  return h
+end
+
+local function items_hash(items)
+  local ok, text = pcall(ser.encode, items)
+  return ok and hash(text) or 0
+end
+
+-- MPI_Init; with -D backend=mpi the library calls this before the script runs
+function M.start()
+  if S.started then return S.rank, S.size end
+  local m = mpi()
+  if not (m and m.available) then
+    error("backend=mpi: this nms was built without MPI (install libopenmpi-dev and openmpi-bin, "
+      .. "then rebuild: make clean && make)", 0)
+  end
+  S.rank, S.size = m.init({ quiet = true })
+  S.started = true
+  S.stats.t_start, S.stats.cpu0 = nms.parallel.now(), os.clock()
+  local la = nms.params and nms.params.mpi_lost_after_s
+  if la ~= nil then
+    if type(la) ~= "number" or la <= 0 then
+      error("-D mpi_lost_after_s=" .. tostring(la) .. ": must be a number > 0 (s)", 0)
+    end
+    S.lost_after_s = la
+  end
+  return S.rank, S.size
+end
+
+function M.rank() return S.rank end
+function M.size() return S.size end
+function M.is_worker() return S.started and S.rank > 0 end
+
+-- the DONE of the last call to every worker still in it
+local function flush_done()
+  local d = S.pending_done
+  if not d then return end
+  S.pending_done = nil
+  local m = mpi()
+  for r = 1, S.size - 1 do
+    if not S.lost[r] then m.send(r, DONE, d) end
+  end
+end
+
+-- rank 0's f() on every rank (f runs on rank 0 only)
+function M.share(f)
+  if not S.started or S.size == 1 then return f() end
+  local m = mpi()
+  if S.rank == 0 then
+    flush_done()
+    local v = f()
+    local bytes = ser.encode({ v })
+    for r = 1, S.size - 1 do
+      if not S.lost[r] then m.send(r, SHARE, bytes) end
+    end
+    return v
+  end
+  while true do
+    local _, tag, data = m.recv(-1)
+    if tag == SHARE then return (assert(ser.decode(data), "mpi: corrupt share message"))[1] end
+    if tag == TASK or tag == DONE then
+      error("mpi: rank " .. S.rank .. " waits in nms.parallel.share while rank 0 is in a map call: "
+        .. "every rank must make the same calls in the same order", 0)
+    end
+  end
+end
+
+local function fork_map(fn, items, opts, workers)
+  return nms.parallel.fork_map(fn, items, { workers = workers, timeout_s = opts.timeout_s })
+end
+
+local function master_map(fn, items, opts)
+  local n = #items
+  local st = S.stats
+  if S.size == 1 then
+    local t0 = nms.parallel.now()
+    local r, e, nf = fork_map(fn, items, opts, opts.workers or 1)
+    st.evals, st.local_evals = st.evals + n, st.local_evals + n
+    st.eval_s = st.eval_s + (nms.parallel.now() - t0)
+    return r, e, nf
+  end
+  local m = mpi()
+  local now = nms.parallel.now
+  S.call = S.call + 1
+  local call = S.call
+  flush_done()
+  local h = items_hash(items)
+  local timeout = opts.timeout_s or 0
+  local lost_after = opts.lost_after_s or S.lost_after_s
+  local beat = lost_after / 5
+  local res, errs, have, nfailed, ndone = {}, {}, {}, 0, 0
+  local queue, qh = {}, 1
+  for i = 1, n do queue[i] = i end
+  local W = {}
+  local t = now()
+  for r = 1, S.size - 1 do
+    W[r] = { state = S.lost[r] and "lost" or "wait", heard = t }
+  end
+  local function store(i, ok, bytes)
+    if have[i] then return end
+    have[i] = true
+    ndone = ndone + 1
+    if ok then
+      local v = ser.decode(bytes)
+      if type(v) ~= "table" then
+        res[i], errs[i], nfailed = false, "corrupt result from worker", nfailed + 1
+      else
+        res[i] = v[1]
+      end
+    else
+      res[i], errs[i], nfailed = false, bytes, nfailed + 1
+    end
+  end
+  local function give_up(r, why)
+    local w = W[r]
+    if w.state == "busy" and not have[w.task] then
+      queue[#queue + 1] = w.task
+      st.requeued = st.requeued + 1
+    end
+    w.state, w.task = "lost", nil
+    S.lost[r] = true
+    st.lost = st.lost + 1
+    io.stderr:write(("mpi: rank %d lost (%s); its work goes to the others\n"):format(r, why))
+  end
+  while ndone < n do
+    -- hand out work: queued items nobody has delivered yet
+    local alive = 0
+    for r = 1, S.size - 1 do
+      local w = W[r]
+      if w.state ~= "lost" then alive = alive + 1 end
+      if w.state == "idle" then
+        while qh <= #queue and have[queue[qh]] do qh = qh + 1 end
+        if qh <= #queue then
+          local i = queue[qh]
+          qh = qh + 1
+          m.send(r, TASK, string.pack("<i8i8dd", call, i, timeout, beat))
+          w.state, w.task, w.heard = "busy", i, now()
+        end
+      end
+    end
+    if alive == 0 then
+      -- nobody left: the master evaluates what remains itself
+      local rest, idx = {}, {}
+      for i = 1, n do
+        if not have[i] then rest[#rest + 1], idx[#idx + 1] = items[i], i end
+      end
+      local r, e = fork_map(fn, rest, opts, 1)
+      for k, i in ipairs(idx) do
+        have[i] = true
+        ndone = ndone + 1
+        res[i], errs[i] = r[k], e[k]
+        if e[k] ~= nil then nfailed = nfailed + 1 end
+      end
+      st.local_evals = st.local_evals + #idx
+      break
+    end
+    -- one message, or a look at the clock
+    local src, tag, data = m.recv(math.min(0.5, beat))
+    t = now()
+    if src then
+      local w = W[src]
+      local c = string.unpack("<i8", data)
+      if w and w.state ~= "lost" then w.heard = t end
+      if c == call and w then
+        if tag == READY then
+          local _, wh = string.unpack("<i8i8", data)
+          if wh ~= h then
+            error(("mpi: rank %d reached map call %d with other items than rank 0 (hash %d vs %d): "
+              .. "every rank must make the same calls with the same items, which holds when the "
+              .. "script's control flow depends only on map results"):format(src, call, wh, h), 0)
+          end
+          if w.state == "wait" then w.state = "idle" end
+        elseif tag == RESULT then
+          local _, i, ok = string.unpack("<i8i8B", data)
+          store(i, ok == 1, data:sub(18))
+          if w.state == "busy" and w.task == i then w.state, w.task = "idle", nil end
+        end
+      end
+    end
+    -- lost: busy and silent for lost_after, or never ready for 6 x lost_after
+    for r = 1, S.size - 1 do
+      local w = W[r]
+      if w.state == "busy" and t - w.heard > lost_after then
+        give_up(r, ("silent for %.1f s while evaluating item %d"):format(t - w.heard, w.task))
+      elseif w.state == "wait" and t - w.heard > 6 * lost_after then
+        give_up(r, ("not at map call %d after %.1f s"):format(call, t - w.heard))
+      end
+    end
+  end
+  st.evals = st.evals + n
+  S.pending_done = string.pack("<i8", call) .. ser.encode({ res = res, errs = errs, nfailed = nfailed, n = n })
+  return res, errs, nfailed
+end
+
+local function worker_map(fn, items, opts)
+  local m = mpi()
+  S.call = S.call + 1
+  local call = S.call
+  m.send(0, READY, string.pack("<i8i8", call, items_hash(items)))
+  local function child(i)
+    return ser.encode({ fn(items[i]) })
+  end
+  while true do
+    local _, tag, data = m.recv(-1)
+    if tag == TASK then
+      local c, i, timeout, beat = string.unpack("<i8i8dd", data)
+      if c == call then
+        local ok, bytes = m.eval(child, i, timeout, 0, BEAT, string.pack("<i8i8", call, i), beat)
+        m.send(0, RESULT, string.pack("<i8i8B", call, i, ok and 1 or 0) .. bytes)
+      end
+    elseif tag == DONE then
+      local c = string.unpack("<i8", data)
+      if c ~= call then
+        error(("mpi: rank %d in map call %d got the results of call %d"):format(S.rank, call, c), 0)
+      end
+      local t = assert(ser.decode(data:sub(9)), "mpi: corrupt results from rank 0")
+      local res = {}
+      for i = 1, t.n do res[i] = t.res[i] end
+      return res, t.errs, t.nfailed
+    elseif tag == SHARE then
+      error("mpi: rank " .. S.rank .. " is in a map call while rank 0 shares a value: "
+        .. "every rank must make the same calls in the same order", 0)
+    end
+  end
+end
+
+function M.map(fn, items, opts)
+  opts = opts or {}
+  if not S.started then M.start() end
+  if opts.inline then return nms.parallel.fork_map(fn, items, opts) end
+  if type(items) ~= "table" then error("bad argument #2 to 'map' (table expected, got " .. type(items) .. ")", 2) end
+  if S.rank == 0 then return master_map(fn, items, opts) end
+  return worker_map(fn, items, opts)
+end
+
+-- evaluations, lost ranks, requeued items, wall time since MPI_Init, the
+-- time slept in recv waiting for messages, and this process's own CPU time
+-- (os.clock: not its children's; on rank 0 the master's cost)
+function M.stats()
+  local st = S.stats
+  local wall = S.started and (nms.parallel.now() - st.t_start) or 0
+  local idle = S.started and nms.mpi.idle_s() or 0
+  return { evals = st.evals, lost = st.lost, requeued = st.requeued, local_evals = st.local_evals,
+    wall_s = wall, idle_s = idle, cpu_s = S.started and (os.clock() - st.cpu0) or 0, ranks = S.size }
+end
+
+-- Puts the backend choice into nms.parallel: map(fn, items, opts) takes
+-- opts.backend = "fork" | "mpi" (default: -D backend, else "fork");
+-- nms.parallel.fork_map is the fork backend itself.
+function M.install(P, backend)
+  backend = backend or "fork"
+  if backend ~= "fork" and backend ~= "mpi" then
+    error("-D backend=" .. tostring(backend) .. ": must be fork or mpi", 0)
+  end
+  if P.fork_map then return end
+  local fork = P.map
+  P.fork_map = fork
+  P.default_backend = backend
+  P.map = function(fn, items, opts)
+    local b = opts and opts.backend or P.default_backend
+    if b == "mpi" then return M.map(fn, items, opts) end
+    if b ~= "fork" then error("nms.parallel.map: backend must be \"fork\" or \"mpi\", not " .. tostring(b), 2) end
+    return fork(fn, items, opts)
+  end
+  P.share = function(f, b)
+    if (b or P.default_backend) == "mpi" then return M.share(f) end
+    return f()
+  end
+  P.is_worker = M.is_worker
+  P.mpi_stats = M.stats
+  if backend == "mpi" then M.start() end
+end
+
+return M
