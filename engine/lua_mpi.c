@@ -44,6 +44,8 @@ typedef struct {
 
 static struct {
   int inited, finalized, rank, size;
+  int any_lost; /* a rank was given up: nobody finalizes (see finalize_once) */
+  pid_t pid;    /* the process that called MPI_Init (not a forked child) */
   unsigned char *lost; /* size entries: 1 = no END at exit */
   mpi_pending *pend;
   int npend, cappend;
@@ -131,15 +133,17 @@ static int probe_wait(int src, int tag, double timeout_s, MPI_Status *st) {
   }
 }
 
-/* finalizes once; a rank > 0 then leaves without running Lua finalisers */
+/* finalizes once. OpenMPI 4's MPI_Finalize waits for every rank, a dead one
+ * too (measured: for ever, spinning), so after a lost rank (any_lost, which
+ * rank 0 passes on in its END) or with a send still pending after 2 s (to a
+ * rank that died unnoticed) the process leaves without it; mpirun started
+ * with --enable-recovery accepts that. */
 static void finalize_once(void) {
   if (!g_mpi.inited || g_mpi.finalized) return;
   g_mpi.finalized = 1;
   int clean = pend_drain(2.0);
   fflush(NULL);
-  /* a send still pending after 2 s goes to a rank that died unnoticed;
-   * MPI_Finalize would wait for it for ever, so leave without it */
-  if (clean) MPI_Finalize();
+  if (clean && !g_mpi.any_lost) MPI_Finalize();
 }
 
 static void worker_exit(void) {
@@ -148,10 +152,12 @@ static void worker_exit(void) {
 }
 
 static void on_exit_handler(void) {
-  if (!g_mpi.inited || g_mpi.finalized) return;
+  /* a forked evaluation that calls os.exit() must not act for its parent */
+  if (!g_mpi.inited || g_mpi.finalized || getpid() != g_mpi.pid) return;
   if (g_mpi.rank == 0) {
+    const char *flag = g_mpi.any_lost ? "L" : "";
     for (int r = 1; r < g_mpi.size; r++)
-      if (!g_mpi.lost[r]) post_send(r, NMS_MPI_TAG_END, "", 0);
+      if (!g_mpi.lost[r]) post_send(r, NMS_MPI_TAG_END, flag, strlen(flag));
   } else {
     /* the script ended here before rank 0 said so: drop what rank 0 still
      * sends (it belongs to calls this rank never made) until END */
@@ -163,6 +169,7 @@ static void on_exit_handler(void) {
       char *tmp = malloc(n > 0 ? (size_t)n : 1);
       if (!tmp) break;
       MPI_Recv(tmp, n, MPI_BYTE, 0, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (st.MPI_TAG == NMS_MPI_TAG_END && n > 0 && tmp[0] == 'L') g_mpi.any_lost = 1;
       free(tmp);
       if (st.MPI_TAG == NMS_MPI_TAG_END) break;
     }
@@ -192,6 +199,7 @@ static int l_init(lua_State *L) {
     g_mpi.lost = calloc((size_t)g_mpi.size, 1);
     if (!g_mpi.lost) return luaL_error(L, "mpi: out of memory");
     g_mpi.inited = 1;
+    g_mpi.pid = getpid();
     atexit(on_exit_handler);
     if (quiet && g_mpi.rank > 0) {
       int fd = open("/dev/null", O_WRONLY);
@@ -242,8 +250,11 @@ static int l_recv(lua_State *L) {
   if (MPI_Recv(p, n, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE) !=
       MPI_SUCCESS)
     return luaL_error(L, "mpi: receive from rank %d failed", st.MPI_SOURCE);
+  if (g_mpi.rank > 0 && st.MPI_SOURCE == 0 && st.MPI_TAG == NMS_MPI_TAG_END) {
+    if (n > 0 && p[0] == 'L') g_mpi.any_lost = 1;
+    worker_exit();
+  }
   luaL_pushresultsize(&b, n > 0 ? (size_t)n : 0);
-  if (g_mpi.rank > 0 && st.MPI_SOURCE == 0 && st.MPI_TAG == NMS_MPI_TAG_END) worker_exit();
   lua_pushinteger(L, st.MPI_SOURCE);
   lua_pushinteger(L, st.MPI_TAG);
   lua_rotate(L, -3, 2); /* [src, tag, bytes] */
@@ -253,6 +264,7 @@ static int l_recv(lua_State *L) {
 static int l_mark_lost(lua_State *L) {
   check_inited(L);
   g_mpi.lost[check_rank(L, 1)] = 1;
+  g_mpi.any_lost = 1;
   return 0;
 }
 

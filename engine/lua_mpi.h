@@ -20,7 +20,9 @@
  *       spinning: ranks share cores with the evaluations. A message with the
  *       END tag on a rank > 0 finalizes and exits the process (status 0)
  *       without returning.
- *   mark_lost(rank)           the exit handler sends no END to it
+ *   mark_lost(rank)           rank was given up: the exit handler sends no END
+ *                             to it, and no rank calls MPI_Finalize (which in
+ *                             OpenMPI 4 waits for the dead one for ever)
  *   ok, bytes = eval(fn, arg, timeout_s, beat_dest, beat_tag, beat_bytes, beat_s)
  *       fn(arg) in a forked child (like nms.parallel.map, one item): fn must
  *       return a string, which comes back as bytes. While the child runs the

@@ -196,6 +196,7 @@ local function master_map(fn, items, opts)
     end
     w.state, w.task = "lost", nil
     S.lost[r] = true
+    mpi().mark_lost(r)
     st.lost = st.lost + 1
     io.stderr:write(("mpi: rank %d lost (%s); its work goes to the others\n"):format(r, why))
   end
