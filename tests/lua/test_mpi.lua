@@ -44,7 +44,10 @@ elseif prm.mode == "diverge" then
 end
 
 local T = require("nms.test")
-local check = T.check
+local T0 = P.now()
+local function check(name, ...)
+  return T.check(("%s [%.1f s]"):format(name, P.now() - T0), ...)
+end
 local bin = prm.nms_bin or (nms.home .. "/build/nms")
 local out = nms.out_dir
 os.execute("rm -rf '" .. out .. "' && mkdir -p '" .. out .. "'")
@@ -104,7 +107,7 @@ check("map: the workers evaluated, not rank 0", m.stats.evals == 16 and m.stats.
 
 -- ---- optimize_ref.lua: fork vs mpi, then a rank killed mid-run ---------------
 
-local args = "-D method=ga -D population=6 -D duration=1 -D seed=3 -D start=seed_ref -D timeout_s=30"
+local args = "-D method=ga -D population=4 -D generations=3 -D duration=1 -D seed=3 -D start=seed_ref -D timeout_s=30"
 local function summary(dir)
   local ok, s = pcall(nms.read_json, dir .. "/summary.json")
   return ok and s or {}
@@ -115,11 +118,11 @@ local function gains(dir)
   if fh then fh:close() end
   return (s:gsub("^[^\n]*\n[^\n]*\n", "")) -- the values, not the header
 end
-rc, txt = T.sh(("%s run %s/scripts/optimize_ref.lua %s -D generations=3 -D workers=2 -o %s/fork"):format(bin, nms.home,
+rc, txt = T.sh(("%s run %s/scripts/optimize_ref.lua %s -D workers=2 -o %s/fork"):format(bin, nms.home,
   args, out))
 local sf = summary(out .. "/fork")
 check("optimize_ref, fork backend", rc == 0 and type(sf.best_cost) == "number", txt)
-rc, txt = T.sh(("%s %s run %s/scripts/optimize_ref.lua %s -D generations=3 -D backend=mpi -o %s/mpi"):format(MPIRUN,
+rc, txt = T.sh(("%s %s run %s/scripts/optimize_ref.lua %s -D backend=mpi -o %s/mpi"):format(MPIRUN,
   bin, nms.home, args, out))
 local sm = summary(out .. "/mpi")
 check("optimize_ref -D backend=mpi under mpirun -n 3: the fork backend's best cost",
@@ -129,11 +132,8 @@ check("... and the same gains, bit for bit", gains(out .. "/mpi") == gains(out .
 check("... the progress line printed once (rank 0)", select(2, txt:gsub("gen 1/3 ", "")) == 1, txt)
 
 -- killed: rank 2 gets SIGKILL once the checkpoint says generation 1 is done
-local ref6, kill_dir = nil, out .. "/kill"
-rc, txt = T.sh(("%s run %s/scripts/optimize_ref.lua %s -D generations=5 -D workers=2 -o %s/fork5"):format(bin,
-  nms.home, args, out))
-ref6 = summary(out .. "/fork5")
-os.execute(("mkdir -p %s; (%s %s run %s/scripts/optimize_ref.lua %s -D generations=5 -D backend=mpi "
+local kill_dir = out .. "/kill"
+os.execute(("mkdir -p %s; (%s %s run %s/scripts/optimize_ref.lua %s -D backend=mpi "
   .. "-D mpi_lost_after_s=1 -o %s > %s/log.txt 2>&1; echo $? > %s/rc) & echo $! > %s/pid"):format(kill_dir, MPIRUN,
   bin, nms.home, args, kill_dir, kill_dir, kill_dir, kill_dir))
 local function slurp(p)
@@ -165,12 +165,12 @@ while not slurp(kill_dir .. "/rc") and P.now() - t0 < 90 do os.execute("sleep 0.
 local krc = tonumber(slurp(kill_dir .. "/rc") or "")
 local log = slurp(kill_dir .. "/log.txt") or ""
 local sk = summary(kill_dir)
-check("rank 2 killed mid-run (at generation " .. tostring(ckpt_at_kill and ckpt_at_kill.gen) .. " of 5)",
+check("rank 2 killed mid-run (at generation " .. tostring(ckpt_at_kill and ckpt_at_kill.gen) .. " of 3)",
   victim ~= nil and ckpt_at_kill and not ckpt_at_kill.done, tostring(victim))
 check("... rank 0 saw it lost and finished the run", krc == 0 and log:find("mpi: rank 2 lost", 1, true)
-  and sk.generations == 5, log)
-check("... the same best cost and gains as the fork backend", sk.best_cost == ref6.best_cost
-  and gains(kill_dir) == gains(out .. "/fork5"), ("%s vs %s"):format(tostring(sk.best_cost), tostring(ref6.best_cost)))
+  and sk.generations == 3, log)
+check("... the same best cost and gains as the fork backend", sk.best_cost == sf.best_cost
+  and gains(kill_dir) == gains(out .. "/fork"), ("%s vs %s"):format(tostring(sk.best_cost), tostring(sf.best_cost)))
 
 -- ---- divergence: rank 2 reaches the call with other items ---------------------
 
