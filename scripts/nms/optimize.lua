@@ -694,9 +694,14 @@ function M.optimize(spec)
     st.history[#st.history + 1] = row
     if log then
       local rate = evals_session / math.max(t - t_session, 1e-9)
-      local eta = (ctx.generations - st.gen) * (t - t_session) / gens_session
-      local line = string.format("gen %d/%d  best %.4e  median %.2e  evals/s %.1f  eta %s",
-        st.gen, ctx.generations, row.best, row.median, rate, fmt_duration(eta))
+      local per_gen = (t - t_session) / gens_session
+      local eta = (ctx.generations - st.gen) * per_gen
+      -- the stall rule stops at the earliest after stall_generations more
+      -- generations without improvement: an ETA for that, too
+      local eta_stall = math.min(ctx.generations - st.gen, ctx.stall_generations - st.stall_count) * per_gen
+      local line = string.format("gen %d/%d  best %.4e  median %.2e  evals/s %.1f  eta %s  stall %d/%d (>= %s)",
+        st.gen, ctx.generations, row.best, row.median, rate, fmt_duration(eta), st.stall_count,
+        ctx.stall_generations, fmt_duration(eta_stall))
       if #failed > 0 then
         line = line .. string.format("  failed %d (first: %s)", #failed, (failed[1][2]:gsub("\n.*", "")))
       end
