@@ -32,6 +32,9 @@
 --   * stdout of ranks > 0 goes to /dev/null (prints appear once); stderr is
 --     kept for errors.
 --
+-- Each worker holds up to two items (option prefetch): the next waits in its
+-- queue while it evaluates, so the master's reply is not on its critical path.
+--
 -- Lost ranks: a busy worker sends a heartbeat every lost_after_s / 5 while
 -- its child evaluates; one silent for lost_after_s (default 10 s; option
 -- lost_after_s, or -D mpi_lost_after_s) is given up and its item goes back
@@ -57,7 +60,8 @@ local S = {
   pending_done = nil, -- {call, bytes}: results of the last call, not yet sent
   lost = {},          -- lost[r] = true: given up
   lost_after_s = 10,
-  stats = { evals = 0, lost = 0, requeued = 0, local_evals = 0, t_start = nil, cpu0 = 0, eval_s = 0 },
+  stats = { evals = 0, lost = 0, requeued = 0, local_evals = 0, t_start = nil, cpu0 = 0, eval_s = 0,
+    handle_cpu_s = 0, recv_cpu_s = 0 },
 }
 
 local function mpi() return nms.mpi end
@@ -168,10 +172,15 @@ local function master_map(fn, items, opts)
   local res, errs, have, nfailed, ndone = {}, {}, {}, 0, 0
   local queue, qh = {}, 1
   for i = 1, n do queue[i] = i end
+  -- W[r]: state "wait" (no READY yet) | "ready" | "lost"; tasks: the items
+  -- sent to it and not yet answered, oldest first. Each worker holds up to
+  -- `depth` items (default 2): the next one waits in its queue while it
+  -- evaluates, so the round trip to the master is not on the critical path.
+  local depth = opts.prefetch or 2
   local W = {}
   local t = now()
   for r = 1, S.size - 1 do
-    W[r] = { state = S.lost[r] and "lost" or "wait", heard = t }
+    W[r] = { state = S.lost[r] and "lost" or "wait", heard = t, tasks = {} }
   end
   local function store(i, ok, bytes)
     if have[i] then return end
@@ -190,30 +199,33 @@ local function master_map(fn, items, opts)
   end
   local function give_up(r, why)
     local w = W[r]
-    if w.state == "busy" and not have[w.task] then
-      queue[#queue + 1] = w.task
-      st.requeued = st.requeued + 1
+    for _, i in ipairs(w.tasks) do
+      if not have[i] then
+        queue[#queue + 1] = i
+        st.requeued = st.requeued + 1
+      end
     end
-    w.state, w.task = "lost", nil
+    w.state, w.tasks = "lost", {}
     S.lost[r] = true
     mpi().mark_lost(r)
     st.lost = st.lost + 1
     io.stderr:write(("mpi: rank %d lost (%s); its work goes to the others\n"):format(r, why))
   end
+  local c_map, c_recv = os.clock(), 0.0
   while ndone < n do
     -- hand out work: queued items nobody has delivered yet
     local alive = 0
     for r = 1, S.size - 1 do
       local w = W[r]
       if w.state ~= "lost" then alive = alive + 1 end
-      if w.state == "idle" then
+      while w.state == "ready" and #w.tasks < depth do
         while qh <= #queue and have[queue[qh]] do qh = qh + 1 end
-        if qh <= #queue then
-          local i = queue[qh]
-          qh = qh + 1
-          m.send(r, TASK, string.pack("<i8i8dd", call, i, timeout, beat))
-          w.state, w.task, w.heard = "busy", i, now()
-        end
+        if qh > #queue then break end
+        local i = queue[qh]
+        qh = qh + 1
+        m.send(r, TASK, string.pack("<i8i8dd", call, i, timeout, beat))
+        if #w.tasks == 0 then w.heard = now() end
+        w.tasks[#w.tasks + 1] = i
       end
     end
     if alive == 0 then
@@ -233,13 +245,15 @@ local function master_map(fn, items, opts)
       break
     end
     -- one message, or a look at the clock
+    local c0 = os.clock()
     local src, tag, data = m.recv(math.min(0.5, beat))
+    c_recv = c_recv + (os.clock() - c0)
     t = now()
     if src then
       local w = W[src]
       local c = string.unpack("<i8", data)
       if w and w.state ~= "lost" then w.heard = t end
-      if c == call and w then
+      if c == call and w and w.state ~= "lost" then
         if tag == READY then
           local _, wh = string.unpack("<i8i8", data)
           if wh ~= h then
@@ -247,24 +261,37 @@ local function master_map(fn, items, opts)
               .. "every rank must make the same calls with the same items, which holds when the "
               .. "script's control flow depends only on map results"):format(src, call, wh, h), 0)
           end
-          if w.state == "wait" then w.state = "idle" end
+          if w.state == "wait" then w.state = "ready" end
         elseif tag == RESULT then
           local _, i, ok = string.unpack("<i8i8B", data)
           store(i, ok == 1, data:sub(18))
-          if w.state == "busy" and w.task == i then w.state, w.task = "idle", nil end
+          for k, j in ipairs(w.tasks) do
+            if j == i then
+              table.remove(w.tasks, k)
+              break
+            end
+          end
         end
+      elseif c == call and w and tag == RESULT then
+        -- a rank given up answers after all: the value is the same
+        local _, i, ok = string.unpack("<i8i8B", data)
+        store(i, ok == 1, data:sub(18))
       end
     end
-    -- lost: busy and silent for lost_after, or never ready for 6 x lost_after
+    -- lost: silent for lost_after with work, or never ready for 6 x lost_after
     for r = 1, S.size - 1 do
       local w = W[r]
-      if w.state == "busy" and t - w.heard > lost_after then
-        give_up(r, ("silent for %.1f s while evaluating item %d"):format(t - w.heard, w.task))
+      if w.state == "ready" and #w.tasks > 0 and t - w.heard > lost_after then
+        give_up(r, ("silent for %.1f s while evaluating item %d"):format(t - w.heard, w.tasks[1]))
       elseif w.state == "wait" and t - w.heard > 6 * lost_after then
         give_up(r, ("not at map call %d after %.1f s"):format(call, t - w.heard))
       end
     end
   end
+  -- the master's own CPU: handling messages and handing out work (c_map
+  -- minus the waits in recv), the waits' polling separately
+  st.handle_cpu_s = st.handle_cpu_s + (os.clock() - c_map) - c_recv
+  st.recv_cpu_s = st.recv_cpu_s + c_recv
   st.evals = st.evals + n
   S.pending_done = string.pack("<i8", call) .. ser.encode({ res = res, errs = errs, nfailed = nfailed, n = n })
   return res, errs, nfailed
@@ -319,7 +346,8 @@ function M.stats()
   local wall = S.started and (nms.parallel.now() - st.t_start) or 0
   local idle = S.started and nms.mpi.idle_s() or 0
   return { evals = st.evals, lost = st.lost, requeued = st.requeued, local_evals = st.local_evals,
-    wall_s = wall, idle_s = idle, cpu_s = S.started and (os.clock() - st.cpu0) or 0, ranks = S.size }
+    wall_s = wall, idle_s = idle, cpu_s = S.started and (os.clock() - st.cpu0) or 0, ranks = S.size,
+    handle_cpu_s = st.handle_cpu_s, recv_cpu_s = st.recv_cpu_s }
 end
 
 -- Puts the backend choice into nms.parallel: map(fn, items, opts) takes
