@@ -17,6 +17,10 @@
 --     target = J_stop,                  -- stop once best <= target
 --     workers = K,                      -- default nms.parallel.cpu_count() (1 outside nms)
 --     timeout_s = T,                    -- per evaluation; killed and penalised after T
+--     backend = "fork" | "mpi",         -- nms.parallel.map's (default: -D backend, else fork)
+--     map = function(fn, xs, opts) -> results, errors   -- replaces nms.parallel.map
+--                                       -- (nms.optimize_many runs several optimisations
+--                                       -- through one map this way)
 --     isolate = true,                   -- false: evaluate in this process (no fork)
 --     fail_cost = 1e12,                 -- cost given to a failed evaluation
 --     seed = S,                         -- integer; default 1
@@ -259,7 +263,9 @@ local function evaluate_batch(ctx, us)
   end
   local P = parallel()
   local res, errs
-  if P and ctx.isolate then
+  if ctx.map then
+    res, errs = ctx.map(wrapped, xs, { workers = ctx.workers, timeout_s = ctx.timeout_s, backend = ctx.backend })
+  elseif P and ctx.isolate then
     res, errs = P.map(wrapped, xs, { workers = ctx.workers, timeout_s = ctx.timeout_s, backend = ctx.backend })
   elseif P then
     res, errs = P.map(wrapped, xs, { inline = true })
@@ -579,7 +585,7 @@ function M.optimize(spec)
     stall_generations = spec.stall_generations or 50,
     ftol = spec.function_tolerance or 1e-6,
     budget = spec.budget, target = spec.target,
-    backend = spec.backend,
+    backend = spec.backend, map = spec.map,
   }
   -- under the mpi backend every rank runs this; rank 0 alone reads the
   -- checkpoint (and shares it), writes it and logs (scripts/nms/mpi_map.lua)
