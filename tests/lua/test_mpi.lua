@@ -5,6 +5,8 @@
 -- items differ stops the run with a message; bad -D backend is refused.
 -- Skipped, saying why, when this nms was built without MPI or mpirun is
 -- missing. The same file is the child: -D mode=map|diverge.
+-- slow: check-asan (NMS_QUICK) skips it: under LeakSanitizer OpenMPI's own
+-- allocations at exit would read as leaks.
 local ser = require("nms.serialize")
 local P = nms.parallel
 local prm = nms.params
