@@ -10,7 +10,9 @@
 -- shape ({J, info} with seven cost terms), so the time is the machinery's.
 -- Prints one line:
 --   bench_mpi: backend B ranks N workers W evals K wall S evals/s R
---     eval_s mean/min/max (inside the child) master_cpu_us_per_eval C
+--     eval_s mean/min/max (wall, inside the child) eval_cpu_s mean/max (CPU,
+--     inside the child) sim_s (mean simulated time: falls end early)
+--     master_cpu_us_per_eval C
 -- master_cpu is rank 0's own CPU time (os.clock: not its children's) over
 -- the map, divided by K; with mpi split into handling (decoding results,
 -- handing out items: what grows with the evaluations) and polling (the
@@ -39,7 +41,7 @@ for k = 1, K do
 end
 
 local function eval(g)
-  local t0 = P.now()
+  local t0, c0 = P.now(), os.clock()
   local J, info
   if which == "walk" then
     J, info = W.evaluate(g, { duration = duration })
@@ -47,22 +49,25 @@ local function eval(g)
     J, info = g.G_SOL or 1.0, { walked = true, t_end = 10.0,
       terms = { E_CoT = 1.5, ACT2 = 2.5, GRF_jerk = 3.5, HAT_acc = 4.5, T_K = 5.5, T_A = 6.5, fall = 0.0 } }
   end
-  return { J, info, P.now() - t0 }
+  return { J, info, P.now() - t0, os.clock() - c0, info.t_end }
 end
 
 local c0, t0 = os.clock(), P.now()
 local res, _, nf = P.map(eval, items, { workers = nms.param("workers", 1), timeout_s = 120 })
 local wall, cpu = P.now() - t0, os.clock() - c0
-local mean, lo, hi = 0.0, math.huge, 0.0
+local mean, lo, hi, cpu_mean, cpu_hi, sim_mean = 0.0, math.huge, 0.0, 0.0, 0.0, 0.0
 for k = 1, K do
   local e = res[k] and res[k][3] or 0
   mean = mean + e / K
   lo, hi = math.min(lo, e), math.max(hi, e)
+  local c = res[k] and res[k][4] or 0
+  cpu_mean, cpu_hi = cpu_mean + c / K, math.max(cpu_hi, c)
+  sim_mean = sim_mean + (res[k] and res[k][5] or 0) / K
 end
 local st = P.mpi_stats()
 local ranks = backend == "mpi" and st.ranks or 1
 local workers = backend == "mpi" and math.max(1, ranks - 1) or nms.param("workers", 1)
 print(("bench_mpi: backend %s ranks %d workers %d eval %s evals %d failed %d wall %.2f s evals/s %.2f "
-  .. "eval_s %.3f/%.3f/%.3f master_cpu_us_per_eval %.0f (handling %.0f, polling %.0f)"):format(backend, ranks,
-  workers, which, K, nf, wall, K / wall, mean, lo, hi, 1e6 * cpu / K, 1e6 * st.handle_cpu_s / K,
-  1e6 * st.recv_cpu_s / K))
+  .. "eval_s %.3f/%.3f/%.3f eval_cpu_s %.3f/%.3f sim_s %.2f master_cpu_us_per_eval %.0f (handling %.0f, polling %.0f)"):format(
+  backend, ranks, workers, which, K, nf, wall, K / wall, mean, lo, hi, cpu_mean, cpu_hi, sim_mean, 1e6 * cpu / K,
+  1e6 * st.handle_cpu_s / K, 1e6 * st.recv_cpu_s / K))
