@@ -362,11 +362,24 @@ function M.install(P, backend)
   local fork = P.map
   P.fork_map = fork
   P.default_backend = backend
+  -- the fork backend's own argument errors ("bad argument #3 to 'map'")
+  -- keep naming the caller's line, not this file's
+  local function call_fork(fn, items, opts)
+    local map = fork
+    local r, e, n = map(fn, items, opts)
+    return { r, e, n }
+  end
   P.map = function(fn, items, opts)
     local b = opts and opts.backend or P.default_backend
     if b == "mpi" then return M.map(fn, items, opts) end
     if b ~= "fork" then error("nms.parallel.map: backend must be \"fork\" or \"mpi\", not " .. tostring(b), 2) end
-    return fork(fn, items, opts)
+    local ok, out = pcall(call_fork, fn, items, opts)
+    if not ok then
+      local msg = type(out) == "string" and out:match("^[^\n]-mpi_map%.lua:%d+: (.*)$")
+      if msg then error(msg, 2) end
+      error(out, 0)
+    end
+    return out[1], out[2], out[3]
   end
   P.share = function(f, b)
     if (b or P.default_backend) == "mpi" then return M.share(f) end

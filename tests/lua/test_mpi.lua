@@ -174,6 +174,12 @@ check("... rank 0 saw it lost and finished the run", krc == 0 and log:find("mpi:
 check("... the same best cost and gains as the fork backend", sk.best_cost == sf.best_cost
   and gains(kill_dir) == gains(out .. "/fork"), ("%s vs %s"):format(tostring(sk.best_cost), tostring(sf.best_cost)))
 
+-- resuming the finished run: rank 0 reads the checkpoint and shares it
+rc, txt = T.sh(("%s %s run %s/scripts/optimize_ref.lua %s -D backend=mpi -D resume=1 -o %s"):format(MPIRUN, bin,
+  nms.home, args, kill_dir))
+check("-D resume=1 under mpirun: the finished checkpoint, shared by rank 0, gives the same result",
+  rc == 0 and summary(kill_dir).best_cost == sf.best_cost and not txt:find("gen 1/3", 1, true), txt)
+
 -- ---- divergence: rank 2 reaches the call with other items ---------------------
 
 -- (without --enable-recovery: with it OpenMPI 4.1's mpirun exits 0 whatever
