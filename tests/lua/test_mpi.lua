@@ -109,7 +109,7 @@ check("map: the workers evaluated, not rank 0", m.stats.evals == 16 and m.stats.
 
 -- ---- optimize_ref.lua: fork vs mpi, then a rank killed mid-run ---------------
 
-local args = "-D method=ga -D population=4 -D generations=3 -D duration=1 -D seed=3 -D start=seed_ref -D timeout_s=30"
+local args = "-D method=ga -D population=4 -D generations=4 -D duration=1 -D seed=3 -D start=seed_ref -D timeout_s=30"
 local function summary(dir)
   local ok, s = pcall(nms.read_json, dir .. "/summary.json")
   return ok and s or {}
@@ -131,7 +131,7 @@ check("optimize_ref -D backend=mpi under mpirun -n 3: the fork backend's best co
   rc == 0 and sm.best_cost == sf.best_cost and sm.evals == sf.evals,
   ("%s vs %s: %s"):format(tostring(sm.best_cost), tostring(sf.best_cost), txt))
 check("... and the same gains, bit for bit", gains(out .. "/mpi") == gains(out .. "/fork") and #gains(out .. "/fork") > 50)
-check("... the progress line printed once (rank 0)", select(2, txt:gsub("gen 1/3 ", "")) == 1, txt)
+check("... the progress line printed once (rank 0)", select(2, txt:gsub("gen 1/4 ", "")) == 1, txt)
 
 -- killed: rank 2 gets SIGKILL once the checkpoint says generation 1 is done
 local kill_dir = out .. "/kill"
@@ -167,10 +167,10 @@ while not slurp(kill_dir .. "/rc") and P.now() - t0 < 90 do os.execute("sleep 0.
 local krc = tonumber(slurp(kill_dir .. "/rc") or "")
 local log = slurp(kill_dir .. "/log.txt") or ""
 local sk = summary(kill_dir)
-check("rank 2 killed mid-run (at generation " .. tostring(ckpt_at_kill and ckpt_at_kill.gen) .. " of 3)",
+check("rank 2 killed mid-run (at generation " .. tostring(ckpt_at_kill and ckpt_at_kill.gen) .. " of 4)",
   victim ~= nil and ckpt_at_kill and not ckpt_at_kill.done, tostring(victim))
 check("... rank 0 saw it lost and finished the run", krc == 0 and log:find("mpi: rank 2 lost", 1, true)
-  and sk.generations == 3, log)
+  and sk.generations == 4, log)
 check("... the same best cost and gains as the fork backend", sk.best_cost == sf.best_cost
   and gains(kill_dir) == gains(out .. "/fork"), ("%s vs %s"):format(tostring(sk.best_cost), tostring(sf.best_cost)))
 
@@ -178,7 +178,7 @@ check("... the same best cost and gains as the fork backend", sk.best_cost == sf
 rc, txt = T.sh(("%s %s run %s/scripts/optimize_ref.lua %s -D backend=mpi -D resume=1 -o %s"):format(MPIRUN, bin,
   nms.home, args, kill_dir))
 check("-D resume=1 under mpirun: the finished checkpoint, shared by rank 0, gives the same result",
-  rc == 0 and summary(kill_dir).best_cost == sf.best_cost and not txt:find("gen 1/3", 1, true), txt)
+  rc == 0 and summary(kill_dir).best_cost == sf.best_cost and not txt:find("gen 1/4", 1, true), txt)
 
 -- ---- divergence: rank 2 reaches the call with other items ---------------------
 
