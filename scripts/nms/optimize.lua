@@ -17,6 +17,10 @@
 --     target = J_stop,                  -- stop once best <= target
 --     workers = K,                      -- default nms.parallel.cpu_count() (1 outside nms)
 --     timeout_s = T,                    -- per evaluation; killed and penalised after T
+--     backend = "fork" | "mpi",         -- nms.parallel.map's (default: -D backend, else fork)
+--     map = function(fn, xs, opts) -> results, errors   -- replaces nms.parallel.map
+--                                       -- (nms.optimize_many runs several optimisations
+--                                       -- through one map this way)
 --     isolate = true,                   -- false: evaluate in this process (no fork)
 --     fail_cost = 1e12,                 -- cost given to a failed evaluation
 --     seed = S,                         -- integer; default 1
@@ -259,8 +263,10 @@ local function evaluate_batch(ctx, us)
   end
   local P = parallel()
   local res, errs
-  if P and ctx.isolate then
-    res, errs = P.map(wrapped, xs, { workers = ctx.workers, timeout_s = ctx.timeout_s })
+  if ctx.map then
+    res, errs = ctx.map(wrapped, xs, { workers = ctx.workers, timeout_s = ctx.timeout_s, backend = ctx.backend })
+  elseif P and ctx.isolate then
+    res, errs = P.map(wrapped, xs, { workers = ctx.workers, timeout_s = ctx.timeout_s, backend = ctx.backend })
   elseif P then
     res, errs = P.map(wrapped, xs, { inline = true })
   else
@@ -579,7 +585,11 @@ function M.optimize(spec)
     stall_generations = spec.stall_generations or 50,
     ftol = spec.function_tolerance or 1e-6,
     budget = spec.budget, target = spec.target,
+    backend = spec.backend, map = spec.map,
   }
+  -- under the mpi backend every rank runs this; rank 0 alone reads the
+  -- checkpoint (and shares it), writes it and logs (scripts/nms/mpi_map.lua)
+  local worker = P and P.is_worker and P.is_worker()
   local alg
   if method == "ga" then
     alg = GA
@@ -610,7 +620,9 @@ function M.optimize(spec)
   -- state: fresh, or from the checkpoint
   local st
   if spec.checkpoint and spec.resume then
-    local saved = ser.read_file(spec.checkpoint)
+    local function read() return (ser.read_file(spec.checkpoint)) end
+    local saved
+    if P and P.share then saved = P.share(read, ctx.backend) else saved = read() end
     if saved then
       assert(saved.version == CHECKPOINT_VERSION, "optimize: checkpoint " .. spec.checkpoint .. " has another version")
       assert(saved.fingerprint == fp, "optimize: checkpoint " .. spec.checkpoint
@@ -631,13 +643,14 @@ function M.optimize(spec)
   if st.done then return result_of(ctx, st) end
 
   local function save()
-    if not spec.checkpoint then return end
+    if not spec.checkpoint or worker then return end
     st.rng = ctx.rng:state()
     ser.write_file(spec.checkpoint, st)
   end
 
   local log = spec.log
   if log == nil then log = true end
+  if worker then log = false end
   local t_session, evals_session, gens_session = now(), 0, 0
   local elapsed0 = st.elapsed_s
 
@@ -687,9 +700,14 @@ function M.optimize(spec)
     st.history[#st.history + 1] = row
     if log then
       local rate = evals_session / math.max(t - t_session, 1e-9)
-      local eta = (ctx.generations - st.gen) * (t - t_session) / gens_session
-      local line = string.format("gen %d/%d  best %.4e  median %.2e  evals/s %.1f  eta %s",
-        st.gen, ctx.generations, row.best, row.median, rate, fmt_duration(eta))
+      local per_gen = (t - t_session) / gens_session
+      local eta = (ctx.generations - st.gen) * per_gen
+      -- the stall rule stops at the earliest after stall_generations more
+      -- generations without improvement: an ETA for that, too
+      local eta_stall = math.min(ctx.generations - st.gen, ctx.stall_generations - st.stall_count) * per_gen
+      local line = string.format("gen %d/%d  best %.4e  median %.2e  evals/s %.1f  eta %s  stall %d/%d (>= %s)",
+        st.gen, ctx.generations, row.best, row.median, rate, fmt_duration(eta), st.stall_count,
+        ctx.stall_generations, fmt_duration(eta_stall))
       if #failed > 0 then
         line = line .. string.format("  failed %d (first: %s)", #failed, (failed[1][2]:gsub("\n.*", "")))
       end
