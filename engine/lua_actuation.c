@@ -120,12 +120,15 @@ static void read_muscle(lua_State *L, int t, nms_actuation *a, int mu, const cha
     lua_getfield(L, t, "scale");
     if (lua_istable(L, -1)) {
       int s = lua_gettop(L);
-      struct { const char *n; double *v; } sc[] = {{"F_max", &d->p.F_max}, {"l_opt", &d->p.l_opt},
-                                                    {"v_max", &d->p.v_max}, {"l_slack", &d->p.l_slack},
-                                                    {"k", &d->k}};
+      /* a Hill parameter scaled to 0 only gives 0/0 (NaN activation and
+       * energy): the factors of F_max, l_opt, v_max, l_slack are >= 1e-3;
+       * a spring's k may be scaled to 0 (no spring) */
+      struct { const char *n; double *v; double lo; } sc[] = {
+          {"F_max", &d->p.F_max, 1e-3}, {"l_opt", &d->p.l_opt, 1e-3}, {"v_max", &d->p.v_max, 1e-3},
+          {"l_slack", &d->p.l_slack, 1e-3}, {"k", &d->k, 0}};
       for (size_t i = 0; i < sizeof sc / sizeof sc[0]; i++) {
         snprintf(f, sizeof f, "%s.scale.%s", path, sc[i].n);
-        *sc[i].v *= nms_field_number(L, s, sc[i].n, f, 1, 0, 1e3, 0);
+        *sc[i].v *= nms_field_number(L, s, sc[i].n, f, 1, sc[i].lo, 1e3, 0);
       }
     } else if (!lua_isnil(L, -1)) {
       nms_scene_error(L, path, "scale must be a table");

@@ -118,8 +118,16 @@ static void copy_name(lua_State *L, char *dst, const char *src, const char *path
   snprintf(dst, NMS_NAME, "%s", src);
 }
 
-/* a {x, y} pair */
-static void read_vec2(lua_State *L, int idx, const char *path, double out[2]) {
+/* The scene's size: points and centres of mass in a segment's frame lie
+ * within SEG_EXTENT of its origin (the longest segment allowed), world
+ * coordinates (initial position, ground profile) within WORLD_EXTENT of the
+ * origin (the default ground's half length). Farther is no walker: ODE
+ * fails on it (a non-normalisable rotation) instead of simulating it. */
+#define SEG_EXTENT 100.0
+#define WORLD_EXTENT 1000.0
+
+/* a {x, y} pair, each within [-extent, extent] m */
+static void read_vec2(lua_State *L, int idx, const char *path, double out[2], double extent) {
   idx = absidx(L, idx);
   if (!lua_istable(L, idx)) nms_scene_error(L, path, "must be a pair {x, y} in m");
   for (int k = 0; k < 2; k++) {
@@ -127,6 +135,9 @@ static void read_vec2(lua_State *L, int idx, const char *path, double out[2]) {
     if (!lua_isnumber(L, -1)) nms_scene_error(L, path, "must be a pair {x, y} of numbers");
     out[k] = lua_tonumber(L, -1);
     if (!isfinite(out[k])) nms_scene_error(L, path, "must be finite");
+    if (fabs(out[k]) > extent)
+      nms_scene_error(L, path, "%s must be in [%g, %g] m (got %g)", k ? "y" : "x", -extent, extent,
+                      out[k]);
     lua_pop(L, 1);
   }
 }
@@ -164,7 +175,7 @@ static void read_points(lua_State *L, int tidx, const char *path, nms_segment_de
     snprintf(pp, sizeof pp, "%s.%s", p, names[i]);
     copy_name(L, sd->points[i].name, names[i], pp);
     lua_getfield(L, t, names[i]);
-    read_vec2(L, -1, pp, sd->points[i].p);
+    read_vec2(L, -1, pp, sd->points[i].p, SEG_EXTENT);
     lua_pop(L, 1);
   }
   lua_pop(L, 1);
@@ -199,7 +210,7 @@ static void read_segments(lua_State *L, int sidx, nms_model *m) {
     sd->length = nms_field_number(L, -1, "length", f, 0, 1e-6, 100, 1);
     snprintf(f, sizeof f, "%s.com", p);
     lua_getfield(L, -1, "com");
-    read_vec2(L, -1, f, sd->com);
+    read_vec2(L, -1, f, sd->com, SEG_EXTENT);
     lua_pop(L, 1);
     snprintf(f, sizeof f, "%s.side", p);
     sd->side = side_of(L, nms_field_string(L, -1, "side", f, "centre"), f);
@@ -328,6 +339,22 @@ static void read_contacts(lua_State *L, int sidx, nms_model *m) {
   lua_pop(L, 1);
 }
 
+/* The ground's default stiffnesses scale with the body's weight M g: with no
+ * gravity they are 0, and 0/0 in the ERP/CFM conversion follows. Refused
+ * unless the scene gives them. */
+static void weight_scaled(lua_State *L, const nms_model *m) {
+  const nms_ground_def *g = &m->ground;
+  if (g->model == NMS_GROUND_GEYER && (g->k_y < 1 || g->k_x < 1))
+    nms_scene_error(L, "gravity",
+                    "%g m/s^2 makes the weight-scaled ground k_y = M g / 1 cm = %g N/m and "
+                    "k_x = M g / 10 cm = %g N/m; use gravity > 0 or give ground.k_y and ground.k_x "
+                    "(in [1, 1e9] N/m)", m->gravity, g->k_y, g->k_x);
+  if (g->model == NMS_GROUND_ODE && g->stiffness < 1)
+    nms_scene_error(L, "gravity",
+                    "%g m/s^2 makes the weight-scaled ground stiffness M g / 1 cm = %g N/m; use "
+                    "gravity > 0 or give ground.stiffness (in [1, 1e9] N/m)", m->gravity, g->stiffness);
+}
+
 static void read_ground(lua_State *L, int sidx, nms_model *m) {
   nms_ground_def *g = &m->ground;
   nms_geyer_ground gg;
@@ -341,7 +368,10 @@ static void read_ground(lua_State *L, int sidx, nms_model *m) {
   g->mu_slide = gg.mu_slide, g->mu_stick = gg.mu_stick, g->v_lim = gg.v_lim;
   g->stiffness = gg.k_y, g->damping = 2000, g->mu = 0.9, g->radius = 0.005;
   g->belt_speed = 0;
-  if (!push_table(L, sidx, "ground", "ground", 0)) return;
+  if (!push_table(L, sidx, "ground", "ground", 0)) {
+    weight_scaled(L, m);
+    return;
+  }
   int t = lua_gettop(L);
   static const char *const ground_keys[] = {"model", "integration", "friction", "k_y", "v_y_max", "k_x", "v_x_max",
                                             "mu_slide", "mu_stick", "v_lim", "stiffness", "damping",
@@ -381,7 +411,7 @@ static void read_ground(lua_State *L, int sidx, nms_model *m) {
       char f[64];
       snprintf(f, sizeof f, "ground.profile[%d]", i + 1);
       lua_rawgeti(L, pt, i + 1);
-      read_vec2(L, -1, f, g->vert[i]);
+      read_vec2(L, -1, f, g->vert[i], WORLD_EXTENT);
       lua_pop(L, 1);
       if (i > 0 && g->vert[i][0] < g->vert[i - 1][0])
         nms_scene_error(L, f, "x must not decrease along the profile");
@@ -389,6 +419,7 @@ static void read_ground(lua_State *L, int sidx, nms_model *m) {
     lua_pop(L, 1);
   }
   lua_pop(L, 1);
+  weight_scaled(L, m);
 }
 
 static void read_initial(lua_State *L, int sidx, nms_model *m) {
@@ -401,7 +432,7 @@ static void read_initial(lua_State *L, int sidx, nms_model *m) {
   in->root_point = point_ref(L, m, in->root_segment, t, "point", "initial.point");
   lua_getfield(L, t, "pos");
   if (lua_isnil(L, -1)) in->root_pos[0] = in->root_pos[1] = 0;
-  else read_vec2(L, -1, "initial.pos", in->root_pos);
+  else read_vec2(L, -1, "initial.pos", in->root_pos, WORLD_EXTENT);
   lua_pop(L, 1);
   in->root_angle = nms_field_number(L, t, "angle_deg", "initial.angle_deg", 0, -360, 360, 0) * DEG;
   in->vx = nms_field_number(L, t, "vx", "initial.vx", 0, -50, 50, 0);

@@ -7,12 +7,14 @@
 
 #include <math.h>
 #include <ode/ode.h>
+#include <setjmp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "actuation.h"
 #include "contact.h"
+#include "divergence.h"
 #include "ground.h"
 #include "joint_limits.h"
 
@@ -35,9 +37,19 @@ struct nms_sim {
   double limit_spring[NMS_MAX_JOINTS];
   nms_geyer_ground geyer;
   struct nms_actuation *act;
+  int broken; /* ODE raised an error inside a guard: the world is never stepped again */
 };
 
 static int ode_ready;
+
+/* ODE's error and debug handlers must not return: ODE exits or aborts when
+ * they do. While the engine is inside ODE (building a world, a step) a
+ * handler jumps back to the guard with the message (ode_guard_enter); the
+ * sim is then ended or refused with that message and never stepped by ODE
+ * again. Outside a guard there is nothing to go back to: the message is
+ * printed and the process aborts, as ODE itself would. */
+static jmp_buf *ode_jmp;
+static char ode_msg[160];
 
 static void ode_message(int num, const char *msg, va_list ap) {
   (void)num;
@@ -46,13 +58,23 @@ static void ode_message(int num, const char *msg, va_list ap) {
   fputc('\n', stderr);
 }
 
+static void ode_fatal(int num, const char *msg, va_list ap) {
+  (void)num;
+  vsnprintf(ode_msg, sizeof ode_msg, msg, ap);
+  if (ode_jmp) {
+    jmp_buf *j = ode_jmp;
+    ode_jmp = NULL;
+    longjmp(*j, 1);
+  }
+  fprintf(stderr, "nms: ODE (outside a guarded call, aborting): %s\n", ode_msg);
+  abort();
+}
+
 static void ode_init_once(void) {
   if (ode_ready) return;
   dInitODE2(0);
-  /* ODE's default handlers abort or exit: report and carry on, the step's
-   * NaN check ends a run that went bad */
-  dSetErrorHandler(ode_message);
-  dSetDebugHandler(ode_message);
+  dSetErrorHandler(ode_fatal);
+  dSetDebugHandler(ode_fatal);
   dSetMessageHandler(ode_message);
   dRandSetSeed(1);
   ode_ready = 1;
@@ -246,22 +268,9 @@ static void build_ground_geoms(nms_sim *s) {
   }
 }
 
-nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen) {
-  ode_init_once();
-  nms_sim *s = calloc(1, sizeof *s);
-  if (!s) {
-    snprintf(err, (size_t)errlen, "out of memory");
-    return NULL;
-  }
-  s->m = *m;
-  m = &s->m;
-  double alpha[NMS_MAX_SEGMENTS], origin[NMS_MAX_SEGMENTS][2];
-  if (initial_angles(m, alpha, err, errlen)) {
-    free(s);
-    return NULL;
-  }
-  initial_origins(m, alpha, origin);
-
+/* the ODE world, bodies, joints and ground of a model at its initial pose */
+static void build_world(nms_sim *s, const double alpha[], double origin[][2]) {
+  const nms_model *m = &s->m;
   s->world = dWorldCreate();
   dWorldSetGravity(s->world, 0, -m->gravity, 0);
   dWorldSetContactMaxCorrectingVel(s->world, dInfinity);
@@ -322,6 +331,43 @@ nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen) {
   s->geyer.mu_stick = m->ground.mu_stick;
   s->geyer.v_lim = m->ground.v_lim;
   if (m->ground.model == NMS_GROUND_ODE) build_ground_geoms(s);
+}
+
+/* every ODE call of the build runs under the guard (ode_fatal): 0, or -1
+ * with the message in ode_msg */
+static int guarded_build(nms_sim *s, const double alpha[], double origin[][2]) {
+  jmp_buf jb;
+  ode_jmp = &jb;
+  if (setjmp(jb)) {
+    s->broken = 1;
+    return -1;
+  }
+  build_world(s, alpha, origin);
+  ode_jmp = NULL;
+  return 0;
+}
+
+nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen) {
+  ode_init_once();
+  nms_sim *s = calloc(1, sizeof *s);
+  if (!s) {
+    snprintf(err, (size_t)errlen, "out of memory");
+    return NULL;
+  }
+  s->m = *m;
+  m = &s->m;
+  double alpha[NMS_MAX_SEGMENTS], origin[NMS_MAX_SEGMENTS][2];
+  if (initial_angles(m, alpha, err, errlen)) {
+    free(s);
+    return NULL;
+  }
+  initial_origins(m, alpha, origin);
+
+  if (guarded_build(s, alpha, origin)) {
+    snprintf(err, (size_t)errlen, "%s: ODE refused the scene: %s", m->source, ode_msg);
+    nms_sim_destroy(s);
+    return NULL;
+  }
 
   update_kin(s);
   for (int c = 0; c < m->ncontact; c++) {
@@ -334,13 +380,21 @@ nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen) {
 
 void nms_sim_destroy(nms_sim *s) {
   if (!s) return;
-  dJointGroupDestroy(s->contacts);
-  if (s->space) {
-    for (int i = 0; i < s->nground_geom; i++) dGeomDestroy(s->ground_geom[i]);
-    for (int c = 0; c < s->m.ncontact; c++) dGeomDestroy(s->point_geom[c]);
-    dSpaceDestroy(s->space);
+  /* guarded too: after an ODE error ODE may refuse to tear down what it
+   * left half-built; then its objects are leaked, not the process lost */
+  jmp_buf jb;
+  ode_jmp = &jb;
+  if (!setjmp(jb)) {
+    if (s->contacts) dJointGroupDestroy(s->contacts);
+    if (s->space) {
+      for (int i = 0; i < s->nground_geom; i++) dGeomDestroy(s->ground_geom[i]);
+      for (int c = 0; c < s->m.ncontact; c++)
+        if (s->point_geom[c]) dGeomDestroy(s->point_geom[c]);
+      dSpaceDestroy(s->space);
+    }
+    if (s->world) dWorldDestroy(s->world);
   }
-  dWorldDestroy(s->world);
+  ode_jmp = NULL;
   free(s);
 }
 
@@ -586,15 +640,6 @@ void nms_sim_abort(nms_sim *s, const char *why) {
   if (s->st.status == NMS_RUNNING) end_run(s, NMS_DIVERGED, why);
 }
 
-static int finite_state(const nms_sim *s) {
-  for (int i = 0; i < s->m.nseg; i++)
-    if (!isfinite(s->kin.seg_pos[i][0]) || !isfinite(s->kin.seg_pos[i][1]) ||
-        !isfinite(s->kin.seg_angle[i]) || !isfinite(s->kin.seg_vel[i][0]) ||
-        !isfinite(s->kin.seg_vel[i][1]) || !isfinite(s->kin.seg_omega[i]))
-      return 0;
-  return 1;
-}
-
 static void check_fall(nms_sim *s) {
   const nms_model *m = &s->m;
   char why[96];
@@ -652,29 +697,51 @@ static void update_contacts_after_step(nms_sim *s) {
   }
 }
 
-int nms_sim_step(nms_sim *s) {
-  if (s->st.status != NMS_RUNNING) return 1;
+/* the ODE part of a step, under the guard: 0, or -1 once ODE raised an
+ * error (message in ode_msg) */
+static int ode_step(nms_sim *s) {
   const nms_model *m = &s->m;
+  jmp_buf jb;
+  ode_jmp = &jb;
+  if (setjmp(jb)) return -1;
   apply_joint_torques(s);
   if (m->ground.model == NMS_GROUND_GEYER)
     geyer_contacts(s);
   else
     ode_contacts(s);
-  if (!dWorldStep(s->world, m->dt)) {
-    dJointGroupEmpty(s->contacts);
+  int ok = dWorldStep(s->world, m->dt);
+  if (ok && m->limits.motor) read_limit_motors(s);
+  dJointGroupEmpty(s->contacts);
+  ode_jmp = NULL;
+  return ok ? 1 : 0;
+}
+
+int nms_sim_step(nms_sim *s) {
+  if (s->st.status != NMS_RUNNING) return 1;
+  const nms_model *m = &s->m;
+  int r = ode_step(s);
+  if (r < 0) {
+    char why[sizeof s->st.fall_reason];
+    snprintf(why, sizeof why, "ODE error: %.80s", ode_msg);
+    s->broken = 1;
+    end_run(s, NMS_DIVERGED, why);
+    return 1;
+  }
+  if (r == 0) {
     end_run(s, NMS_DIVERGED, "ODE step failed (out of memory)");
     return 1;
   }
-  if (m->limits.motor) read_limit_motors(s);
-  dJointGroupEmpty(s->contacts);
   project_planar(s);
   s->st.step++;
   s->st.belt_pos += m->ground.belt_speed * m->dt;
   update_kin(s);
   update_contacts_after_step(s);
   if (s->act) nms_actuation_after_step(s->act, s);
-  if (!finite_state(s)) {
-    end_run(s, NMS_DIVERGED, "non-finite state (NaN or Inf)");
+  /* the whole state, before the fall checks: a blown-up state is a
+   * divergence, not a joint that "left its range" */
+  char why[sizeof s->st.fall_reason];
+  if (nms_divergence_check(m, &s->kin, &s->st, why, sizeof why)) {
+    end_run(s, NMS_DIVERGED, why);
     return 1;
   }
   check_fall(s);
@@ -721,3 +788,5 @@ uint64_t nms_sim_hash(const nms_sim *s) {
   }
   return h;
 }
+
+int nms_sim_broken(const nms_sim *s) { return s->broken; }

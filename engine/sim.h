@@ -52,6 +52,10 @@ void nms_sim_set_torque(nms_sim *s, int joint, double torque);
 void nms_sim_set_actuation(nms_sim *s, struct nms_actuation *a);
 struct nms_actuation *nms_sim_actuation(const nms_sim *s);
 
+/* 1 once ODE raised an error inside a step or build (the run is over and
+ * the world must not be restored and stepped again). */
+int nms_sim_broken(const nms_sim *s);
+
 /* Whole state as plain bytes: bodies, latches, muscles, counters. */
 void nms_sim_save(const nms_sim *s, nms_snapshot *out);
 void nms_sim_restore(nms_sim *s, const nms_snapshot *in);

@@ -187,7 +187,8 @@ NMT_TEST(engine_positive_torque_increases_angle) {
   static const char *joints[] = {"ankle_l", "knee_l", "hip_l", "ankle_r", "knee_r", "hip_r"};
   for (int sign = -1; sign <= 1; sign += 2)
     for (size_t i = 0; i < sizeof joints / sizeof joints[0]; i++) {
-      nms_sim *s = human_sim("s.gravity = 0; s.initial.vx = 0; s.initial.pos = {0, 1}");
+      nms_sim *s = human_sim("s.gravity = 0; s.ground = s.ground or {}; s.ground.k_y = 78480; s.ground.k_x = 7848; "
+                                "s.initial.vx = 0; s.initial.pos = {0, 1}");
       if (!s) return;
       int j = nms_model_find_joint(nms_sim_model(s), joints[i]);
       double phi0 = nms_sim_kin(s)->joint_angle[j];
