@@ -9,15 +9,17 @@
 #include <time.h>
 
 #include "lua_host.h"
-#include "recorder.h"
+#include "outfile.h"
 
-/* nms.core.write_file(path, string): temp name + rename */
+/* nms.core.write_file(path, string [, sync = true]): the checked writer
+ * (engine/outfile.h); sync = false for scratch files (no fsync) */
 static int l_write_file(lua_State *L) {
   size_t len;
   const char *path = luaL_checkstring(L, 1);
   const char *data = luaL_checklstring(L, 2, &len);
+  int sync = lua_isnoneornil(L, 3) ? 1 : lua_toboolean(L, 3);
   char err[512];
-  if (nms_write_file_atomic(path, data, len, err, sizeof err)) return luaL_error(L, "%s", err);
+  if (nms_write_file_sync(path, data, len, sync, err, sizeof err)) return luaL_error(L, "%s", err);
   return 0;
 }
 

@@ -1,20 +1,28 @@
+/* The recorder (see recorder.h). */
 #include "recorder.h"
 
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
-void nms_rec_init(nms_recorder *r) { memset(r, 0, sizeof *r); }
+void nms_rec_init(nms_recorder *r) {
+  memset(r, 0, sizeof *r);
+  r->spill_fd = -1;
+}
 
 void nms_rec_free(nms_recorder *r) {
   for (int i = 0; i < r->ncol; i++) free(r->names[i]);
-  free(r->data);
-  memset(r, 0, sizeof *r);
+  free(r->chunk);
+  if (r->spill_fd >= 0) close(r->spill_fd);
+  nms_out_abort(&r->csv);
+  nms_rec_init(r);
 }
 
 int nms_rec_add_column(nms_recorder *r, const char *name) {
   if (r->ncol >= NMS_REC_MAX_COLS || r->nrow > 0) return -1;
+  if (!*name || strpbrk(name, ",\"\r\n")) return -2;
   r->names[r->ncol] = strdup(name);
   return r->names[r->ncol] ? r->ncol++ : -1;
 }
@@ -25,63 +33,209 @@ int nms_rec_find(const nms_recorder *r, const char *name) {
   return -1;
 }
 
-double *nms_rec_push(nms_recorder *r) {
-  if (r->nrow == r->cap) {
-    size_t cap = r->cap ? 2 * r->cap : 4096;
-    double *d = realloc(r->data, cap * (size_t)r->ncol * sizeof *d);
-    if (!d) return NULL;
-    r->data = d;
-    r->cap = cap;
+const char *nms_rec_stream_path(const nms_recorder *r) { return r->csv.f ? r->csv.path : NULL; }
+
+/* ---- CSV text ---- */
+
+static int csv_header(nms_out *o, const nms_recorder *r) {
+  for (int c = 0; c < r->ncol; c++) {
+    if (c) nms_out_write(o, ",", 1);
+    nms_out_write(o, r->names[c], strlen(r->names[c]));
   }
-  double *row = r->data + r->nrow * (size_t)r->ncol;
+  return nms_out_write(o, "\n", 1);
+}
+
+static int csv_row(nms_out *o, const nms_recorder *r, const double *row) {
+  char line[NMS_REC_MAX_COLS * 18 + 2];
+  size_t n = 0;
+  for (int c = 0; c < r->ncol; c++) {
+    if (c) line[n++] = ',';
+    /* 10 significant digits: exact enough for plots, short enough to read */
+    n += (size_t)snprintf(line + n, sizeof line - n, "%.10g", row[c]);
+  }
+  line[n++] = '\n';
+  return nms_out_write(o, line, n);
+}
+
+/* ---- the spill file: chunk k holds rows [k C, (k + 1) C), column by column ---- */
+
+static int spill_open(nms_recorder *r) {
+  const char *dir = getenv("TMPDIR");
+  char path[4096];
+  if (r->csv.f) {
+    /* beside the streamed output: the same disk, whose space it was given */
+    snprintf(path, sizeof path, "%s.spill.XXXXXX", r->csv.path);
+  } else {
+    snprintf(path, sizeof path, "%s/nms-rec.XXXXXX", dir && *dir ? dir : "/tmp");
+  }
+  int fd = mkstemp(path);
+  if (fd < 0) {
+    snprintf(r->err, sizeof r->err, "recording: cannot create a spill file %.300s: %s", path,
+             strerror(errno));
+    return -1;
+  }
+  unlink(path); /* gone with the process, whatever happens */
+  r->spill_fd = fd;
+  return 0;
+}
+
+static int pwrite_all(int fd, const void *p, size_t n, off_t off) {
+  const char *c = p;
+  while (n) {
+    ssize_t w = pwrite(fd, c, n, off);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return -1;
+    c += w, n -= (size_t)w, off += w;
+  }
+  return 0;
+}
+
+static int pread_all(int fd, void *p, size_t n, off_t off) {
+  char *c = p;
+  while (n) {
+    ssize_t w = pread(fd, c, n, off);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return -1;
+    c += w, n -= (size_t)w, off += w;
+  }
+  return 0;
+}
+
+/* the CSV rows of the chunk not yet streamed */
+static int stream_chunk(nms_recorder *r) {
+  if (!r->csv.f) return 0;
+  size_t first = r->csv_rows - r->nspilled;
+  for (size_t i = first; i < r->nchunk; i++)
+    if (csv_row(&r->csv, r, r->chunk + i * (size_t)r->ncol)) {
+      snprintf(r->err, sizeof r->err, "%s: write failed: %s", r->csv.path,
+               r->csv.err_no > 0 ? strerror(r->csv.err_no) : "short write");
+      return -1;
+    }
+  r->csv_rows = r->nspilled + r->nchunk;
+  return 0;
+}
+
+/* a full chunk to disk: CSV rows, then the spill */
+static int flush_chunk(nms_recorder *r) {
+  if (stream_chunk(r)) return -1;
+  if (r->spill_fd < 0 && spill_open(r)) return -1;
+  size_t C = NMS_REC_CHUNK, nc = (size_t)r->ncol;
+  double col[NMS_REC_CHUNK];
+  off_t base = (off_t)(r->nspilled * nc * sizeof(double));
+  for (size_t c = 0; c < nc; c++) {
+    for (size_t i = 0; i < C; i++) col[i] = r->chunk[i * nc + c];
+    if (pwrite_all(r->spill_fd, col, sizeof col, base + (off_t)(c * sizeof col))) {
+      snprintf(r->err, sizeof r->err, "recording: spill file: %s", strerror(errno ? errno : ENOSPC));
+      return -1;
+    }
+  }
+  r->nspilled += C;
+  r->nchunk = 0;
+  return 0;
+}
+
+double *nms_rec_push(nms_recorder *r) {
+  if (r->err[0]) return NULL;
+  if (!r->chunk) {
+    r->chunk = malloc((size_t)NMS_REC_CHUNK * (size_t)(r->ncol ? r->ncol : 1) * sizeof(double));
+    if (!r->chunk) {
+      snprintf(r->err, sizeof r->err, "recording: out of memory");
+      return NULL;
+    }
+    if (r->csv.f && r->csv_rows == 0 && csv_header(&r->csv, r)) {
+      snprintf(r->err, sizeof r->err, "%s: write failed", r->csv.path);
+      return NULL;
+    }
+  }
+  if (r->nchunk == NMS_REC_CHUNK && flush_chunk(r)) return NULL;
+  double *row = r->chunk + r->nchunk * (size_t)r->ncol;
   memset(row, 0, (size_t)r->ncol * sizeof *row);
+  r->nchunk++;
   r->nrow++;
   return row;
 }
 
-/* the temp-name-and-rename protocol: open <path>.tmp ... */
-static FILE *open_tmp(const char *path, char tmp[4096], char *err, size_t errlen) {
-  snprintf(tmp, 4096, "%s.tmp", path);
-  FILE *f = fopen(tmp, "wb");
-  if (!f) snprintf(err, errlen, "%s: %s", tmp, strerror(errno));
-  return f;
+int nms_rec_read_column(nms_recorder *r, int col, size_t nrow, double *out) {
+  if (nrow > r->nrow || col < 0 || col >= r->ncol) return -1;
+  size_t C = NMS_REC_CHUNK, nc = (size_t)r->ncol;
+  size_t done = 0;
+  for (size_t k = 0; done < nrow && done < r->nspilled; k++) {
+    size_t n = nrow - done < C ? nrow - done : C;
+    off_t off = (off_t)((k * nc + (size_t)col) * C * sizeof(double));
+    if (pread_all(r->spill_fd, out + done, n * sizeof(double), off)) {
+      snprintf(r->err, sizeof r->err, "recording: reading the spill file: %s", strerror(errno));
+      return -1;
+    }
+    done += n;
+  }
+  for (size_t i = 0; done < nrow; i++, done++) out[done] = r->chunk[i * nc + (size_t)col];
+  return 0;
 }
 
-/* ... then close it and rename it into place; ok = 0 if writing failed */
-static int commit_tmp(FILE *f, int ok, const char *tmp, const char *path, char *err, size_t errlen) {
-  errno = 0;
-  if (fclose(f) != 0 || !ok || rename(tmp, path) != 0) {
-    snprintf(err, errlen, "%s: %s", path, errno ? strerror(errno) : "write failed");
-    remove(tmp);
+int nms_rec_stream(nms_recorder *r, const char *path, char *err, size_t errlen) {
+  if (r->csv.f) {
+    snprintf(err, errlen, "%s: already streaming to %s", path, r->csv.path);
+    return -1;
+  }
+  if (r->nspilled) {
+    snprintf(err, errlen, "%s: streaming must start before the first %d rows", path, NMS_REC_CHUNK);
+    return -1;
+  }
+  if (nms_out_open(&r->csv, path, err, errlen)) return -1;
+  r->csv_rows = 0;
+  if (r->chunk && csv_header(&r->csv, r)) {
+    snprintf(err, errlen, "%s: write failed", path);
+    nms_out_abort(&r->csv);
     return -1;
   }
   return 0;
 }
 
-int nms_rec_write_csv(const nms_recorder *r, const char *path, char *err, size_t errlen) {
-  char tmp[4096];
-  FILE *f = open_tmp(path, tmp, err, errlen);
-  if (!f) return -1;
-  for (int c = 0; c < r->ncol; c++) fprintf(f, "%s%s", c ? "," : "", r->names[c]);
-  fputc('\n', f);
-  char buf[32];
-  for (size_t i = 0; i < r->nrow; i++) {
-    const double *row = r->data + i * (size_t)r->ncol;
-    for (int c = 0; c < r->ncol; c++) {
-      /* 10 significant digits: exact enough for plots, short enough to read */
-      int n = snprintf(buf, sizeof buf, "%.10g", row[c]);
-      if (c) fputc(',', f);
-      fwrite(buf, 1, (size_t)n, f);
-    }
-    fputc('\n', f);
+int nms_rec_commit(nms_recorder *r, char *err, size_t errlen) {
+  if (!r->csv.f) {
+    snprintf(err, errlen, "recording: no CSV is being streamed");
+    return -1;
   }
-  return commit_tmp(f, !ferror(f), tmp, path, err, errlen);
+  if (!r->chunk) csv_header(&r->csv, r); /* no row yet: the header alone */
+  if (r->err[0] || stream_chunk(r)) {
+    snprintf(err, errlen, "%s", r->err);
+    nms_out_abort(&r->csv);
+    return -1;
+  }
+  return nms_out_commit(&r->csv, err, errlen);
 }
 
-int nms_write_file_atomic(const char *path, const char *data, size_t len, char *err, size_t errlen) {
-  char tmp[4096];
-  FILE *f = open_tmp(path, tmp, err, errlen);
-  if (!f) return -1;
-  size_t w = fwrite(data, 1, len, f);
-  return commit_tmp(f, w == len, tmp, path, err, errlen);
+int nms_rec_write_csv(nms_recorder *r, const char *path, char *err, size_t errlen) {
+  if (r->csv.f && !strcmp(path, r->csv.path)) return nms_rec_commit(r, err, errlen);
+  if (r->err[0]) {
+    snprintf(err, errlen, "%s", r->err);
+    return -1;
+  }
+  nms_out o;
+  if (nms_out_open(&o, path, err, errlen)) return -1;
+  csv_header(&o, r);
+  size_t C = NMS_REC_CHUNK, nc = (size_t)r->ncol;
+  double *rows = malloc(C * (nc ? nc : 1) * sizeof *rows), col[NMS_REC_CHUNK];
+  if (!rows) {
+    nms_out_abort(&o);
+    snprintf(err, errlen, "%s: out of memory", path);
+    return -1;
+  }
+  /* spilled chunks back to rows, then the chunk in memory */
+  for (size_t k = 0; k * C < r->nspilled; k++) {
+    for (size_t c = 0; c < nc; c++) {
+      off_t off = (off_t)((k * nc + c) * C * sizeof(double));
+      if (pread_all(r->spill_fd, col, sizeof col, off)) {
+        snprintf(err, errlen, "%s: reading the spill file: %s", path, strerror(errno));
+        free(rows);
+        nms_out_abort(&o);
+        return -1;
+      }
+      for (size_t i = 0; i < C; i++) rows[i * nc + c] = col[i];
+    }
+    for (size_t i = 0; i < C; i++) csv_row(&o, r, rows + i * nc);
+  }
+  free(rows);
+  for (size_t i = 0; i < r->nchunk; i++) csv_row(&o, r, r->chunk + i * nc);
+  return nms_out_commit(&o, err, errlen);
 }

@@ -8,33 +8,37 @@
 #include <sys/stat.h>
 #include <time.h>
 
+#include "outfile.h"
 #include "render.h"
 
+/* encoded in memory, then the checked writer (engine/outfile.h); frames are
+ * scratch files for a video: no fsync */
 int nmr_write_png(const char *path, const unsigned char *rgba, int w, int h, char *err,
                   size_t errlen) {
-  char tmp[4096];
   png_image img;
-  if (snprintf(tmp, sizeof tmp, "%s.tmp", path) >= (int)sizeof tmp) {
-    if (err) snprintf(err, errlen, "png: path too long: %s", path);
-    return -1;
-  }
+  char dummy[512];
+  if (!err) err = dummy, errlen = sizeof dummy;
   memset(&img, 0, sizeof img);
   img.version = PNG_IMAGE_VERSION;
   img.width = (png_uint_32)w;
   img.height = (png_uint_32)h;
   img.format = PNG_FORMAT_RGBA;
-  if (!png_image_write_to_file(&img, tmp, 0, rgba, w * 4, NULL)) {
-    if (err) snprintf(err, errlen, "png: cannot write %s: %s", tmp, img.message);
+  png_alloc_size_t size = 0;
+  if (!png_image_write_to_memory(&img, NULL, &size, 0, rgba, w * 4, NULL)) {
+    snprintf(err, errlen, "png: cannot encode %s: %s", path, img.message);
     png_image_free(&img);
-    remove(tmp);
     return -1;
   }
-  if (rename(tmp, path)) {
-    if (err) snprintf(err, errlen, "png: cannot rename %s to %s: %s", tmp, path, strerror(errno));
-    remove(tmp);
+  unsigned char *mem = malloc(size ? size : 1);
+  if (!mem || !png_image_write_to_memory(&img, mem, &size, 0, rgba, w * 4, NULL)) {
+    snprintf(err, errlen, "png: cannot encode %s: %s", path, mem ? img.message : "out of memory");
+    free(mem);
+    png_image_free(&img);
     return -1;
   }
-  return 0;
+  int r = nms_write_file_sync(path, (const char *)mem, size, 0, err, errlen);
+  free(mem);
+  return r;
 }
 
 int nmr_read_png(const char *path, unsigned char **rgba, int *w, int *h, char *err, size_t errlen) {
