@@ -44,15 +44,36 @@ static void find_home(char *home, size_t n) {
   snprintf(home, n, ".");
 }
 
+/* where an error was raised: the first level with a source line */
+static void push_where(lua_State *L) {
+  lua_Debug ar;
+  for (int level = 1; lua_getstack(L, level, &ar); level++) {
+    lua_getinfo(L, "Sl", &ar);
+    if (ar.currentline > 0) {
+      lua_pushfstring(L, "%s:%d: ", ar.short_src, ar.currentline);
+      return;
+    }
+  }
+  lua_pushliteral(L, "");
+}
+
 static int traceback(lua_State *L) {
   const char *msg = lua_tostring(L, 1);
   if (!msg) {
-    if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) return 1;
-    msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+    /* error({}), error(nil): no message and no position of its own */
+    push_where(L);
+    if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING)
+      lua_concat(L, 2);
+    else
+      lua_pushfstring(L, "%s(error object is a %s value)", lua_tostring(L, -1), luaL_typename(L, 1));
+    msg = lua_tostring(L, -1);
   }
   luaL_traceback(L, L, msg, 1);
   return 1;
 }
+
+/* the last error's message (first line), for summary.json */
+static char last_error[512];
 
 static int docall(lua_State *L, int narg, int nres) {
   int base = lua_gettop(L) - narg;
@@ -61,7 +82,9 @@ static int docall(lua_State *L, int narg, int nres) {
   int st = lua_pcall(L, narg, nres, base);
   lua_remove(L, base);
   if (st != LUA_OK) {
-    fprintf(stderr, "nms: %s\n", lua_tostring(L, -1));
+    const char *m = lua_tostring(L, -1);
+    fprintf(stderr, "nms: %s\n", m ? m : "(error without a message)");
+    snprintf(last_error, sizeof last_error, "%.*s", (int)strcspn(m ? m : "", "\n"), m ? m : "");
     lua_pop(L, 1);
   }
   return st;
@@ -97,6 +120,20 @@ lua_State *nms_host_new(const nms_host_opts *o) {
     return NULL;
   }
   luaL_openlibs(L);
+  /* -D max_wall_s=S: the wall-clock budget of the whole run */
+  double max_wall = 0;
+  for (int i = 0; i < o->nparams; i++)
+    if (!strcmp(o->param_key[i], "max_wall_s")) {
+      char *end;
+      max_wall = strtod(o->param_val[i], &end);
+      if (*end || !(max_wall > 0 && max_wall <= 1e7)) {
+        fprintf(stderr, "nms: -D max_wall_s=%s: must be a number of seconds in (0, 1e7]\n",
+                o->param_val[i]);
+        lua_close(L);
+        return NULL;
+      }
+    }
+  nms_guard_install(L, max_wall);
   char home[PATH_MAX], buf[3 * PATH_MAX];
   find_home(home, sizeof home);
 
@@ -184,13 +221,22 @@ int nms_host_run(lua_State *L, const nms_host_opts *o) {
       return 1;
     }
     st = docall(L, 0, 0);
-    if (st == LUA_OK) {
-      /* flush outputs the library still holds (nms.finish is idempotent) */
+    /* flush outputs the library still holds (nms.at_exit is idempotent);
+     * after an error or an interruption it closes the recordings whole and
+     * says why in summary.json */
+    const char *intr = nms_host_interrupted();
+    if (st == LUA_OK && !intr[0]) {
       st = nms_host_dostring(L, "if nms.at_exit then nms.at_exit() end", "=at_exit");
     } else {
-      nms_host_dostring(L, "if nms.at_exit then nms.at_exit(true) end", "=at_exit");
+      nms_guard_finishing(L);
+      lua_pushstring(L, intr[0] ? intr : last_error);
+      lua_setglobal(L, "NMS_EXIT_REASON");
+      nms_host_dostring(L, "if nms.at_exit then nms.at_exit(true, NMS_EXIT_REASON) end", "=at_exit");
+      if (!st) st = 1;
     }
   }
-  if (o->interactive) st = nms_repl(L) || st;
+  if (o->interactive && !nms_host_interrupted()[0]) st = nms_repl(L) || st;
+  int sig = nms_guard_exit_code();
+  if (sig) return sig;
   return st ? 1 : 0;
 }

@@ -39,6 +39,18 @@ int nms_lua_sim_figure(lua_State *L);
 /* Adds nms.core's system helpers to the table on top (engine/lua_sys.c). */
 void nms_lua_sys_functions(lua_State *L);
 
+/* Raises a Lua error when the run was interrupted (SIGINT, SIGTERM) or is
+ * over its wall-clock budget (-D max_wall_s=); cheap enough for every step. */
+void nms_host_check_budget(lua_State *L);
+/* engine/lua_guard.c: SIGINT/SIGTERM handlers, the wall-clock budget
+ * (0: none); finishing: the outputs are being closed, nothing is raised;
+ * the exit code a signal asks for (128 + signal), or 0. */
+void nms_guard_install(lua_State *L, double max_wall_s);
+void nms_guard_finishing(lua_State *L);
+int nms_guard_exit_code(void);
+/* "" while not interrupted, else why ("SIGINT", "wall-clock budget ...") */
+const char *nms_host_interrupted(void);
+
 /* Checks that argument idx is a sim; raises a Lua error otherwise. */
 struct nms_sim *nms_lua_checksim(lua_State *L, int idx);
 

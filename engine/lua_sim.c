@@ -1,6 +1,7 @@
 /* Lua bindings of engine/sim.h: the `nms.core` table and the sim userdata.
  * A script holds a sim by reference (full userdata), never an ODE pointer. */
 #include <lauxlib.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,7 +25,32 @@ typedef struct lsim {
   int nchan;
   int ncb;
   int cb_every[MAX_CB];
+  int sampling;      /* inside a channel function: no stepping */
+  uint64_t scene_id; /* what a snapshot of this sim must match */
 } lsim;
+
+/* A snapshot remembers the scene it came from (model_id): restoring it into
+ * a sim of another scene is refused. */
+typedef struct lsnap {
+  nms_snapshot snap;
+  uint64_t scene_id;
+  char scene[64];
+  int nseg;
+} lsnap;
+
+/* FNV-1a of the model without its source name: two loads of the same scene
+ * (same parameters, whatever the file was called) match */
+static uint64_t model_id(const nms_model *m) {
+  nms_model c = *m;
+  memset(c.source, 0, sizeof c.source);
+  const unsigned char *p = (const unsigned char *)&c;
+  uint64_t h = 1469598103934665603ull;
+  for (size_t i = 0; i < sizeof c; i++) {
+    h ^= p[i];
+    h *= 1099511628211ull;
+  }
+  return h;
+}
 
 static const double RAD2DEG = 180 / M_PI;
 
@@ -83,6 +109,7 @@ static int l_load(lua_State *L) {
   char err[256];
   s->sim = nms_sim_create(m, err, sizeof err);
   if (!s->sim) return luaL_error(L, "%s", err);
+  s->scene_id = model_id(nms_sim_model(s->sim));
   return 1;
 }
 
@@ -97,7 +124,13 @@ static int l_gc(lua_State *L) {
 /* ---- recording ---- */
 
 static void add_col(lua_State *L, lsim *s, const char *name) {
-  if (nms_rec_add_column(&s->rec, name) < 0) luaL_error(L, "too many recorded columns");
+  if (nms_rec_find(&s->rec, name) >= 0)
+    luaL_error(L, "sim:record: column '%s' is recorded twice (a channel may not reuse a name)", name);
+  int r = nms_rec_add_column(&s->rec, name);
+  if (r == -2)
+    luaL_error(L, "sim:record: column name '%s' must be non-empty without a comma, quote or line break",
+               name);
+  if (r < 0) luaL_error(L, "sim:record: too many recorded columns (at most %d)", NMS_REC_MAX_COLS);
 }
 
 static const char *JOINT_KIND[3] = {"ankle", "knee", "hip"};
@@ -193,23 +226,47 @@ static void std_sample(lsim *s, double *row) {
 
 static void sample(lua_State *L, int idx, lsim *s) {
   double *row = nms_rec_push(&s->rec);
-  if (!row) luaL_error(L, "out of memory while recording");
+  if (!row) luaL_error(L, "%s", s->rec.err[0] ? s->rec.err : "recording failed");
   std_sample(s, row);
   nms_actuation *a = nms_sim_actuation(s->sim);
   if (a && s->nact) nms_actuation_sample(a, s->sim, row + s->nstd);
   if (s->nchan) {
     push_uv(L, idx, "chan");
+    s->sampling = 1; /* the row stays put: a channel cannot step (step_once) */
     for (int c = 0; c < s->nchan; c++) {
       lua_rawgeti(L, -1, c + 1);
       lua_pushvalue(L, idx);
-      lua_call(L, 1, 1);
-      double v = lua_tonumber(L, -1);
+      if (lua_pcall(L, 1, 1, 0) != LUA_OK) {
+        s->sampling = 0;
+        lua_error(L);
+      }
+      if (lua_type(L, -1) != LUA_TNUMBER) {
+        s->sampling = 0;
+        luaL_error(L, "sim:record: channel '%s' returned a %s (it must return a number)",
+                   s->rec.names[s->nstd + s->nact + c], luaL_typename(L, -1));
+      }
+      row[s->nstd + s->nact + c] = lua_tonumber(L, -1);
       lua_pop(L, 1);
-      /* re-fetch: a channel may record and grow the buffer? no: rows fixed here */
-      s->rec.data[(s->rec.nrow - 1) * (size_t)s->rec.ncol + (size_t)(s->nstd + s->nact + c)] = v;
     }
+    s->sampling = 0;
     lua_pop(L, 1);
   }
+}
+
+/* an integer option in [lo, hi], checked before any cast */
+static int opt_int(lua_State *L, int t, const char *key, const char *what, int def, int lo, int hi) {
+  lua_getfield(L, t, key);
+  int v = def;
+  if (!lua_isnil(L, -1)) {
+    int isint = 0;
+    lua_Integer i = lua_tointegerx(L, -1, &isint);
+    if (!isint || i < lo || i > hi)
+      luaL_error(L, "%s: %s must be an integer in [%d, %d] (got %s)", what, key, lo, hi,
+                 luaL_tolstring(L, -1, NULL));
+    v = (int)i;
+  }
+  lua_pop(L, 1);
+  return v;
 }
 
 /* sim:record{every = steps, channels = {name = fn(sim) -> number, ...}} */
@@ -217,12 +274,19 @@ static int l_record(lua_State *L) {
   lsim *s = check_lsim(L, 1);
   if (s->recording) return luaL_error(L, "sim:record: already recording");
   int every = 1;
-  if (lua_istable(L, 2)) {
-    lua_getfield(L, 2, "every");
-    if (!lua_isnil(L, -1)) every = (int)luaL_checkinteger(L, -1);
-    lua_pop(L, 1);
+  const char *file = NULL;
+  if (!lua_isnoneornil(L, 2)) {
+    luaL_checktype(L, 2, LUA_TTABLE);
+    static const char *const keys[] = {"every", "channels", "file", NULL};
+    nms_scene_set_source(L, "sim:record");
+    nms_check_keys(L, 2, "options", keys);
+    every = opt_int(L, 2, "every", "sim:record", 1, 1, INT_MAX);
+    lua_getfield(L, 2, "file");
+    if (!lua_isnil(L, -1) && lua_type(L, -1) != LUA_TSTRING)
+      return luaL_error(L, "sim:record: file must be a path (got %s)", luaL_typename(L, -1));
+    file = lua_tostring(L, -1);
+    lua_pop(L, 1); /* the string stays alive in the options table */
   }
-  if (every < 1) return luaL_error(L, "sim:record: every must be >= 1 step");
   s->rec_every = every;
   std_columns(L, s);
   nms_actuation *a = nms_sim_actuation(s->sim);
@@ -245,33 +309,130 @@ static int l_record(lua_State *L) {
       push_uv(L, 1, "chan");
       for (int i = 0; i < nk; i++) {
         lua_rawgeti(L, -2, i + 1);
+        if (lua_type(L, -1) != LUA_TSTRING)
+          return luaL_error(L, "sim:record: channels: each key is a column name, a string (got a %s)",
+                            luaL_typename(L, -1));
         const char *name = lua_tostring(L, -1);
         add_col(L, s, name);
         lua_gettable(L, -4);
-        luaL_checktype(L, -1, LUA_TFUNCTION);
+        if (!lua_isfunction(L, -1))
+          return luaL_error(L, "sim:record: channel '%s' must be a function(sim) -> number (got a %s)",
+                            s->rec.names[s->rec.ncol - 1], luaL_typename(L, -1));
         lua_rawseti(L, -2, ++s->nchan);
       }
       lua_pop(L, 2);
+    } else if (!lua_isnil(L, -1)) {
+      return luaL_error(L, "sim:record: channels must be a table {name = function} (got %s)",
+                        luaL_typename(L, -1));
     }
     lua_pop(L, 1);
+  }
+  if (file) {
+    char err[512];
+    if (nms_rec_stream(&s->rec, file, err, sizeof err)) return luaL_error(L, "sim:record: %s", err);
   }
   s->recording = 1;
   sample(L, 1, s);
   return 0;
 }
 
-/* sim:series() -> {name = {values...}, ...} (copies) */
+/* sim:series() -> {name = {values...}, ...}: the rows recorded so far, each
+ * column read from the recorder on first use (so a long run's series costs
+ * only the columns a script reads). Upvalues: sim, row count, deleted keys. */
+static int series_load(lua_State *L, int t, const char *name) {
+  lsim *s = check_lsim(L, lua_upvalueindex(1));
+  size_t nrow = (size_t)lua_tointeger(L, lua_upvalueindex(2));
+  int c = nms_rec_find(&s->rec, name);
+  if (c < 0) return 0;
+  double *v = malloc((nrow ? nrow : 1) * sizeof *v);
+  if (!v) return luaL_error(L, "sim:series: out of memory");
+  if (nms_rec_read_column(&s->rec, c, nrow, v)) {
+    free(v);
+    return luaL_error(L, "sim:series: %s", s->rec.err);
+  }
+  lua_createtable(L, (int)nrow, 0);
+  for (size_t r = 0; r < nrow; r++) {
+    lua_pushnumber(L, v[r]);
+    lua_rawseti(L, -2, (lua_Integer)r + 1);
+  }
+  free(v);
+  lua_pushstring(L, name);
+  lua_pushvalue(L, -2);
+  lua_rawset(L, t); /* [.., column] */
+  return 1;
+}
+
+static int series_index(lua_State *L) {
+  if (lua_type(L, 2) != LUA_TSTRING) return 0;
+  lua_pushvalue(L, 2);
+  if (lua_rawget(L, lua_upvalueindex(3)) != LUA_TNIL) return 0; /* deleted */
+  lua_pop(L, 1);
+  const char *name = lua_tostring(L, 2);
+  if (!series_load(L, 1, name)) lua_pushnil(L);
+  return 1;
+}
+
+/* t.x = nil on a column not yet read deletes it; any other value is kept */
+static int series_newindex(lua_State *L) {
+  if (lua_isnil(L, 3)) {
+    lua_pushvalue(L, 2);
+    lua_pushboolean(L, 1);
+    lua_rawset(L, lua_upvalueindex(3));
+    return 0;
+  }
+  lua_pushvalue(L, 2);
+  lua_pushnil(L);
+  lua_rawset(L, lua_upvalueindex(3));
+  lua_rawset(L, 1);
+  return 0;
+}
+
+/* pairs(series): every column read first */
+static int series_pairs(lua_State *L) {
+  lsim *s = check_lsim(L, lua_upvalueindex(1));
+  for (int c = 0; c < s->rec.ncol; c++) {
+    lua_pushstring(L, s->rec.names[c]);
+    int got = lua_rawget(L, 1) != LUA_TNIL;
+    lua_pop(L, 1);
+    lua_pushstring(L, s->rec.names[c]);
+    int del = lua_rawget(L, lua_upvalueindex(3)) != LUA_TNIL;
+    lua_pop(L, 1);
+    if (!got && !del) {
+      series_load(L, 1, s->rec.names[c]);
+      lua_pop(L, 1);
+    }
+  }
+  lua_getglobal(L, "next");
+  lua_pushvalue(L, 1);
+  lua_pushnil(L);
+  return 3;
+}
+
 static int l_series(lua_State *L) {
   lsim *s = check_lsim(L, 1);
-  lua_createtable(L, 0, s->rec.ncol);
-  for (int c = 0; c < s->rec.ncol; c++) {
-    lua_createtable(L, (int)s->rec.nrow, 0);
-    for (size_t r = 0; r < s->rec.nrow; r++) {
-      lua_pushnumber(L, s->rec.data[r * (size_t)s->rec.ncol + (size_t)c]);
-      lua_rawseti(L, -2, (lua_Integer)r + 1);
-    }
-    lua_setfield(L, -2, s->rec.names[c]);
+  lua_newtable(L); /* [sim, series] */
+  lua_createtable(L, 0, 3); /* [sim, series, mt] */
+  static const struct { const char *n; lua_CFunction f; } mm[] = {
+      {"__index", series_index}, {"__newindex", series_newindex}, {"__pairs", series_pairs}};
+  lua_newtable(L); /* [sim, series, mt, deleted] */
+  for (int i = 0; i < 3; i++) {
+    lua_pushvalue(L, 1);
+    lua_pushinteger(L, (lua_Integer)s->rec.nrow);
+    lua_pushvalue(L, -3);
+    lua_pushcclosure(L, mm[i].f, 3);
+    lua_setfield(L, -3, mm[i].n);
   }
+  lua_pop(L, 1);
+  lua_setmetatable(L, -2); /* [sim, series] */
+  return 1;
+}
+
+/* sim:timeseries_file() -> the CSV being streamed (record{file =}), or nil */
+static int l_timeseries_file(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  const char *p = nms_rec_stream_path(&s->rec);
+  if (p) lua_pushstring(L, p);
+  else lua_pushnil(L);
   return 1;
 }
 
@@ -318,6 +479,8 @@ static int run_callbacks(lua_State *L, lsim *s, int64_t step) {
 
 /* one step with callbacks and recording; returns 1 when the run has ended */
 static int step_once(lua_State *L, lsim *s) {
+  if (s->sampling) luaL_error(L, "sim: a recording channel may not step the sim");
+  nms_host_check_budget(L);
   const nms_state *st = nms_sim_state(s->sim);
   if (run_callbacks(L, s, st->step)) return 2;
   int ended = nms_sim_step(s->sim);
@@ -339,7 +502,9 @@ static int l_step(lua_State *L) {
 static int l_run(lua_State *L) {
   lsim *s = check_lsim(L, 1);
   double dur = luaL_checknumber(L, 2);
-  if (!(dur >= 0) || !isfinite(dur)) return luaL_argerror(L, 2, "duration must be a finite number >= 0 s");
+  if (!(dur >= 0 && dur <= 1e9))
+    return luaL_argerror(L, 2, lua_pushfstring(L, "duration must be in [0, 1e9] s (got %s)",
+                                               luaL_tolstring(L, 2, NULL)));
   const nms_model *m = nms_sim_model(s->sim);
   int64_t target = nms_sim_state(s->sim)->step + (int64_t)llround(dur / m->dt);
   int r = 0;
@@ -353,8 +518,9 @@ static int l_run(lua_State *L) {
 static int l_on_step(lua_State *L) {
   lsim *s = check_lsim(L, 1);
   luaL_checktype(L, 2, LUA_TFUNCTION);
-  int every = (int)luaL_optinteger(L, 3, 1);
-  if (every < 1) return luaL_argerror(L, 3, "every must be >= 1 step");
+  lua_Integer e = luaL_optinteger(L, 3, 1);
+  if (e < 1 || e > INT_MAX) return luaL_argerror(L, 3, "every must be an integer in [1, 2147483647] steps");
+  int every = (int)e;
   if (s->ncb >= MAX_CB) return luaL_error(L, "at most %d step callbacks", MAX_CB);
   push_uv(L, 1, "cb");
   lua_pushvalue(L, 2);
@@ -471,7 +637,9 @@ static int l_set_torque(lua_State *L) {
   lsim *s = check_lsim(L, 1);
   int j = find_joint(L, nms_sim_model(s->sim), 2);
   double t = luaL_checknumber(L, 3);
-  if (!isfinite(t)) return luaL_argerror(L, 3, "torque must be finite (N m)");
+  if (!(fabs(t) <= 1e7))
+    return luaL_argerror(L, 3, lua_pushfstring(L, "torque must be in [-1e7, 1e7] N m (got %s)",
+                                               luaL_tolstring(L, 3, NULL)));
   nms_sim_set_torque(s->sim, j, t);
   return 0;
 }
@@ -497,16 +665,28 @@ static int l_hash(lua_State *L) {
 
 static int l_save(lua_State *L) {
   lsim *s = check_lsim(L, 1);
-  nms_snapshot *snap = lua_newuserdatauv(L, sizeof *snap, 0);
-  nms_sim_save(s->sim, snap);
+  lsnap *snap = lua_newuserdatauv(L, sizeof *snap, 0);
+  memset(snap, 0, sizeof *snap);
+  nms_sim_save(s->sim, &snap->snap);
+  snap->scene_id = s->scene_id;
+  snprintf(snap->scene, sizeof snap->scene, "%s", nms_sim_model(s->sim)->name);
+  snap->nseg = nms_sim_model(s->sim)->nseg;
   luaL_setmetatable(L, SNAP_MT);
   return 1;
 }
 
 static int l_restore(lua_State *L) {
   lsim *s = check_lsim(L, 1);
-  nms_snapshot *snap = luaL_checkudata(L, 2, SNAP_MT);
-  nms_sim_restore(s->sim, snap);
+  lsnap *snap = luaL_checkudata(L, 2, SNAP_MT);
+  const nms_model *m = nms_sim_model(s->sim);
+  if (snap->scene_id != s->scene_id)
+    return luaL_error(L, "sim:restore: the snapshot is of scene '%s' (%d segments), this sim of '%s' "
+                      "(%d segments)%s", snap->scene, snap->nseg, m->name, m->nseg,
+                      strcmp(snap->scene, m->name) ? "" : " with other parameters");
+  if (nms_sim_broken(s->sim))
+    return luaL_error(L, "sim:restore: this sim's ODE world failed (%s) and cannot run again",
+                      nms_sim_state(s->sim)->fall_reason);
+  nms_sim_restore(s->sim, &snap->snap);
   return 0;
 }
 
@@ -586,6 +766,7 @@ static const luaL_Reg sim_methods[] = {
     {"model", l_model},       {"record", l_record},
     {"series", l_series},     {"columns", l_columns},
     {"write_timeseries", l_write_timeseries},
+    {"timeseries_file", l_timeseries_file},
     {"ground_height", l_ground_height},
     {"set_actuation", l_set_actuation},
     {"actuation", l_actuation},

@@ -67,6 +67,11 @@ int main(int argc, char **argv) {
         return 2;
       }
       static char keys[64][128];
+      if (eq - kv >= (long)sizeof keys[0]) {
+        fprintf(stderr, "nms: -D %.40s...: a parameter name has at most %d characters (got %d)\n", kv,
+                (int)sizeof keys[0] - 1, (int)(eq - kv));
+        return 2;
+      }
       snprintf(keys[o.nparams], sizeof keys[0], "%.*s", (int)(eq - kv), kv);
       o.param_key[o.nparams] = keys[o.nparams];
       o.param_val[o.nparams] = eq + 1;

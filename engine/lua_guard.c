@@ -1,0 +1,114 @@
+/* Interruption and budgets of a script run (see lua_host.h).
+ *
+ * SIGINT and SIGTERM do not kill the process: the handler records the
+ * signal and sets a Lua hook (async-signal-safe, as lua.c's laction), and
+ * the next Lua instruction or sim step raises "interrupted by SIGINT". The
+ * error unwinds the script like any other, so nms.at_exit closes the
+ * recordings whole and writes summary.json saying "interrupted" and why. A
+ * second signal while the first is being handled kills the process the
+ * default way. -D max_wall_s=S bounds the wall-clock time in the same way
+ * (checked every 10^5 Lua instructions and every 256 steps). While the
+ * outputs are being finished (nms_guard_finishing) nothing is raised. */
+#include <lauxlib.h>
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "lua_host.h"
+
+static volatile sig_atomic_t got_signal;
+static lua_State *guard_L;
+static double deadline; /* monotonic s; 0: none */
+static double budget_s;
+static int finishing;
+static char why[160];
+static int nstep_checks;
+
+static double now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+const char *nms_host_interrupted(void) {
+  if (got_signal && !why[0])
+    snprintf(why, sizeof why, "interrupted by %s", got_signal == SIGINT ? "SIGINT" : "SIGTERM");
+  return why;
+}
+
+/* the check itself: 1 (and why set) when the run must stop */
+static int over(void) {
+  if (finishing) return 0;
+  if (got_signal) {
+    nms_host_interrupted();
+    return 1;
+  }
+  if (deadline > 0 && now_s() > deadline) {
+    snprintf(why, sizeof why, "wall-clock budget exceeded (-D max_wall_s=%g): stopped after %.1f s",
+             budget_s, budget_s);
+    deadline = 0; /* said once; the error unwinds the script */
+    got_signal = -1;
+    return 1;
+  }
+  return 0;
+}
+
+static void hook(lua_State *L, lua_Debug *ar) {
+  (void)ar;
+  if (over()) luaL_error(L, "%s", why);
+}
+
+static void install_hook(lua_State *L, int count) {
+  lua_sethook(L, hook, LUA_MASKCOUNT, count);
+}
+
+static void on_signal(int sig) {
+  if (got_signal > 0) { /* a second one: the default action */
+    signal(sig, SIG_DFL);
+    raise(sig);
+    return;
+  }
+  got_signal = sig;
+  if (guard_L) lua_sethook(guard_L, hook, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
+}
+
+void nms_host_check_budget(lua_State *L) {
+  if (got_signal) {
+    if (over()) luaL_error(L, "%s", why);
+    return;
+  }
+  if (deadline > 0 && ++nstep_checks >= 256) {
+    nstep_checks = 0;
+    if (over()) luaL_error(L, "%s", why);
+  }
+}
+
+void nms_guard_install(lua_State *L, double max_wall_s) {
+  guard_L = L;
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+  /* a file-size limit makes writes fail with EFBIG (reported, the file not
+   * renamed into place) instead of killing the process */
+  signal(SIGXFSZ, SIG_IGN);
+  if (max_wall_s > 0) {
+    budget_s = max_wall_s;
+    deadline = now_s() + max_wall_s;
+    install_hook(L, 100000);
+  }
+}
+
+void nms_guard_finishing(lua_State *L) {
+  finishing = 1;
+  lua_sethook(L, NULL, 0, 0);
+}
+
+int nms_guard_exit_code(void) {
+  if (got_signal == SIGINT) return 130;
+  if (got_signal == SIGTERM) return 143;
+  return 0;
+}
