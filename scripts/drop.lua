@@ -2,7 +2,8 @@
 -- timeseries.csv and summary.json (and frames with -D frames=1).
 local duration = nms.param("duration", 4.0)
 local sim = nms.load("drop", { dt = nms.param("dt", nil) })
-sim:record({ every = math.max(1, math.floor(0.001 / sim:dt() + 0.5)) })
+nms.mkdir(nms.out_dir)
+sim:record({ every = math.max(1, math.floor(0.001 / sim:dt() + 0.5)), file = nms.out_dir .. "/timeseries.csv" })
 if nms.param("frames", false) and nms.render_lua then
   nms.render_lua.record(sim, { dir = nms.out_dir .. "/frames", every_ms = 1000 / 30 })
 end

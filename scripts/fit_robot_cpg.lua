@@ -67,7 +67,7 @@ nms.mkdir(nms.out_dir)
 nms.write_file(nms.out_dir .. "/cpg_fit.lua", text)
 nms.write_json(nms.out_dir .. "/cpg_fit.json", fit)
 -- the human cycle beside the fit, for the plots of scripts/robot.lua
-local f = assert(io.open(nms.out_dir .. "/cpg_fit.csv", "w"))
+local f = nms.output(nms.out_dir .. "/cpg_fit.csv")
 f:write("gait_cycle_pct,hip_nms_deg,knee_nms_deg,ankle_nms_deg,hip_fit_deg,knee_fit_deg,ankle_fit_deg\n")
 for i = 1, #avg.theta + 1 do
   local j = (i - 1) % #avg.theta + 1

@@ -47,7 +47,8 @@ local function seed_power(side)
   local alpha_K = eng.phiK0 - k.angle
   return R.ankle_power(a.rate, alpha_A, alpha_K, eng)
 end
-sim:record({ every = math.max(1, math.floor(0.001 / sim:dt() + 0.5)), channels = {
+nms.mkdir(nms.out_dir)
+sim:record({ every = math.max(1, math.floor(0.001 / sim:dt() + 0.5)), file = nms.out_dir .. "/timeseries.csv", channels = {
   ankle_power_seed_l_W = function() return seed_power("l") end,
   ankle_power_seed_r_W = function() return seed_power("r") end,
   boom_tilt_deg = function() return sm and sm.tilt_deg or 0 end,
@@ -159,7 +160,7 @@ if #hs >= 2 then
   local clin = nms.plot_lua and nms.plot_lua.to_clinical or function(j, p)
     return (j == "ankle") and 90 - p or 180 - p end
   cycle_path = dir .. "/cycle.csv"
-  local f = assert(io.open(cycle_path, "w"))
+  local f = nms.output(cycle_path)
   f:write("gait_cycle_pct,hip_angle_l_deg,knee_angle_l_deg,ankle_angle_l_deg,ankle_power_W_per_kg,"
     .. "engine_ankle_power_W_per_kg,robot_hip_flex_deg,robot_knee_flex_deg,robot_ankle_dorsi_deg,"
     .. "nms3_hip_angle_l_deg,nms3_knee_angle_l_deg,nms3_ankle_angle_l_deg,"
@@ -232,7 +233,7 @@ end
 -- stick-figure sequence of the last complete stride (gnuplot), and frames
 local function gp_sticks(path, list, spread)
   local dat = path .. ".dat"
-  local f = assert(io.open(dat, "w"))
+  local f = nms.output(dat, true)
   for k, p in ipairs(list) do
     local dx = spread and (k - 1) * spread - p[3] or 0
     local segs = { { 1, 2 }, { 2, 3 }, { 3, 4 }, { 4, 5 }, { 5, 6 }, { 6, 4 }, { 2, 7 }, { 7, 8 }, { 8, 9 }, { 9, 10 }, { 10, 8 } }
@@ -248,7 +249,7 @@ local function gp_sticks(path, list, spread)
     .. "plot '%s' using 1:2:($3 == 1 ? 0xc0392b : 0x222222) with lines lw 2 lc rgb variable, 0 with lines lc rgb '#888888'")
     :format(spread and 1400 or 400, path, xr, dat)
   local gpf = path .. ".gp"
-  local g2 = assert(io.open(gpf, "w"))
+  local g2 = nms.output(gpf, true)
   g2:write((script:gsub("; ", "\n")), "\n")
   g2:close()
   local ok = os.execute("gnuplot '" .. gpf .. "' 2>/dev/null")

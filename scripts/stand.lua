@@ -61,7 +61,8 @@ sim:on_step(function(s)
   dx_max = math.max(dx_max, math.abs(x - com_x0))
 end, 1)
 
-sim:record({ every = math.max(1, math.floor(0.001 / sim:dt() + 0.5)) })
+nms.mkdir(nms.out_dir)
+sim:record({ every = math.max(1, math.floor(0.001 / sim:dt() + 0.5)), file = nms.out_dir .. "/timeseries.csv" })
 sim:run(duration)
 
 local com_x, com_y, com_vx, com_vy = sim:com()

@@ -87,12 +87,9 @@ local function file_exists(p)
 end
 E.file_exists = file_exists
 
-function E.write_text(path, text)
-  local tmp = path .. ".tmp"
-  local f = assert(io.open(tmp, "w"))
-  f:write(text)
-  f:close()
-  assert(os.rename(tmp, path))
+-- the checked writer (nms.write_file); scratch = true: no fsync
+function E.write_text(path, text, scratch)
+  nms.core.write_file(path, text, not scratch)
   return path
 end
 
@@ -665,7 +662,7 @@ E.shq = shq
 
 local function run_gnuplot(out, script, dats)
   local gp = out .. ".gp"
-  E.write_text(gp, "set output " .. gq(out .. ".tmp") .. "\n" .. script .. "\nunset output\n")
+  E.write_text(gp, "set output " .. gq(out .. ".tmp") .. "\n" .. script .. "\nunset output\n", true)
   local p = io.popen("gnuplot " .. shq(gp) .. " 2>&1")
   local msg = p:read("a")
   local ok = p:close()
@@ -675,22 +672,22 @@ local function run_gnuplot(out, script, dats)
     os.remove(out .. ".tmp")
     error("gnuplot failed for " .. out .. ": " .. msg, 2)
   end
-  assert(os.rename(out .. ".tmp", out))
+  local rok, rerr = os.rename(out .. ".tmp", out)
+  if not rok then os.remove(out .. ".tmp"); error("cannot rename " .. out .. ".tmp: " .. tostring(rerr), 2) end
   return out
 end
 
 local function write_dat(path, cols)
-  local f = assert(io.open(path, "w"))
+  local lines = {}
   for i = 1, #cols[1] do
     local parts = {}
     for c = 1, #cols do
       local v = cols[c][i]
       parts[c] = (type(v) == "number" and v == v) and ("%.8g"):format(v) or "NaN"
     end
-    f:write(table.concat(parts, " "), "\n")
+    lines[#lines + 1] = table.concat(parts, " ") .. "\n"
   end
-  f:close()
-  return path
+  return E.write_text(path, table.concat(lines), true)
 end
 
 E.COLOURS = { ref = "#e67e22", nms1 = "#2e86c1", nms2 = "#27ae60", nms3 = "#8e44ad" }

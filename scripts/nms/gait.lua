@@ -431,19 +431,16 @@ function M.cycle(s, stride, columns, n)
 end
 
 -- M.write_cycle_csv(path, cycle): header = cycle.columns, %.9g numbers;
--- written to path .. ".tmp" and renamed.
+-- written by the checked writer (nms.write_file: temp name, fsync, rename).
 function M.write_cycle_csv(path, cyc)
-  local tmp = path .. ".tmp"
-  local f = assert(io.open(tmp, "w"))
-  f:write(table.concat(cyc.columns, ","), "\n")
+  local lines = { table.concat(cyc.columns, ",") .. "\n" }
   local n = #cyc.gait_cycle_pct
   for k = 1, n do
     local row = {}
     for j, name in ipairs(cyc.columns) do row[j] = ("%.9g"):format(cyc[name][k]) end
-    f:write(table.concat(row, ","), "\n")
+    lines[#lines + 1] = table.concat(row, ",") .. "\n"
   end
-  f:close()
-  local ok, err = os.rename(tmp, path)
+  local ok, err = pcall(nms.write_file, path, table.concat(lines))
   if not ok then error("gait.write_cycle_csv: " .. tostring(err), 2) end
   return path
 end

@@ -34,6 +34,9 @@ nms.merge = deep_merge
 -- A scene by name ("human" -> <home>/scenes/human.lua), by path, or a table.
 function nms.scene(name)
   if type(name) == "table" then return name, "scene table" end
+  if type(name) ~= "string" then
+    error(("a scene is a name (\"human\"), a path or a table (got a %s)"):format(type(name)), 2)
+  end
   local path = name
   if not path:find("/") and not path:find("%.lua$") then
     path = nms.home .. "/scenes/" .. name .. ".lua"
@@ -51,7 +54,11 @@ end
 -- nms.load(scene, overrides) -> sim. Overrides merge into the scene table
 -- (e.g. {dt = 0.00025, ground = {belt_speed = 0.55}}).
 function nms.load(scene, overrides)
-  local tbl, source = nms.scene(scene)
+  local okscene, tbl, source = pcall(nms.scene, scene)
+  if not okscene then error("nms.load: " .. tostring(tbl), 2) end
+  if overrides ~= nil and type(overrides) ~= "table" then
+    error(("nms.load: overrides must be a table (got a %s)"):format(type(overrides)), 2)
+  end
   if overrides then tbl = deep_merge(tbl, overrides) end
   local ok, sim = pcall(core.load, tbl, source)
   if not ok then error(sim, 2) end -- blame the script line that called nms.load
@@ -79,7 +86,24 @@ function nms.param(name, default)
 end
 
 function nms.mkdir(path) core.mkdir(path) end
+-- The one writer of output files (engine/outfile.c): temp name, checked
+-- writes, fsync, rename; a failure (a full disk) raises naming the file and
+-- leaves nothing under its name. Every library writer goes through here.
 function nms.write_file(path, text) core.write_file(path, text) end
+-- A file built in memory, written whole through nms.write_file on close
+-- (f:write(...) and f:close() as with io.open); scratch = true: no fsync.
+function nms.output(path, scratch)
+  local parts, o = {}, {}
+  function o:write(...)
+    for i = 1, select("#", ...) do parts[#parts + 1] = tostring((select(i, ...))) end
+    return self
+  end
+  function o:close()
+    core.write_file(path, table.concat(parts), not scratch)
+    return true
+  end
+  return o
+end
 
 function nms.write_json(path, t)
   core.write_file(path, nms.json.encode(t, true) .. "\n")
@@ -93,10 +117,14 @@ function nms.read_json(path)
 end
 
 -- The standard summary of a run (issue 2 item 7), merged with extra fields.
+-- status: "walked" (ran to the end), "fell", "diverged" (the state blew up;
+-- fall_reason says what) or "interrupted" (an error, a signal or a budget
+-- stopped the script; `interrupted` says why).
 function nms.summary(sim, extra)
   local status, reason, t_fall = sim:status()
   local s = {
     scenario = nms.scenario,
+    status = status == "running" and "walked" or status,
     walked = status == "running",
     sim_time_s = sim:time(),
     fall_time_s = t_fall or nms.json.null,
@@ -110,14 +138,76 @@ function nms.summary(sim, extra)
   return s
 end
 
+-- recordings streamed to a file (sim:record{file =}) that no summary has
+-- closed yet: nms.at_exit closes them after an error or a signal
+nms._streams = {}
+
+local record = core.sim_methods.record
+function core.sim_methods.record(sim, opts)
+  record(sim, opts)
+  if sim:timeseries_file() then
+    nms._streams[#nms._streams + 1] = { sim = sim, file = sim:timeseries_file(),
+      dir = sim:timeseries_file():match("^(.*)/[^/]*$") or "." }
+  end
+end
+
+local function unregister(sim)
+  for i = #nms._streams, 1, -1 do
+    if nms._streams[i].sim == sim then table.remove(nms._streams, i) end
+  end
+end
+
+-- names of the metrics that are numbers but not finite (NaN, Inf)
+local function nonfinite(metrics)
+  local bad = {}
+  for _, k in ipairs(nms.sorted_keys(metrics or {})) do
+    local v = metrics[k]
+    if type(v) == "number" and (v ~= v or v == math.huge or v == -math.huge) then bad[#bad + 1] = k end
+  end
+  return bad
+end
+
 -- Writes timeseries.csv (if recorded) and summary.json into the output folder.
+-- A metric that is NaN or Inf is not a result: it is written as null, listed
+-- in nonfinite_metrics, the status becomes "diverged", and after the files
+-- are written this raises (a non-zero exit), naming the metrics.
 function nms.write_outputs(sim, extra, dir)
   dir = dir or nms.out_dir
   nms.mkdir(dir)
   if #sim:columns() > 0 then sim:write_timeseries(dir .. "/timeseries.csv") end
   local s = nms.summary(sim, extra)
+  local bad = nonfinite(s.metrics)
+  if #bad > 0 then
+    for _, k in ipairs(bad) do s.metrics[k] = nms.json.null end
+    s.nonfinite_metrics = bad
+    s.status, s.walked = "diverged", false
+  end
   nms.write_json(dir .. "/summary.json", s)
+  unregister(sim)
+  if #bad > 0 then
+    error(("%s/summary.json: metrics %s are not finite (NaN or Inf): the run is not a result"):format(dir,
+      table.concat(bad, ", ")), 2)
+  end
   return s
+end
+
+-- After an error, a signal or a budget: every streamed recording is closed
+-- whole and its folder gets a summary.json saying "interrupted" and why.
+local function close_streams(failed, why)
+  local streams = nms._streams
+  nms._streams = {}
+  for _, st in ipairs(streams) do
+    local ok, err = pcall(st.sim.write_timeseries, st.sim, st.file)
+    if not ok then io.stderr:write("nms: ", tostring(err), "\n") end
+    if failed then
+      local oks, serr = pcall(function()
+        local s = nms.summary(st.sim, { status = "interrupted", walked = false,
+          interrupted = why or "error", timeseries_rows = ok and err or nms.json.null })
+        nms.write_json(st.dir .. "/summary.json", s)
+      end)
+      if not oks then io.stderr:write("nms: ", tostring(serr), "\n") end
+    end
+  end
 end
 
 -- Pretty printer for the interactive prompt.
@@ -145,9 +235,16 @@ end
 -- at_exit hooks: run when the script ends (also after an error)
 nms._exit_hooks = {}
 function nms.on_exit(fn) nms._exit_hooks[#nms._exit_hooks + 1] = fn end
-function nms.at_exit(failed)
-  for _, fn in ipairs(nms._exit_hooks) do fn(failed) end
+function nms.at_exit(failed, why)
+  local hooks = nms._exit_hooks
   nms._exit_hooks = {}
+  local hook_err
+  for _, fn in ipairs(hooks) do
+    local ok, err = pcall(fn, failed, why)
+    if not ok then hook_err = hook_err or err end
+  end
+  close_streams(failed or hook_err ~= nil, why or hook_err)
+  if hook_err then error(hook_err, 0) end
 end
 
 -- optional Lua modules (present once written)

@@ -713,11 +713,7 @@ function M.write_history_csv(path, history)
     out[#out + 1] = string.format("%d,%d,%.17g,%.17g,%.17g,%.6f,%d", r.gen, r.evals, r.best, r.median,
       r.sigma, r.elapsed_s, r.failed or 0)
   end
-  local tmp = path .. ".tmp"
-  local f = assert(io.open(tmp, "w"))
-  f:write(table.concat(out, "\n"), "\n")
-  f:close()
-  assert(os.rename(tmp, path))
+  nms.write_file(path, table.concat(out, "\n") .. "\n")
 end
 
 M.mirror = mirror

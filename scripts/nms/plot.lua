@@ -126,13 +126,13 @@ end
 
 -- writes columns (lists of equal length) as a whitespace table
 local function write_dat(path, cols)
-  local f = assert(io.open(path, "w"))
+  local lines = {}
   for i = 1, #cols[1] do
     local parts = {}
     for c = 1, #cols do parts[c] = num(cols[c][i]) end
-    f:write(table.concat(parts, " "), "\n")
+    lines[#lines + 1] = table.concat(parts, " ") .. "\n"
   end
-  f:close()
+  nms.core.write_file(path, table.concat(lines), false) -- scratch: gnuplot's input
 end
 
 -- a plot job: temp files next to out, run, rename, clean up
@@ -150,9 +150,7 @@ local function job(out, w, h)
   function j.run()
     local gp = out .. ".gp"
     j.add("unset output")
-    local f = assert(io.open(gp, "w"))
-    f:write(table.concat(j.lines, "\n"), "\n")
-    f:close()
+    nms.core.write_file(gp, table.concat(j.lines, "\n") .. "\n", false)
     local p = io.popen("gnuplot " .. shq(gp) .. " 2>&1")
     local msg = p:read("a")
     local ok = p:close()
@@ -164,7 +162,8 @@ local function job(out, w, h)
       os.remove(j.tmp)
       error(("plot: gnuplot failed for %s: %s"):format(out, msg), 3)
     end
-    assert(os.rename(j.tmp, out))
+    local rok, rerr = os.rename(j.tmp, out)
+    if not rok then os.remove(j.tmp); error(("plot: cannot rename %s: %s"):format(j.tmp, tostring(rerr)), 3) end
     return out
   end
   return j

@@ -89,18 +89,10 @@ end
 -- half-written file under the real name
 function M.write_file(path, v)
   local text = "-- nms checkpoint (nms.serialize)\n" .. M.encode(v)
-  local tmp = path .. ".tmp"
-  local f, err = io.open(tmp, "wb")
-  if not f then error("serialize: cannot write " .. tmp .. ": " .. tostring(err), 2) end
-  local ok, werr = f:write(text)
-  if ok then ok, werr = f:flush() end
-  f:close()
-  if not ok then
-    os.remove(tmp)
-    error("serialize: cannot write " .. tmp .. ": " .. tostring(werr), 2)
-  end
-  local rok, rerr = os.rename(tmp, path)
-  if not rok then error("serialize: cannot rename " .. tmp .. " to " .. path .. ": " .. tostring(rerr), 2) end
+  -- the checked writer (engine/outfile.c): fsync'd, so a checkpoint that
+  -- was written survives a crash of the machine, not only of the process
+  local ok, err = pcall(nms.core.write_file, path, text)
+  if not ok then error("serialize: " .. tostring(err), 2) end
 end
 
 function M.read_file(path)

@@ -18,9 +18,10 @@ function W.build(opts)
   return sim
 end
 
--- record every ~1 ms of simulated time (every step at dt >= 1 ms)
-function W.record(sim)
-  sim:record({ every = math.max(1, math.floor(0.001 / sim:dt() + 0.5)) })
+-- record every ~1 ms of simulated time (every step at dt >= 1 ms); with
+-- file, the CSV streams there as the run goes (closed whole on an error)
+function W.record(sim, file)
+  sim:record({ every = math.max(1, math.floor(0.001 / sim:dt() + 0.5)), file = file })
 end
 
 -- Metrics of the analysed stride (default: the paper's sixth step).
@@ -58,8 +59,8 @@ end
 function W.run(opts)
   local dir = opts.out or nms.out_dir
   local sim = W.build(opts)
-  W.record(sim)
   nms.mkdir(dir)
+  W.record(sim, dir .. "/timeseries.csv")
   if opts.frames and nms.render_lua then
     nms.render_lua.record(sim, { dir = dir .. "/frames", every_ms = 1000 / 30, follow = true,
       title = opts.title or nms.scenario })
