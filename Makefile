@@ -95,7 +95,7 @@ check-asan: deps
 	$(Q)rm -rf out/asan && mkdir -p out/asan out/tests && touch out/asan/.start; \
 	ASAN_OPTIONS=detect_leaks=1:log_path=$(abspath out/asan)/asan \
 	  LSAN_OPTIONS=suppressions=$(abspath tests/lsan.supp) \
-	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 NMS_QUICK=1 \
+	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 NMS_QUICK=1 NMS_TIMEOUT_SCALE=10 \
 	  sh -c 'sh tests/run.sh build/asan; echo $$? > out/asan/.rc' | tee out/asan/.run; \
 	rc=$$(cat out/asan/.rc); n=0; \
 	for f in out/asan/asan.*; do \
@@ -112,6 +112,16 @@ check-asan: deps
 	if [ "$$n" -ne 0 ] || [ "$$u" -ne 0 ]; then echo "check-asan: FAILED on sanitizer reports"; exit 1; fi; \
 	exit $$rc
 
+# fuzz: the mutation fuzzer over the shipped scenes and scripts
+# (tests/fuzz/fuzz.lua); FUZZ_N inputs (default 10^6), crashes kept in
+# tests/fuzz/crashes/ (replayed by make test). FUZZ_BUILD=build/asan fuzzes
+# the sanitizer build (make check-asan builds it).
+FUZZ_N ?= 1000000
+FUZZ_SEED ?= 1
+FUZZ_BUILD ?= $(BUILD)
+fuzz: all
+	$(Q)sh tools/fuzz.sh $(FUZZ_BUILD) $(FUZZ_N) $(FUZZ_SEED)
+
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/nms
 	install -m 755 $(BUILD)/nms $(DESTDIR)$(PREFIX)/bin/nms
@@ -120,5 +130,5 @@ install: all
 clean:
 	rm -rf build
 
-.PHONY: all deps test demo bench paper check-asan install clean
+.PHONY: all deps test demo bench paper check-asan fuzz install clean
 -include $(LIB_OBJ:.o=.d) $(TEST_OBJ:.o=.d) $(BUILD)/engine/main.d

@@ -45,8 +45,8 @@ static int over(void) {
     return 1;
   }
   if (deadline > 0 && now_s() > deadline) {
-    snprintf(why, sizeof why, "wall-clock budget exceeded (-D max_wall_s=%g): stopped after %.1f s",
-             budget_s, budget_s);
+    snprintf(why, sizeof why, "stopped: the wall-clock budget of %g s (-D max_wall_s) is used up",
+             budget_s);
     deadline = 0; /* said once; the error unwinds the script */
     got_signal = -1;
     return 1;
@@ -54,9 +54,15 @@ static int over(void) {
   return 0;
 }
 
+/* in a hook, level 0 is the Lua function that was running: its line is
+ * where the script was stopped */
 static void hook(lua_State *L, lua_Debug *ar) {
   (void)ar;
-  if (over()) luaL_error(L, "%s", why);
+  if (!over()) return;
+  lua_Debug d;
+  if (lua_getstack(L, 0, &d) && lua_getinfo(L, "Sl", &d) && d.currentline > 0)
+    luaL_error(L, "%s:%d: %s", d.short_src, d.currentline, why);
+  luaL_error(L, "%s", why);
 }
 
 static void install_hook(lua_State *L, int count) {

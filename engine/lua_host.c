@@ -216,7 +216,14 @@ int nms_host_run(lua_State *L, const nms_host_opts *o) {
   int st = 0;
   if (o->script) {
     if (luaL_loadfile(L, o->script) != LUA_OK) {
-      fprintf(stderr, "nms: %s\n", lua_tostring(L, -1));
+      const char *m = lua_tostring(L, -1);
+      /* the parser's own limits ("C stack overflow" for constructors nested
+       * deeper than about 200) come without the file */
+      if (m && !strstr(m, o->script))
+        fprintf(stderr, "nms: %s: cannot be compiled: %s (nested deeper than the Lua parser's limit of about 200 levels)\n",
+                o->script, m);
+      else
+        fprintf(stderr, "nms: %s\n", m);
       lua_pop(L, 1);
       return 1;
     }

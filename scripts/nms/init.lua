@@ -42,7 +42,11 @@ function nms.scene(name)
     path = nms.home .. "/scenes/" .. name .. ".lua"
   end
   local chunk, err = loadfile(path)
-  if not chunk then error(err, 2) end
+  if not chunk then
+    -- the parser's own limits come without a position
+    if not tostring(err):find(path, 1, true) then err = path .. ": cannot be compiled: " .. tostring(err) end
+    error(err, 2)
+  end
   local ok, scene = pcall(chunk)
   if not ok then error(scene, 2) end
   if type(scene) ~= "table" then
@@ -70,10 +74,32 @@ end
 -- The scene table a sim was built from (after overrides).
 function nms.scene_of(sim) return nms._scene_tables and nms._scene_tables[sim] end
 
--- A -D parameter with a default; a wrong type is an error naming the flag.
+-- The valid ranges of the -D parameters the shipped scripts read, by name:
+-- {lo, hi, integer}. A value outside is an error naming the flag and the
+-- range (not a run that quietly analyses something else).
+nms.PARAM_RANGES = {
+  step = { 1, 10000, true }, steady = { 1, 10000, true }, average = { 1, 1000, true },
+  generations = { 1, 1e6, true }, stall = { 1, 1e6, true }, workers = { 1, 1024, true },
+  seed = { -2 ^ 53, 2 ^ 53, true }, every = { 1, 2 ^ 31 - 1, true },
+  points = { 2, 10000, true }, levels = { 1, 30, true }, harmonics = { 1, 100, true },
+  duration = { 1e-9, 1e6 }, robust_duration = { 1e-9, 1e6 }, settle = { 0, 1e6 },
+  dt = { 1e-6, 0.01 }, timeout_s = { 1e-3, 1e7 }, sigma0 = { 1e-9, 10 },
+  kp = { 0, 1e9 }, kd = { 0, 1e9 }, kd_ankle = { 0, 1e9 }, max_wall_s = { 1e-9, 1e7 },
+}
+
+-- A -D parameter with a default; a wrong type or a value outside its range
+-- (nms.PARAM_RANGES) is an error naming the flag.
 function nms.param(name, default)
   local v = nms.params[name]
   if v == nil then return default end
+  local r = nms.PARAM_RANGES[name]
+  if r then
+    if type(v) ~= "number" or v ~= v or v < r[1] or v > r[2] or (r[3] and v ~= math.floor(v)) then
+      error(("-D %s=%s: must be %s in [%s, %s]"):format(name, tostring(v), r[3] and "an integer" or "a number",
+        ("%.10g"):format(r[1]), ("%.10g"):format(r[2])), 2)
+    end
+    if r[3] then v = math.tointeger(v) or v end
+  end
   if type(default) == "number" and type(v) ~= "number" then
     error(("-D %s=%s: must be a number"):format(name, tostring(v)), 2)
   end
@@ -144,7 +170,8 @@ nms._streams = {}
 
 local record = core.sim_methods.record
 function core.sim_methods.record(sim, opts)
-  record(sim, opts)
+  local ok, err = pcall(record, sim, opts)
+  if not ok then error((tostring(err):gsub("^[^\n]-init%.lua:%d+: ", "")), 2) end
   if sim:timeseries_file() then
     nms._streams[#nms._streams + 1] = { sim = sim, file = sim:timeseries_file(),
       dir = sim:timeseries_file():match("^(.*)/[^/]*$") or "." }
@@ -174,7 +201,10 @@ end
 function nms.write_outputs(sim, extra, dir)
   dir = dir or nms.out_dir
   nms.mkdir(dir)
-  if #sim:columns() > 0 then sim:write_timeseries(dir .. "/timeseries.csv") end
+  if #sim:columns() > 0 then
+    local ok, err = pcall(sim.write_timeseries, sim, dir .. "/timeseries.csv")
+    if not ok then error((tostring(err):gsub("^[^\n]-init%.lua:%d+: ", "")), 2) end
+  end
   local s = nms.summary(sim, extra)
   local bad = nonfinite(s.metrics)
   if #bad > 0 then
@@ -197,8 +227,12 @@ local function close_streams(failed, why)
   local streams = nms._streams
   nms._streams = {}
   for _, st in ipairs(streams) do
-    local ok, err = pcall(st.sim.write_timeseries, st.sim, st.file)
-    if not ok then io.stderr:write("nms: ", tostring(err), "\n") end
+    -- (a stream that failed, e.g. on a full disk, is already removed)
+    local ok, err = false, "the recording could not be written"
+    if st.sim:timeseries_file() then
+      ok, err = pcall(st.sim.write_timeseries, st.sim, st.file)
+      if not ok then io.stderr:write("nms: ", tostring(err), "\n") end
+    end
     if failed then
       local oks, serr = pcall(function()
         local s = nms.summary(st.sim, { status = "interrupted", walked = false,

@@ -610,7 +610,14 @@ function M.optimize(spec)
   -- state: fresh, or from the checkpoint
   local st
   if spec.checkpoint and spec.resume then
-    local saved = ser.read_file(spec.checkpoint)
+    local saved, rerr = ser.read_file(spec.checkpoint)
+    local exists = io.open(spec.checkpoint, "rb")
+    if exists then exists:close() end
+    if exists and type(saved) ~= "table" then
+      -- refuse rather than start again over it: it may hold hours of work
+      error(("optimize: cannot resume: checkpoint %s is unreadable (%s); move it away to start afresh")
+        :format(spec.checkpoint, tostring(saved == nil and rerr or "not a table")), 0)
+    end
     if saved then
       assert(saved.version == CHECKPOINT_VERSION, "optimize: checkpoint " .. spec.checkpoint .. " has another version")
       assert(saved.fingerprint == fp, "optimize: checkpoint " .. spec.checkpoint

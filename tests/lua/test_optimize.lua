@@ -56,6 +56,12 @@ check("map: doubles come back bit-exact", base[3].v == 1.0 and base[7].v == 7 / 
 local inl = P.map(f, items, { inline = true })
 check("map: inline gives the same values", ser.encode(inl) == ser.encode(base))
 
+-- Timeouts scale under sanitizers (make check-asan sets NMS_TIMEOUT_SCALE;
+-- ASan alone defaults to 10): on a loaded 2-core machine a child that dies
+-- by os.exit or a signal can need more than 0.5 s to write ASan's report.
+local SCALE = tonumber(os.getenv("NMS_TIMEOUT_SCALE") or "") or (os.getenv("ASAN_OPTIONS") and 10 or 1)
+local T_MAP, T_OPT = 0.5 * SCALE, 0.3 * SCALE
+
 local function bad(i)
   if i == 1 then error("boom") end
   if i == 2 then os.exit(3) end
@@ -71,11 +77,11 @@ local function bad(i)
   return i * 2
 end
 local t0 = P.now()
-local r, e, nf = P.map(bad, { 1, 2, 3, 4, 5, 6 }, { workers = 2, timeout_s = 0.5 })
+local r, e, nf = P.map(bad, { 1, 2, 3, 4, 5, 6 }, { workers = 2, timeout_s = T_MAP })
 local dt = P.now() - t0
 check("map: Lua error is reported with its message", r[1] == false and e[1]:find("boom", 1, true), e[1])
 check("map: os.exit(3) is reported", r[2] == false and e[2] == "exited with status 3", e[2])
-check("map: a hang is killed after timeout_s", r[3] == false and e[3] == "timeout after 0.5 s", e[3])
+check("map: a hang is killed after timeout_s", r[3] == false and e[3] == ("timeout after %g s"):format(T_MAP), e[3])
 -- under AddressSanitizer (make check-asan) its SEGV handler turns the signal
 -- into exit status 1; either way the death is reported, not fatal
 local asan = os.getenv("ASAN_OPTIONS") ~= nil
@@ -83,7 +89,7 @@ check("map: a signal death is reported", r[4] == false and
   (e[4] == "crashed: signal 11" or (asan and e[4] == "exited with status 1")), e[4])
 check("map: an unsendable value is reported", r[5] == false and e[5]:find("function", 1, true), e[5])
 check("map: the good one survives its neighbours", r[6] == 12 and e[6] == nil and nf == 5)
-check("map: the timeout costs about timeout_s", dt > 0.45 and dt < 2.0, dt)
+check("map: the timeout costs about timeout_s", dt > 0.9 * T_MAP and dt < 4 * T_MAP, dt)
 -- no zombies: every child was reaped
 local zombies = 0
 local ps = io.popen("ps -o stat= --ppid " .. P.pid() .. " 2>/dev/null")
@@ -190,14 +196,14 @@ res = optimize { cost = function(x)
     return sphere(x)
   end,
   params = vec_params(5, -5, 5, 0.5), method = "ga", population = 20, generations = 5, seed = 2, workers = 2,
-  timeout_s = 0.3,
+  timeout_s = T_OPT,
   log = function(row, line)
-    if row.failed > 0 and line:find("timeout after 0.3 s", 1, true) then hang_logged = true end
+    if row.failed > 0 and line:find(("timeout after %g s"):format(T_OPT), 1, true) then hang_logged = true end
   end }
 check("timeout: the run completes all generations", res.generations == 5 and res.stopped == "generations",
   res.stopped)
 check("timeout: counted and logged", res.failures == 1 and hang_logged, res.failures)
-check("timeout: the penalised point is not the best", res.best_cost < 1e12 and P.now() - t1 < 10)
+check("timeout: the penalised point is not the best", res.best_cost < 1e12 and P.now() - t1 < 10 * SCALE)
 
 -- crashes: os.exit(3) for x1 < -4, SIGSEGV for x1 > 4
 res = optimize { cost = function(x)

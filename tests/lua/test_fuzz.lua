@@ -1,0 +1,27 @@
+-- The fuzz target in brief (make fuzz runs it for 10^6 inputs): a few
+-- thousand mutated scenes, scene files and scripts through a child nms, and
+-- the kept regression inputs (tests/fuzz/crashes/) replayed. Passes when no
+-- input kills the process.
+local T = require("nms.test")
+
+local _, exe = T.sh("readlink /proc/$PPID/exe")
+local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local dir = nms.out_dir
+nms.mkdir(dir)
+local n = os.getenv("NMS_QUICK") and 300 or 1500
+
+local rc, out = T.sh(("NMS_FSYNC=0 %s run tests/fuzz/fuzz.lua -D seed=20261216 -D n=%d -o %s/run"):format(bin, n, dir))
+T.check("fuzz: the child survived every input", rc == 0, out:sub(-2000))
+local line = out:match("fuzz: seed %d+, inputs [^\n]*")
+T.check("fuzz: ran all inputs", line ~= nil and line:find("(" .. n .. ")", 1, true) ~= nil, out:sub(-500))
+local errs = line and tonumber(line:match("%): (%d+) ended with a Lua error"))
+-- most inputs are refused with a clear error, some run (a fuzzer that only
+-- ever hits the first check would find nothing)
+T.check("fuzz: some inputs are refused, some run", errs and errs > n / 10 and errs < n * 0.95, line)
+print("  " .. tostring(line))
+
+rc, out = T.sh(("NMS_FSYNC=0 %s run tests/fuzz/fuzz.lua -D replay=tests/fuzz/crashes -o %s/replay"):format(bin, dir))
+T.check("fuzz: every kept regression input replays without a crash", rc == 0
+  and out:find("regression inputs replayed without a crash", 1, true) ~= nil, out:sub(-2000))
+print("  " .. (out:match("fuzz: %d+ regression inputs[^\n]*") or "?"))
+T.finish()
