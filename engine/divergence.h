@@ -4,9 +4,10 @@
  * bound no valid walk comes near: bodies (position, velocity, angle, rate),
  * joint rates and torques, ground forces, muscle states (activation, CE
  * length, force, metabolic power and energy), robot cables and the kinetic
- * energy. The bounds are orders of magnitude above anything a walker of up
- * to 1e6 kg on a 1e3 m ground reaches, so a valid run never trips them and
- * its numbers are unchanged; a run that has blown up is ended as "diverged"
+ * energy. The bounds are far above anything a walker reaches (a walking
+ * foot moves at under 10 m/s and turns at under 50 rad/s; the scene's
+ * coordinates are within 1e3 m), so a valid run never trips them and its
+ * numbers are unchanged; a run that has blown up is ended as "diverged"
  * with what diverged, before a fall check could misname it. */
 #ifndef NMS_DIVERGENCE_H
 #define NMS_DIVERGENCE_H
@@ -19,8 +20,8 @@
 
 /* The bounds (SI units). */
 #define NMS_DIV_POS_M 1e4          /* |x|, |y| of a segment CoM */
-#define NMS_DIV_VEL_MPS 1e3        /* segment CoM speed */
-#define NMS_DIV_OMEGA_RADPS 1e4    /* segment and joint angular rates */
+#define NMS_DIV_VEL_MPS 100.0      /* segment CoM speed */
+#define NMS_DIV_OMEGA_RADPS 1e3    /* segment and joint angular rates */
 #define NMS_DIV_TORQUE_NM 1e7      /* total joint torque */
 #define NMS_DIV_FORCE_N 1e9        /* ground force, muscle force, cable force */
 #define NMS_DIV_POWER_W 1e9        /* metabolic power */

@@ -1,0 +1,261 @@
+-- Issue 13's table, one row per case: the input that used to crash, hang
+-- or give a silently wrong result, and the clear error (file, line, field,
+-- valid range) or the correct result it gets now. Each input is a small
+-- script run through the real nms binary (a child process), so a crash, an
+-- abort or a hang would show as such.
+local T = require("nms.test")
+
+local _, exe = T.sh("readlink /proc/$PPID/exe")
+local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local dir = nms.out_dir
+nms.mkdir(dir)
+
+local function script(name, text)
+  local path = dir .. "/" .. name .. ".lua"
+  nms.write_file(path, text)
+  return path
+end
+
+-- runs a script (cmd_prefix: e.g. "ulimit -f 100;"); returns exit code, output, its -o folder
+local function run(name, text, extra, prefix)
+  local p = script(name, text)
+  local o = dir .. "/" .. name .. ".out"
+  T.sh("rm -rf " .. o)
+  local rc, out = T.sh(("%s %s run %s -o %s %s"):format(prefix or "", bin, p, o, extra or ""))
+  return rc, out, o
+end
+
+-- a row whose answer is a clear error: non-zero exit, no crash, every
+-- expected piece of text in the message
+local function refused(row, name, text, wants, extra)
+  local rc, out = run(name, text, extra)
+  T.check(row .. ": refused (exit 1, no crash)", rc == 1, "exit " .. tostring(rc) .. "\n" .. out)
+  for _, w in ipairs(wants) do
+    T.check(row .. ": says " .. w, out:find(w, 1, true) ~= nil, out)
+  end
+end
+
+local function read_json(path)
+  local ok, v = pcall(nms.read_json, path)
+  return ok and v or nil
+end
+
+local function ls(d)
+  local _, o = T.sh("ls -a " .. d .. " 2>/dev/null")
+  return o
+end
+
+-- 1. sim:set_torque("hip_l", 1e300) on the drop scene
+refused("set_torque 1e300", "torque_1e300", 'local sim = nms.load("drop")\nsim:set_torque("hip_l", 1e300)\n',
+  { "torque_1e300.lua:2:", "set_torque", "torque must be in [-1e7, 1e7] N m", "1e+300" })
+
+-- 1b. a torque the engine accepts but the body cannot take: the run ends as
+-- diverged, saying what diverged; the summary is not "walked"
+local rc, out, o = run("torque_diverges", [[
+local sim = nms.load("drop")
+sim:set_torque("hip_l", 1e6)
+sim:run(0.1)
+nms.write_outputs(sim, { metrics = { hip_power_W = sim:joint("hip_l").power } })
+]])
+local s = read_json(o .. "/summary.json")
+T.check("torque 1e6 on drop: exit 0, a summary", rc == 0 and s ~= nil, out)
+T.check("torque 1e6 on drop: status diverged, not walked", s and s.status == "diverged" and s.walked == false,
+  s and tostring(s.status))
+T.check("torque 1e6 on drop: says what diverged", s and tostring(s.fall_reason):find("^segment %w+_l speed ")
+  and tostring(s.fall_reason):find("beyond 100 m/s", 1, true), s and tostring(s.fall_reason))
+T.check("torque 1e6 on drop: metrics finite", s and type(s.metrics.hip_power_W) == "number")
+
+-- 2. the same on human and robot: "diverged" with the diverged quantity,
+-- not a joint "leaving its range"
+for _, sc in ipairs({ "human", "robot" }) do
+  rc, out = run("torque_" .. sc, ([[
+local sim = nms.load("%s")
+sim:set_torque("hip_l", 1e6)
+print(sim:run(0.1), sim:status())
+]]):format(sc))
+  T.check("torque 1e6 on " .. sc .. ": diverged", rc == 0 and out:find("false\tdiverged\tsegment ", 1, true) ~= nil
+    and out:find(" beyond ", 1, true) ~= nil, out)
+end
+
+-- 3. SOL scale = {F_max = 0} or {l_opt = 0}
+for _, f in ipairs({ "F_max", "l_opt" }) do
+  refused("scale " .. f .. " = 0", "scale_" .. f, ([[
+local sim = nms.load("human")
+nms.muscles_lua.attach(sim, { muscles = { SOL = { scale = { %s = 0 } } } })
+]]):format(f), { "scale_" .. f .. ".lua:2:", "muscles.SOL.scale." .. f, "must be in [0.001, 1000]", "(got 0)" })
+end
+
+-- 4. nms.load("human", {gravity = 0}): refused, not an ODE abort
+refused("gravity 0", "gravity_0", 'local sim = nms.load("human", { gravity = 0 })\n',
+  { "gravity_0.lua:1:", "scenes/human.lua: gravity:", "weight-scaled ground", "ground.k_y", "[1, 1e9] N/m" })
+-- ... and with a ground that does not scale with weight it is a valid scene
+rc, out = run("gravity_0_ok", [[
+local sim = nms.load("human", { gravity = 0, ground = { k_y = 78480, k_x = 7848 }, initial = { pos = { 0, 1 } } })
+print(sim:run(0.01), sim:status())
+]])
+T.check("gravity 0 with an explicit ground: runs", rc == 0 and out:find("true\trunning", 1, true) ~= nil, out)
+
+-- 5. a segment CoM 1e8 m away: refused (the scene's size), not an ODE abort
+refused("CoM 1e8 m", "com_far", [[
+local s = nms.scene("human")
+s.segments[2].com = { 1e8, 0 }
+local sim = nms.load(s)
+]], { "com_far.lua:3:", "segments[2].com: x must be in [-100, 100] m (got 1e+08)" })
+refused("initial.pos 1e8 m", "pos_far", 'local sim = nms.load("drop", { initial = { pos = { 0, 1e8 } } })\n',
+  { "pos_far.lua:1:", "initial.pos: y must be in [-1000, 1000] m" })
+
+-- 6. sim:record{channels = {[{}] = fn}}
+refused("channel keyed by a table", "chan_table",
+  'local sim = nms.load("drop")\nsim:record{ channels = { [{}] = function() return 1 end } }\n',
+  { "chan_table.lua:2:", "sim:record: channels: each key is a column name, a string (got a table)" })
+
+-- 7. a channel named with a comma or a newline
+refused("channel name with a comma", "chan_comma",
+  'local sim = nms.load("drop")\nsim:record{ channels = { ["a,b"] = function() return 1 end } }\n',
+  { "chan_comma.lua:2:", "column name 'a,b' must be non-empty without a comma, quote or line break" })
+refused("channel name with a newline", "chan_newline",
+  'local sim = nms.load("drop")\nsim:record{ channels = { ["a\\nb"] = function() return 1 end } }\n',
+  { "chan_newline.lua:2:", "without a comma, quote or line break" })
+
+-- 8. a channel returning a string; every = 2^32 + 1
+refused("channel returning a string", "chan_string",
+  'local sim = nms.load("drop")\nsim:record{ channels = { x = function() return "3" end } }\n',
+  { "chan_string.lua:2:", "channel 'x' returned a string (it must return a number)" })
+refused("every = 2^32 + 1", "every_big", 'local sim = nms.load("drop")\nsim:record{ every = 2^32 + 1 }\n',
+  { "every_big.lua:2:", "every must be an integer in [1, 2147483647]" })
+refused("on_step every = 2^32 + 1", "onstep_big",
+  'local sim = nms.load("drop")\nsim:on_step(function() end, 2^32 + 1)\n',
+  { "onstep_big.lua:2:", "every must be an integer in [1, 2147483647] steps" })
+
+-- 9. sim:run(1e300)
+refused("sim:run(1e300)", "run_huge", 'local sim = nms.load("drop")\nprint(sim:run(1e300))\n',
+  { "run_huge.lua:2:", "duration must be in [0, 1e9] s (got 1e+300)" })
+
+-- 10. -D step=-3, generations = -1, a 200-character -D key
+refused("-D step=-3", "param_step", 'local step = nms.param("step", 6)\nprint("analysed step", step)\n',
+  { "param_step.lua:1:", "-D step=-3: must be an integer in [1, 10000]" }, "-D step=-3")
+refused("-D generations=-1", "param_gen", 'local g = nms.param("generations", 40)\n',
+  { "param_gen.lua:1:", "-D generations=-1: must be an integer in [1, 1000000]" }, "-D generations=-1")
+rc, out = run("param_long", 'print("ran")\n', "-D " .. ("k"):rep(200) .. "=1")
+T.check("200-character -D key: refused (exit 2) before running", rc == 2 and not out:find("ran", 1, true)
+  and out:find("a parameter name has at most 127 characters (got 200)", 1, true) ~= nil, out)
+
+-- 11. resume = 1 with a corrupt checkpoint: refused, the file left alone
+local ck = dir .. "/corrupt.ckpt"
+nms.write_file(ck, "-- nms checkpoint\n{gen = 3, history = {\n")
+refused("resume from a corrupt checkpoint", "resume_corrupt", ([[
+local opt = nms.optimize
+opt { cost = function(x) return x.a ^ 2 end, params = { { name = "a", lo = -1, hi = 1 } },
+  method = "ga", population = 4, generations = 2, seed = 1, workers = 1, log = false,
+  checkpoint = %q, resume = true }
+]]):format(ck), { "cannot resume: checkpoint " .. ck .. " is unreadable" })
+local f = io.open(ck, "rb")
+local kept = f and f:read("a")
+if f then f:close() end
+T.check("resume from a corrupt checkpoint: the checkpoint is not overwritten", kept == "-- nms checkpoint\n{gen = 3, history = {\n")
+
+-- 12. restore of a robot snapshot into a human sim
+refused("restore across scenes", "restore_scene", [[
+local robot, human = nms.load("robot"), nms.load("human")
+human:restore(robot:save())
+]], { "restore_scene.lua:2:", "the snapshot is of scene 'robot' (8 segments), this sim of 'human' (7 segments)" })
+rc, out = run("restore_same", [[
+local a, b = nms.load("drop"), nms.load("drop")
+a:run(0.01)
+b:restore(a:save())
+print(a:hash() == b:hash())
+]])
+T.check("restore within the same scene still works", rc == 0 and out:find("true", 1, true) ~= nil, out)
+
+-- 13. a full disk (here a file-size limit, ulimit -f in 512-byte blocks):
+-- an error naming the file; nothing truncated under a real name, no temporary left
+rc, out, o = run("disk_full", [[
+nms.walker.run({ duration = 2.5 })
+]], nil, "ulimit -f 200;")
+T.check("file-size limit: exit 1", rc == 1, "exit " .. tostring(rc) .. "\n" .. out)
+T.check("file-size limit: names the file and the reason", out:find(o .. "/timeseries.csv: write failed: File too large", 1, true) ~= nil, out)
+local listing = ls(o)
+T.check("file-size limit: no timeseries.csv, cycle.csv or temporary", not listing:find("timeseries.csv", 1, true)
+  and not listing:find("cycle.csv", 1, true) and not listing:find("tmp", 1, true), listing)
+s = read_json(o .. "/summary.json")
+T.check("file-size limit: summary.json says interrupted and why", s and s.status == "interrupted"
+  and tostring(s.interrupted):find("File too large", 1, true), s and tostring(s.interrupted))
+-- the Lua writers (cycle.csv, history.csv, E.write_text) go through the same writer
+rc, out, o = run("disk_full_lua", ([[
+nms.mkdir(nms.out_dir)
+nms.write_file(nms.out_dir .. "/big.csv", ("x"):rep(400000))
+]]), nil, "ulimit -f 200;")
+T.check("file-size limit, Lua writer: an error naming the file", rc == 1
+  and out:find("big.csv: write failed: File too large", 1, true) ~= nil, out)
+T.check("file-size limit, Lua writer: nothing left", not ls(o):find("big", 1, true), ls(o))
+
+-- 14. an error in on_step, SIGINT, SIGTERM: the recording closed whole,
+-- summary.json says interrupted and why
+local STOP = [[
+local fh = io.open("/proc/self/stat"); local pid = fh:read("n"); fh:close()
+nms.mkdir(nms.out_dir)
+local sim = nms.walker.build({})
+nms.walker.record(sim, nms.out_dir .. "/timeseries.csv")
+local sent = false
+sim:on_step(function(s)
+  if s:time() >= 0.2 and not sent then
+    sent = true
+    %s
+  end
+end, 100)
+sim:run(60)
+]]
+local stops = {
+  { "error in on_step", "stop_error", 'error("boom in on_step")', 1, "stop_error.lua:9: boom in on_step" },
+  { "SIGINT", "stop_int", 'os.execute("(sleep 0.3; kill -INT " .. pid .. ") &")', 130, "interrupted by SIGINT" },
+  { "SIGTERM", "stop_term", 'os.execute("(sleep 0.3; kill -TERM " .. pid .. ") &")', 143, "interrupted by SIGTERM" },
+}
+for _, st in ipairs(stops) do
+  rc, out, o = run(st[2], STOP:format(st[3]))
+  T.check(st[1] .. ": exit " .. st[4], rc == st[4], "exit " .. tostring(rc) .. "\n" .. out)
+  s = read_json(o .. "/summary.json")
+  T.check(st[1] .. ": summary.json status interrupted, why", s and s.status == "interrupted" and s.walked == false
+    and tostring(s.interrupted):find(st[5], 1, true), s and tostring(s.interrupted))
+  -- the CSV is whole: a header and complete rows up to the stop, as many as the summary says
+  local fcsv = io.open(o .. "/timeseries.csv")
+  local rows, cols, whole = 0, nil, true
+  if fcsv then
+    local header = fcsv:read("l")
+    cols = select(2, header:gsub(",", ",")) + 1
+    for line in fcsv:lines() do
+      rows = rows + 1
+      if select(2, line:gsub(",", ",")) + 1 ~= cols then whole = false end
+    end
+    fcsv:close()
+  end
+  T.check(st[1] .. ": timeseries.csv whole (every row complete)", fcsv ~= nil and whole and rows > 100
+    and s and rows == s.timeseries_rows, ("%d rows, summary %s"):format(rows, s and tostring(s.timeseries_rows)))
+  T.check(st[1] .. ": stopped near the stop", s and s.sim_time_s >= 0.2 and s.sim_time_s < 60, s and tostring(s.sim_time_s))
+  T.check(st[1] .. ": no temporary left", not ls(o):find("tmp", 1, true), ls(o))
+end
+
+-- 15. an endless loop in on_step: -D max_wall_s stops it with a clear message
+rc, out, o = run("endless", STOP:format("while true do end"), "-D max_wall_s=2")
+T.check("endless on_step: stopped by the wall-clock budget", rc == 1
+  and out:find("endless.lua:9: stopped: the wall-clock budget of 2 s (-D max_wall_s) is used up", 1, true) ~= nil, out)
+s = read_json(o .. "/summary.json")
+T.check("endless on_step: summary.json says interrupted by the budget", s and s.status == "interrupted"
+  and tostring(s.interrupted):find("wall-clock budget", 1, true), s and tostring(s.interrupted))
+refused("-D max_wall_s=abc", "budget_bad", 'print("ran")\n', { "-D max_wall_s=abc: must be a number of seconds" },
+  "-D max_wall_s=abc")
+
+-- 16. error({}), a 300-deep table constructor, nms.load(42)
+refused("error({})", "error_table", 'local x = 1\nerror({})\n', { "error_table.lua:2: (error object is a table value)" })
+refused("300-deep constructor", "deep", "return " .. ("{"):rep(300) .. ("}"):rep(300) .. "\n",
+  { "deep.lua: cannot be compiled: C stack overflow" })
+refused("nms.load(42)", "load_42", 'local sim = nms.load(42)\n',
+  { "load_42.lua:1:", "nms.load: a scene is a name (\"human\"), a path or a table (got a number)" })
+
+-- NaN in a metric is never a result with exit 0
+rc, out, o = run("nan_metric", 'local sim = nms.load("drop")\nsim:run(0.01)\nnms.write_outputs(sim, { metrics = { x = 0/0 } })\n')
+s = read_json(o .. "/summary.json")
+T.check("NaN metric: exit 1, named", rc == 1 and out:find("metrics x are not finite", 1, true) ~= nil, out)
+T.check("NaN metric: summary says diverged, the metric null", s and s.status == "diverged" and (s.metrics.x == nil or s.metrics.x == nms.json.null)
+  and s.nonfinite_metrics and s.nonfinite_metrics[1] == "x", s and tostring(s.status))
+
+T.finish()
