@@ -341,9 +341,10 @@ static void read_contacts(lua_State *L, int sidx, nms_model *m) {
 
 /* The ground's default stiffnesses scale with the body's weight M g: with no
  * gravity they are 0, and 0/0 in the ERP/CFM conversion follows. Refused
- * unless the scene gives them. */
+ * unless the scene gives them (or has no contact points). */
 static void weight_scaled(lua_State *L, const nms_model *m) {
   const nms_ground_def *g = &m->ground;
+  if (m->ncontact == 0) return; /* nothing touches the ground */
   if (g->model == NMS_GROUND_GEYER && (g->k_y < 1 || g->k_x < 1))
     nms_scene_error(L, "gravity",
                     "%g m/s^2 makes the weight-scaled ground k_y = M g / 1 cm = %g N/m and "
