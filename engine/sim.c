@@ -712,6 +712,8 @@ static int ode_step(nms_sim *s) {
   int ok = dWorldStep(s->world, m->dt);
   if (ok && m->limits.motor) read_limit_motors(s);
   dJointGroupEmpty(s->contacts);
+  /* ODE normalises the quaternions it is given: a NaN angle asserts there */
+  if (ok) project_planar(s);
   ode_jmp = NULL;
   return ok ? 1 : 0;
 }
@@ -731,7 +733,6 @@ int nms_sim_step(nms_sim *s) {
     end_run(s, NMS_DIVERGED, "ODE step failed (out of memory)");
     return 1;
   }
-  project_planar(s);
   s->st.step++;
   s->st.belt_pos += m->ground.belt_speed * m->dt;
   update_kin(s);
@@ -763,8 +764,7 @@ void nms_sim_save(const nms_sim *s, nms_snapshot *out) {
   }
 }
 
-void nms_sim_restore(nms_sim *s, const nms_snapshot *in) {
-  s->st = in->state;
+static void restore_bodies(nms_sim *s, const nms_snapshot *in) {
   for (int i = 0; i < s->m.nseg; i++) {
     const nms_body_state *b = &in->body[i];
     dBodySetPosition(s->body[i], b->pos[0], b->pos[1], b->pos[2]);
@@ -774,6 +774,23 @@ void nms_sim_restore(nms_sim *s, const nms_snapshot *in) {
     dBodySetForce(s->body[i], 0, 0, 0);
     dBodySetTorque(s->body[i], 0, 0, 0);
   }
+}
+
+void nms_sim_restore(nms_sim *s, const nms_snapshot *in) {
+  s->st = in->state;
+  jmp_buf jb;
+  ode_jmp = &jb;
+  if (setjmp(jb)) {
+    /* a snapshot ODE cannot take (a non-finite pose): the run is over */
+    char why[sizeof s->st.fall_reason];
+    snprintf(why, sizeof why, "ODE error on restore: %.70s", ode_msg);
+    s->broken = 1;
+    s->st.status = NMS_RUNNING;
+    end_run(s, NMS_DIVERGED, why);
+    return;
+  }
+  restore_bodies(s, in);
+  ode_jmp = NULL;
   update_kin(s);
 }
 
