@@ -223,24 +223,28 @@ end
 
 -- After an error, a signal or a budget: every streamed recording is closed
 -- whole and its folder gets a summary.json saying "interrupted" and why.
-local function close_streams(failed, why)
-  local streams = nms._streams
-  nms._streams = {}
+-- (only_sim: just that sim's recording)
+local function close_one(st, failed, why)
+  -- (a stream that failed, e.g. on a full disk, is already removed)
+  local ok, err = false, "the recording could not be written"
+  if st.sim:timeseries_file() then
+    ok, err = pcall(st.sim.write_timeseries, st.sim, st.file)
+    if not ok then io.stderr:write("nms: ", tostring(err), "\n") end
+  end
+  if not failed then return end
+  local oks, serr = pcall(function()
+    local s = nms.summary(st.sim, { status = "interrupted", walked = false,
+      interrupted = why or "error", timeseries_rows = ok and err or nms.json.null })
+    nms.write_json(st.dir .. "/summary.json", s)
+  end)
+  if not oks then io.stderr:write("nms: ", tostring(serr), "\n") end
+end
+
+local function close_streams(failed, why, only_sim)
+  local streams, keep = nms._streams, {}
+  nms._streams = keep
   for _, st in ipairs(streams) do
-    -- (a stream that failed, e.g. on a full disk, is already removed)
-    local ok, err = false, "the recording could not be written"
-    if st.sim:timeseries_file() then
-      ok, err = pcall(st.sim.write_timeseries, st.sim, st.file)
-      if not ok then io.stderr:write("nms: ", tostring(err), "\n") end
-    end
-    if failed then
-      local oks, serr = pcall(function()
-        local s = nms.summary(st.sim, { status = "interrupted", walked = false,
-          interrupted = why or "error", timeseries_rows = ok and err or nms.json.null })
-        nms.write_json(st.dir .. "/summary.json", s)
-      end)
-      if not oks then io.stderr:write("nms: ", tostring(serr), "\n") end
-    end
+    if only_sim and st.sim ~= only_sim then keep[#keep + 1] = st else close_one(st, failed, why) end
   end
 end
 
@@ -269,6 +273,8 @@ end
 -- at_exit hooks: run when the script ends (also after an error)
 nms._exit_hooks = {}
 function nms.on_exit(fn) nms._exit_hooks[#nms._exit_hooks + 1] = fn end
+nms.close_recordings = close_streams
+
 function nms.at_exit(failed, why)
   local hooks = nms._exit_hooks
   nms._exit_hooks = {}

@@ -65,7 +65,13 @@ function W.run(opts)
     nms.render_lua.record(sim, { dir = dir .. "/frames", every_ms = 1000 / 30, follow = true,
       title = opts.title or nms.scenario })
   end
-  sim:run(opts.duration or 10)
+  -- an error or an interruption inside the run (also in a forked worker,
+  -- which never reaches nms.at_exit) closes this recording whole first
+  local okrun, err = pcall(sim.run, sim, opts.duration or 10)
+  if not okrun then
+    nms.close_recordings(true, tostring(err):match("^[^\n]*"), sim)
+    error(err, 0)
+  end
   local metrics, stride, series, why = W.measure(sim, opts)
   local extra = { metrics = metrics or {}, gains = nms.actuation.describe(sim:actuation()).gains }
   if stride then
