@@ -6,7 +6,8 @@
  * error unwinds the script like any other, so nms.at_exit closes the
  * recordings whole and writes summary.json saying "interrupted" and why. A
  * second signal while the first is being handled kills the process the
- * default way. -D max_wall_s=S bounds the wall-clock time in the same way
+ * default way (the interactive prompt, nms -i, keeps the default handlers).
+ * -D max_wall_s=S bounds the wall-clock time in the same way
  * (checked every 10^5 Lua instructions and every 256 steps). While the
  * outputs are being finished (nms_guard_finishing) nothing is raised. */
 #include <lauxlib.h>
@@ -90,14 +91,16 @@ void nms_host_check_budget(lua_State *L) {
   }
 }
 
-void nms_guard_install(lua_State *L, double max_wall_s) {
+void nms_guard_install(lua_State *L, double max_wall_s, int signals) {
   guard_L = L;
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, NULL);
-  sigaction(SIGTERM, &sa, NULL);
+  if (signals) {
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+  }
   /* a file-size limit makes writes fail with EFBIG (reported, the file not
    * renamed into place) instead of killing the process */
   signal(SIGXFSZ, SIG_IGN);

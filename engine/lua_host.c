@@ -133,7 +133,8 @@ lua_State *nms_host_new(const nms_host_opts *o) {
         return NULL;
       }
     }
-  nms_guard_install(L, max_wall);
+  /* the prompt (-i) keeps the default Ctrl-C: an interruption is not sticky there */
+  nms_guard_install(L, max_wall, !o->interactive);
   char home[PATH_MAX], buf[3 * PATH_MAX];
   find_home(home, sizeof home);
 

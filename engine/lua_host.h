@@ -45,7 +45,7 @@ void nms_host_check_budget(lua_State *L);
 /* engine/lua_guard.c: SIGINT/SIGTERM handlers, the wall-clock budget
  * (0: none); finishing: the outputs are being closed, nothing is raised;
  * the exit code a signal asks for (128 + signal), or 0. */
-void nms_guard_install(lua_State *L, double max_wall_s);
+void nms_guard_install(lua_State *L, double max_wall_s, int signals);
 void nms_guard_finishing(lua_State *L);
 int nms_guard_exit_code(void);
 /* "" while not interrupted, else why ("SIGINT", "wall-clock budget ...") */
