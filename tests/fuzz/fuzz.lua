@@ -18,7 +18,8 @@
 -- that killed the process (-D save=: write input i's text).
 --
 -- -D seed=S -D start=I -D n=N [-D progress=FILE] [-D save=PATH -D only=I]
--- [-D replay=DIR]: run the inputs saved in DIR (the regression corpus).
+-- [-D replay=DIR]: run the inputs saved in DIR (the regression corpus);
+-- -D profile=1: CPU seconds per kind of input.
 local rng_mod = require("nms.rng")
 local ser = require("nms.serialize")
 
@@ -271,6 +272,7 @@ end
 local prog = progress_path and assert(io.open(progress_path, "w"))
 local t0 = nms.core.wall_time()
 local errors, generr, tgen = 0, 0, 0
+PROFILE = nms.params.profile and {} or nil
 for i = start, start + n - 1 do
   if prog then
     prog:seek("set")
@@ -283,11 +285,18 @@ for i = start, start + n - 1 do
   if not okg then
     generr = generr + 1 -- the generator's own slip: no input, not a finding
   else
+    local c1 = os.clock()
     local ok = execute(text, "fuzz" .. i)
     if not ok then errors = errors + 1 end
+    if PROFILE then
+      local k = type(text) == "table" and "scene" or text:match("^%-%- fuzz (%w+)")
+      PROFILE[k] = (PROFILE[k] or 0) + os.clock() - c1
+      PROFILE[k .. "_n"] = (PROFILE[k .. "_n"] or 0) + 1
+    end
   end
   if i % 50 == 0 then collectgarbage() end
 end
+if PROFILE then for _, k in ipairs(nms.sorted_keys(PROFILE)) do print("profile", k, PROFILE[k]) end end
 if prog then
   prog:seek("set")
   prog:write(("done %d\n"):format(start + n - 1))
