@@ -273,6 +273,10 @@ static int opt_int(lua_State *L, int t, const char *key, const char *what, int d
 static int l_record(lua_State *L) {
   lsim *s = check_lsim(L, 1);
   if (s->recording) return luaL_error(L, "sim:record: already recording");
+  if (s->rec.ncol) { /* columns left by an earlier call that was refused */
+    nms_rec_free(&s->rec);
+    s->nstd = s->nact = s->nchan = 0;
+  }
   int every = 1;
   const char *file = NULL;
   if (!lua_isnoneornil(L, 2)) {
