@@ -44,7 +44,8 @@ static int ode_ready;
 
 /* ODE's error and debug handlers must not return: ODE exits or aborts when
  * they do. While the engine is inside ODE (building a world, a step) a
- * handler jumps back to the guard with the message (ode_guard_enter); the
+ * handler jumps back to the guard with the message (the setjmp in
+ * guarded_build, ode_step, nms_sim_restore, nms_sim_destroy); the
  * sim is then ended or refused with that message and never stepped by ODE
  * again. Outside a guard there is nothing to go back to: the message is
  * printed and the process aborts, as ODE itself would. */
