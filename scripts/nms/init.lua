@@ -34,12 +34,19 @@ nms.merge = deep_merge
 -- A scene by name ("human" -> <home>/scenes/human.lua), by path, or a table.
 function nms.scene(name)
   if type(name) == "table" then return name, "scene table" end
+  if type(name) ~= "string" then
+    error(("a scene is a name (\"human\"), a path or a table (got a %s)"):format(type(name)), 2)
+  end
   local path = name
   if not path:find("/") and not path:find("%.lua$") then
     path = nms.home .. "/scenes/" .. name .. ".lua"
   end
   local chunk, err = loadfile(path)
-  if not chunk then error(err, 2) end
+  if not chunk then
+    -- the parser's own limits come without a position
+    if not tostring(err):find(path, 1, true) then err = path .. ": cannot be compiled: " .. tostring(err) end
+    error(err, 2)
+  end
   local ok, scene = pcall(chunk)
   if not ok then error(scene, 2) end
   if type(scene) ~= "table" then
@@ -51,7 +58,11 @@ end
 -- nms.load(scene, overrides) -> sim. Overrides merge into the scene table
 -- (e.g. {dt = 0.00025, ground = {belt_speed = 0.55}}).
 function nms.load(scene, overrides)
-  local tbl, source = nms.scene(scene)
+  local okscene, tbl, source = pcall(nms.scene, scene)
+  if not okscene then error("nms.load: " .. tostring(tbl), 2) end
+  if overrides ~= nil and type(overrides) ~= "table" then
+    error(("nms.load: overrides must be a table (got a %s)"):format(type(overrides)), 2)
+  end
   if overrides then tbl = deep_merge(tbl, overrides) end
   local ok, sim = pcall(core.load, tbl, source)
   if not ok then error(sim, 2) end -- blame the script line that called nms.load
@@ -70,10 +81,32 @@ function nms.scene_source(sim)
   return src
 end
 
--- A -D parameter with a default; a wrong type is an error naming the flag.
+-- The valid ranges of the -D parameters the shipped scripts read, by name:
+-- {lo, hi, integer}. A value outside is an error naming the flag and the
+-- range (not a run that quietly analyses something else).
+nms.PARAM_RANGES = {
+  step = { 1, 10000, true }, steady = { 1, 10000, true }, average = { 1, 1000, true },
+  generations = { 1, 1e6, true }, stall = { 1, 1e6, true }, workers = { 1, 1024, true },
+  seed = { -2 ^ 53, 2 ^ 53, true }, every = { 1, 2 ^ 31 - 1, true },
+  points = { 2, 10000, true }, levels = { 1, 30, true }, harmonics = { 1, 100, true },
+  duration = { 1e-9, 1e6 }, robust_duration = { 1e-9, 1e6 }, settle = { 0, 1e6 },
+  dt = { 1e-6, 0.01 }, timeout_s = { 1e-3, 1e7 }, sigma0 = { 1e-9, 10 },
+  kp = { 0, 1e9 }, kd = { 0, 1e9 }, kd_ankle = { 0, 1e9 }, max_wall_s = { 1e-9, 1e7 },
+}
+
+-- A -D parameter with a default; a wrong type or a value outside its range
+-- (nms.PARAM_RANGES) is an error naming the flag.
 function nms.param(name, default)
   local v = nms.params[name]
   if v == nil then return default end
+  local r = nms.PARAM_RANGES[name]
+  if r then
+    if type(v) ~= "number" or v ~= v or v < r[1] or v > r[2] or (r[3] and v ~= math.floor(v)) then
+      error(("-D %s=%s: must be %s in [%s, %s]"):format(name, tostring(v), r[3] and "an integer" or "a number",
+        ("%.10g"):format(r[1]), ("%.10g"):format(r[2])), 2)
+    end
+    if r[3] then v = math.tointeger(v) or v end
+  end
   if type(default) == "number" and type(v) ~= "number" then
     error(("-D %s=%s: must be a number"):format(name, tostring(v)), 2)
   end
@@ -86,7 +119,24 @@ function nms.param(name, default)
 end
 
 function nms.mkdir(path) core.mkdir(path) end
+-- The one writer of output files (engine/outfile.c): temp name, checked
+-- writes, fsync, rename; a failure (a full disk) raises naming the file and
+-- leaves nothing under its name. Every library writer goes through here.
 function nms.write_file(path, text) core.write_file(path, text) end
+-- A file built in memory, written whole through nms.write_file on close
+-- (f:write(...) and f:close() as with io.open); scratch = true: no fsync.
+function nms.output(path, scratch)
+  local parts, o = {}, {}
+  function o:write(...)
+    for i = 1, select("#", ...) do parts[#parts + 1] = tostring((select(i, ...))) end
+    return self
+  end
+  function o:close()
+    core.write_file(path, table.concat(parts), not scratch)
+    return true
+  end
+  return o
+end
 
 function nms.write_json(path, t)
   core.write_file(path, nms.json.encode(t, true) .. "\n")
@@ -100,10 +150,14 @@ function nms.read_json(path)
 end
 
 -- The standard summary of a run (issue 2 item 7), merged with extra fields.
+-- status: "walked" (ran to the end), "fell", "diverged" (the state blew up;
+-- fall_reason says what) or "interrupted" (an error, a signal or a budget
+-- stopped the script; `interrupted` says why).
 function nms.summary(sim, extra)
   local status, reason, t_fall = sim:status()
   local s = {
     scenario = nms.scenario,
+    status = status == "running" and "walked" or status,
     walked = status == "running",
     sim_time_s = sim:time(),
     fall_time_s = t_fall or nms.json.null,
@@ -123,23 +177,97 @@ function nms.summary(sim, extra)
   return s
 end
 
+-- recordings streamed to a file (sim:record{file =}) that no summary has
+-- closed yet: nms.at_exit closes them after an error or a signal
+nms._streams = {}
+
+local record = core.sim_methods.record
+function core.sim_methods.record(sim, opts)
+  local ok, err = pcall(record, sim, opts)
+  if not ok then error((tostring(err):gsub("^[^\n]-init%.lua:%d+: ", "")), 2) end
+  if sim:timeseries_file() then
+    nms._streams[#nms._streams + 1] = { sim = sim, file = sim:timeseries_file(),
+      dir = sim:timeseries_file():match("^(.*)/[^/]*$") or "." }
+  end
+end
+
+local function unregister(sim)
+  for i = #nms._streams, 1, -1 do
+    if nms._streams[i].sim == sim then table.remove(nms._streams, i) end
+  end
+end
+
+-- names of the metrics that are numbers but not finite (NaN, Inf)
+local function nonfinite(metrics)
+  local bad = {}
+  for _, k in ipairs(nms.sorted_keys(metrics or {})) do
+    local v = metrics[k]
+    if type(v) == "number" and (v ~= v or v == math.huge or v == -math.huge) then bad[#bad + 1] = k end
+  end
+  return bad
+end
+
 -- Writes timeseries.csv (if recorded) and summary.json into the output folder,
 -- and report.html beside them with -D report=1 (scripts/nms/report.lua) unless
 -- opts.report == false (a caller that writes the report itself, later).
+-- A metric that is NaN or Inf is not a result: it is written as null, listed
+-- in nonfinite_metrics, the status becomes "diverged", and after the files
+-- are written this raises (a non-zero exit), naming the metrics.
 function nms.write_outputs(sim, extra, dir, opts)
   dir = dir or nms.out_dir
   nms.mkdir(dir)
-  if #sim:columns() > 0 then sim:write_timeseries(dir .. "/timeseries.csv") end
+  if #sim:columns() > 0 then
+    local ok, err = pcall(sim.write_timeseries, sim, dir .. "/timeseries.csv")
+    if not ok then error((tostring(err):gsub("^[^\n]-init%.lua:%d+: ", "")), 2) end
+  end
   local s = nms.summary(sim, extra)
+  local bad = nonfinite(s.metrics)
+  if #bad > 0 then
+    for _, k in ipairs(bad) do s.metrics[k] = nms.json.null end
+    s.nonfinite_metrics = bad
+    s.status, s.walked = "diverged", false
+  end
   nms.write_json(dir .. "/summary.json", s)
+  unregister(sim)
   if not (opts and opts.report == false) and nms.param("report", false) then
     require("nms.report").write_sim(dir, sim, s)
+  end
+  if #bad > 0 then
+    error(("%s/summary.json: metrics %s are not finite (NaN or Inf): the run is not a result"):format(dir,
+      table.concat(bad, ", ")), 2)
   end
   return s
 end
 
 -- -D report=yes fails here, before the run, not when the outputs are written
 if nms.params and nms.params.report ~= nil then nms.param("report", false) end
+
+-- After an error, a signal or a budget: every streamed recording is closed
+-- whole and its folder gets a summary.json saying "interrupted" and why.
+-- (only_sim: just that sim's recording)
+local function close_one(st, failed, why)
+  -- (a stream that failed, e.g. on a full disk, is already removed)
+  local ok, err = false, "the recording could not be written"
+  if st.sim:timeseries_file() then
+    ok, err = pcall(st.sim.write_timeseries, st.sim, st.file)
+    if not ok then io.stderr:write("nms: ", tostring(err), "\n") end
+  end
+  if not failed then return end
+  local oks, serr = pcall(function()
+    local s = nms.summary(st.sim, { status = "interrupted", walked = false,
+      interrupted = why or "error", timeseries_rows = ok and err or nms.json.null })
+    nms.write_json(st.dir .. "/summary.json", s)
+  end)
+  if not oks then io.stderr:write("nms: ", tostring(serr), "\n") end
+end
+
+local function close_streams(failed, why, only_sim)
+  local streams, keep = nms._streams, {}
+  nms._streams = keep
+  for _, st in ipairs(streams) do
+    if only_sim and st.sim ~= only_sim then keep[#keep + 1] = st else close_one(st, failed, why) end
+  end
+end
 
 -- Pretty printer for the interactive prompt.
 local function show_value(v, indent, seen)
@@ -166,9 +294,18 @@ end
 -- at_exit hooks: run when the script ends (also after an error)
 nms._exit_hooks = {}
 function nms.on_exit(fn) nms._exit_hooks[#nms._exit_hooks + 1] = fn end
-function nms.at_exit(failed)
-  for _, fn in ipairs(nms._exit_hooks) do fn(failed) end
+nms.close_recordings = close_streams
+
+function nms.at_exit(failed, why)
+  local hooks = nms._exit_hooks
   nms._exit_hooks = {}
+  local hook_err
+  for _, fn in ipairs(hooks) do
+    local ok, err = pcall(fn, failed, why)
+    if not ok then hook_err = hook_err or err end
+  end
+  close_streams(failed or hook_err ~= nil, why or hook_err)
+  if hook_err then error(hook_err, 0) end
 end
 
 -- optional Lua modules (present once written)

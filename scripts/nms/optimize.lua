@@ -620,7 +620,17 @@ function M.optimize(spec)
   -- state: fresh, or from the checkpoint
   local st
   if spec.checkpoint and spec.resume then
-    local function read() return (ser.read_file(spec.checkpoint)) end
+    local function read()
+      local saved, rerr = ser.read_file(spec.checkpoint)
+      local exists = io.open(spec.checkpoint, "rb")
+      if exists then exists:close() end
+      if exists and type(saved) ~= "table" then
+        -- refuse rather than start again over it: it may hold hours of work
+        error(("optimize: cannot resume: checkpoint %s is unreadable (%s); move it away to start afresh")
+          :format(spec.checkpoint, tostring(saved == nil and rerr or "not a table")), 0)
+      end
+      return saved
+    end
     local saved
     if P and P.share then saved = P.share(read, ctx.backend) else saved = read() end
     if saved then
@@ -731,11 +741,7 @@ function M.write_history_csv(path, history)
     out[#out + 1] = string.format("%d,%d,%.17g,%.17g,%.17g,%.6f,%d", r.gen, r.evals, r.best, r.median,
       r.sigma, r.elapsed_s, r.failed or 0)
   end
-  local tmp = path .. ".tmp"
-  local f = assert(io.open(tmp, "w"))
-  f:write(table.concat(out, "\n"), "\n")
-  f:close()
-  assert(os.rename(tmp, path))
+  nms.write_file(path, table.concat(out, "\n") .. "\n")
 end
 
 M.mirror = mirror
