@@ -158,7 +158,7 @@ T.check("resume from a corrupt checkpoint: the checkpoint is not overwritten", k
 refused("restore across scenes", "restore_scene", [[
 local robot, human = nms.load("robot"), nms.load("human")
 human:restore(robot:save())
-]], { "restore_scene.lua:2:", "the snapshot is of scene 'robot' (8 segments), this sim of 'human' (7 segments)" })
+]], { "restore_scene.lua:2:", "the snapshot is of scene 'robot' (8 segments), this sim of 'human' (9 segments)" })
 rc, out = run("restore_same", [[
 local a, b = nms.load("drop"), nms.load("drop")
 a:run(0.01)
