@@ -129,14 +129,13 @@ end
 -- by up to 0.65 deg; with the scaling below
 -- unchanged the robot then no longer walks (Froude 0.001 in 60 s), so the
 -- patterns stay those of the recorded run until the scaling is re-tuned.
-local CPG_FIT = { source = "nms3", gains = "nms_ref_robust", duration_s = 30, t_min_s = 10, harmonics = 6,
-  scene_overrides = { dt = 0.0005, ground = { friction = "latch" }, limits = { damping = "clamp" } },
-  text = "NMS-3 (gains nms_ref_robust, the paper's springs, dt 0.5 ms, latch friction, clamped stops), 30 s run, "
-    .. "mean of 14 left strides after 10 s" }
-local NMS_HIP = { offset_deg = 164.894, a = { -22.541, 9.479, -0.573, -0.147, -0.391, -0.101 },
-                  b = { 6.432, 2.824, -3.543, 0.278, -0.175, 0.834 } }
-local NMS_KNEE = { offset_deg = 162.980, a = { 1.872, 17.231, -3.576, -2.174, -1.141, -0.411 },
-                   b = { 24.643, -6.910, -9.140, 0.093, -0.020, 1.629 } }
+local CPG_FIT = { source = "nms3", gains = "seed_ref", duration_s = 30, t_min_s = 10, harmonics = 6,
+  text = "NMS-3 (gains seed_ref, the paper's springs, scenes/human.lua defaults), 30 s run, "
+    .. "mean of 15 left strides after 10 s" }
+local NMS_HIP = { offset_deg = 163.809, a = { -22.795, 7.741, 1.214, 1.164, -0.234, -0.535 },
+                  b = { 1.967, 3.595, -2.256, 0.523, -0.400, 0.160 } }
+local NMS_KNEE = { offset_deg = 160.616, a = { -1.723, 17.738, 2.115, 0.873, -0.837, -1.141 },
+                   b = { 24.344, -2.915, -6.521, -0.788, -1.145, -0.105 } }
 local HIP_AMP = 1.5     -- x the NMS-3 hip excursion (~140 .. 199 deg): the robot's stride (0.55 m = 1.57 leg
                         --    lengths) is relatively longer than the human model's, and more swing hip
                         --    flexion lifts the plantar-flexed swing foot (targets 127 .. 216 deg)
