@@ -3,11 +3,15 @@
 -- boom's pitch constraint and the speed-matching rule of scripts/nms/robot.lua.
 --   nms run scripts/robot.lua [-D duration=60] [-D frames=0|1] [-D speed_match=1]
 --                             [-D tilt_deg=0] [-D settle=5] [-D plots=1] [-D scene=robot|PATH]
+--                             [-D compare=1]
 -- Writes summary.json (metrics beside the seed's), timeseries.csv,
 -- cycle.csv (the robot's mean stride beside NMS-3's, the run its CPG patterns
 -- were fitted from: scenes/robot.lua robot.cpg_fit), plots (*.png: the
 -- paper's Figure 3 and 4 bottom rows, NMS-3 and the robot over human data),
 -- sticks.png (a stick-figure sequence of one stride) and frames/ (frames=1).
+-- -D compare=0 skips the NMS-3 source run (cycle.csv, the plots against
+-- NMS-3 and summary.nms3): the robot's metrics are the same, for sweeps
+-- (scripts/robot_sweep.lua).
 package.path = nms.home .. "/scripts/?.lua;" .. package.path
 local R = require("nms.robot")
 
@@ -17,6 +21,7 @@ local matching = nms.param("speed_match", true)
 local tilt0 = nms.param("tilt_deg", 0)
 local settle = nms.param("settle", 5)
 local plots = nms.param("plots", true)
+local compare = nms.param("compare", true)
 local dir = nms.out_dir
 nms.mkdir(dir)
 
@@ -145,7 +150,7 @@ local paper = { ankle_p_max_W_per_kg = 3.0, ankle_p_min_W_per_kg = -1.1, ankle_p
 -- in the run its CPG patterns come from (R.source_run(robot.cpg_fit); the
 -- strides after its t_min): phase 0 = left heel strike for both.
 local cycle_path, nms3 = nil, nil
-if #hs >= 2 then
+if #hs >= 2 and compare then
   local cols = { "hip_angle_l_deg", "knee_angle_l_deg", "ankle_angle_l_deg", "ankle_power_seed_l_W", "ankle_power_l_W" }
   local rc = R.phase_average(s, "l", cols, { n = 100, t_min = settle })
   local fit = rb.cpg_fit
