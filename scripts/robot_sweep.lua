@@ -11,9 +11,11 @@
 -- neighbours on the grid (HIP_AMP +-0.025, KNEE_AMP +-0.05, shifts +-0.5 deg;
 -- -D d_amp_hip=, d_amp_knee=, d_shift= change the steps).
 -- A point walks when scripts/robot.lua reports no fall for the whole duration
--- and its drift on the belt (worst change of the trunk's 10 s mean position
--- after the settling time) stays below 0.1 m.
--- Writes sweep.csv and sweep.json; prints the walking points (best drift first).
+-- and its drift on the belt after the settling time stays below 0.1 m per
+-- 10 s: both the worst change of the trunk's 10 s mean position (needs two
+-- complete windows: duration >= settle + 20 s) and the least-squares trend.
+-- Writes sweep.csv and sweep.json; prints the points that did not fall (least
+-- drift first).
 local duration = nms.param("duration", 20)
 local settle = nms.param("settle", 5)
 local around = nms.param("around", false)
@@ -105,6 +107,7 @@ local function one(p)
   for _, k in ipairs(MET) do m[k] = type(s.metrics[k]) == "number" and s.metrics[k] or nil end
   local walked = s.walked == true
   local drift_ok = walked and m.drift_max_m_per_10s ~= nil and m.drift_max_m_per_10s < 0.1
+    and m.drift_trend_m_per_10s ~= nil and math.abs(m.drift_trend_m_per_10s) < 0.1
   return { walked = walked, walks = drift_ok, fall_time_s = type(s.fall_time_s) == "number" and s.fall_time_s or nil,
     fall_reason = type(s.fall_reason) == "string" and s.fall_reason or nil, metrics = m,
     boom_tilt_deg = s.robot and s.robot.final_boom_tilt_deg, state_hash = s.state_hash }
@@ -133,14 +136,16 @@ local function fmt(v, f) return type(v) == "number" and f:format(v) or "-" end
 print(("%d points: %d walk (no fall, drift < 0.1 m per 10 s), %d stand but drift, %d fall"):format(#items, nwalk, nstop, nfell))
 local walkers = {}
 for _, r in ipairs(rows) do if r.walked then walkers[#walkers + 1] = r end end
-table.sort(walkers, function(a, b) return (a.metrics.drift_max_m_per_10s or 9) < (b.metrics.drift_max_m_per_10s or 9) end)
-print("| HIP_AMP | KNEE_AMP | HIP_SHIFT | KNEE_SHIFT | walks | v | Fr | T | Pmax | Pmin | PPA | peak | drift |")
+local function dscore(r) return math.max(r.metrics.drift_max_m_per_10s or 9, math.abs(r.metrics.drift_trend_m_per_10s or 9)) end
+table.sort(walkers, function(a, b) return dscore(a) < dscore(b) end)
+print("| HIP_AMP | KNEE_AMP | HIP_SHIFT | KNEE_SHIFT | walks | v | Fr | T | Pmax | Pmin | PPA | peak | drift | trend | tilt |")
 for _, r in ipairs(walkers) do
   local p, m = r.point, r.metrics
-  print(("| %.3f | %.3f | %.2f | %.2f | %s | %s | %s | %s | %s | %s | %s | %s | %s |"):format(p.hip_amp, p.knee_amp,
+  print(("| %.3f | %.3f | %.2f | %.2f | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |"):format(p.hip_amp, p.knee_amp,
     p.hip_shift, p.knee_shift, r.walks and "yes" or "drift", fmt(m.speed_mps, "%.3f"), fmt(m.froude, "%.3f"),
     fmt(m.stride_time_s, "%.3f"), fmt(m.ankle_p_max_W_per_kg, "%.2f"), fmt(m.ankle_p_min_W_per_kg, "%.2f"),
-    fmt(m.ankle_ppa, "%.2f"), fmt(m.ankle_peak_pct, "%.1f"), fmt(m.drift_max_m_per_10s, "%.3f")))
+    fmt(m.ankle_ppa, "%.2f"), fmt(m.ankle_peak_pct, "%.1f"), fmt(m.drift_max_m_per_10s, "%.3f"),
+    fmt(m.drift_trend_m_per_10s, "%.3f"), fmt(r.boom_tilt_deg, "%.2f")))
 end
 if around then
   local c = rows[1]
