@@ -72,10 +72,14 @@ end
 -- ---------------------------------------------------------------- joints
 -- Mechanical stops (limits_deg, soft stops of stiffness limits.k):
 --   hip   {90, 220}: 90 deg flexion .. 40 deg extension, outside the CPG's
---         targets (127 .. 216 deg; the servo reaches 129 .. 199), silent in walking
---   knee  {false, 180}: a stop at full extension (no hyperextension); targets 73 .. 165 deg
+--         targets (129 .. 209 deg; the servo reaches 131 .. 191), silent in walking
+--   knee  {false, 180}: a stop at full extension (no hyperextension); targets 83 .. 164 deg
+--         (reached 88 .. 166), silent in walking
 --   ankle {60, 135}: 30 deg dorsiflexion .. 45 deg plantar flexion, the
---         travel of a cable-driven ankle with its pulley
+--         travel of a cable-driven ankle with its pulley; in walking the ankle
+--         reaches 56 .. 136 deg: both stops engage (below 60 deg 5.7 % of the
+--         time, up to 5.6 N m), so the engine's ankle power (torque x rate)
+--         includes stop torques that the seed's spring formula does not
 -- range_deg: leaving it ends the run as a fall (a broken pose).
 local joints = {}
 for _, s in ipairs({ "l", "r" }) do
@@ -113,22 +117,20 @@ end
 -- ---------------------------------------------------------------- CPG
 -- Patterns: Fourier series (6 harmonics) of the NMS-3 hip and knee angles
 -- (the paper's NMS-3: GAS and SOL MTUs replaced by springs) over one stride,
--- phase 0 = left heel strike. Source run:
---   build/nms run scripts/fit_robot_cpg.lua -D source=nms3 -D gains=nms_ref_robust -D duration=30 -D t_min=10
--- (NMS-3 with the paper's springs on after the third step, gains nms_ref_robust, 30 s run,
--- mean of 14 left strides after 10 s, stride 1.332 s; fit rms 0.60 deg hip, 1.30 deg knee;
--- a 60 s run gives the same coefficients to 0.003 deg). The first patterns (8725aa4) were
--- NMS-ref's (gains seed_ref): NMS-3 did not walk then.
+-- phase 0 = left heel strike. Source run (= a plain scripts/fit_robot_cpg.lua):
+--   build/nms run scripts/fit_robot_cpg.lua -D source=nms3 -D gains=seed_ref -D duration=30 -D t_min=10
+-- NMS-3 of Geyer's Simulink model (scenes/human.lua at its defaults: split thigh with
+-- the load sheet, Simulink hip wiring, dt 0.125 ms; no scene overrides), the seed's
+-- gains (seed_ref), the paper's springs on after the third step; 30 s run, mean of
+-- 15 left strides after 10 s, stride 1.259 s; fit rms 0.53 deg hip, 1.15 deg knee
+-- (a 60 s run, 38 strides, gives the same coefficients to 0.021 deg). Earlier patterns: NMS-ref's (8725aa4, gains seed_ref, when NMS-3 did not
+-- walk), then NMS-3 of the old model (until 8c37c0a: gains nms_ref_robust, dt 0.5 ms,
+-- latch friction, clamped stops; its coefficients differ from these by up to 5.69 deg),
+-- scaled hip x1.5, knee x1.3, hip shift 0, knee shift -20.5. With that scaling the
+-- new patterns fall at 1.1 s, so the scaling below was re-tuned (scripts/robot_sweep.lua).
 -- Time-normalised to the robot's 1.0 Hz (the oscillator's phase replaces time).
 -- Scaling to the robot: `amp` multiplies the harmonic part (HIP_AMP, KNEE_AMP),
 -- `offset_deg` is the NMS-3 mean plus a shift (HIP_SHIFT, KNEE_SHIFT).
--- The source run used the engine settings of its time, recorded here so the
--- fit stays reproducible: dt 0.5 ms, Geyer's stick/slide latch, clamped
--- soft-stop damping. The human scene's converged defaults (0.125 ms, dragged
--- friction, motor stops) give an NMS-3 whose refit moves these coefficients
--- by up to 0.65 deg; with the scaling below
--- unchanged the robot then no longer walks (Froude 0.001 in 60 s), so the
--- patterns stay those of the recorded run until the scaling is re-tuned.
 local CPG_FIT = { source = "nms3", gains = "seed_ref", duration_s = 30, t_min_s = 10, harmonics = 6,
   text = "NMS-3 (gains seed_ref, the paper's springs, scenes/human.lua defaults), 30 s run, "
     .. "mean of 15 left strides after 10 s" }
@@ -136,21 +138,30 @@ local NMS_HIP = { offset_deg = 163.809, a = { -22.795, 7.741, 1.214, 1.164, -0.2
                   b = { 1.967, 3.595, -2.256, 0.523, -0.400, 0.160 } }
 local NMS_KNEE = { offset_deg = 160.616, a = { -1.723, 17.738, 2.115, 0.873, -0.837, -1.141 },
                    b = { 24.344, -2.915, -6.521, -0.788, -1.145, -0.105 } }
-local HIP_AMP = 1.5     -- x the NMS-3 hip excursion (~140 .. 199 deg): the robot's stride (0.55 m = 1.57 leg
+local HIP_AMP = 1.45    -- x the NMS-3 hip excursion (141 .. 196 deg): the robot's stride (0.55 m = 1.57 leg
                         --    lengths) is relatively longer than the human model's, and more swing hip
-                        --    flexion lifts the plantar-flexed swing foot (targets 127 .. 216 deg)
-local KNEE_AMP = 1.3    -- x the NMS-3 knee excursion: swing flexion to ~90 deg for toe clearance (targets 73 .. 165 deg)
-local HIP_SHIFT = 0.0   -- deg added to the NMS-3 hip offset
-local KNEE_SHIFT = -20.5 -- deg added to the NMS-3 knee offset (163 deg, straighter than NMS-ref's 154): a flexed-knee
-                        --    gait (stance ~165 deg) clears the toe. Sweeps (scripts/robot.lua -D scene=<variant>,
-                        --    60 s, speed matching on) over KNEE_SHIFT -18 .. -22, KNEE_AMP 1.2 .. 1.4, HIP_AMP
-                        --    1.4 .. 1.6, HIP_SHIFT -1 .. 2: about half the points walk 60 s within the drift
-                        --    limit, the rest fall (often in the first 3 s) or stop stepping and ride the belt
-                        --    off. This point walks at 0.55 m/s with the boom's tilt unsaturated, settles within
-                        --    1 s of the speed matching's start, and 6 of its 8 nearest neighbours (HIP_AMP
-                        --    +-0.025, KNEE_AMP +-0.05, shifts +-0.5 deg) walk too (HIP_SHIFT -0.5 falls at 5.3 s,
-                        --    HIP_AMP 1.525 stops stepping). -21 has 7 of 8 but is still carried back 0.12 m per
-                        --    10 s in the 5 s after the start-up. The NMS-ref patterns' neighbourhood was as patchy.
+                        --    flexion lifts the plantar-flexed swing foot (targets 129 .. 209 deg)
+local KNEE_AMP = 1.25   -- x the NMS-3 knee excursion (115 .. 180 deg): swing flexion to ~88 deg for toe
+                        --    clearance (targets 83 .. 164 deg)
+local HIP_SHIFT = -2.0  -- deg added to the NMS-3 hip offset (164 deg)
+local KNEE_SHIFT = -20.5 -- deg added to the NMS-3 knee offset (161 deg, straighter than NMS-ref's 154): a
+                        --    flexed-knee gait (stance mean 155 deg) clears the toe.
+                        -- Re-tuned for these patterns by scripts/robot_sweep.lua (variants of this file,
+                        -- scripts/robot.lua, speed matching on; "walks" = no fall and drift < 0.1 m per
+                        -- 10 s after 5 s, worst 10 s window and trend):
+                        --   15 s: HIP_AMP 1.45 .. 1.75, KNEE_AMP 1.2 .. 1.4, HIP_SHIFT -2 .. 4, KNEE_SHIFT
+                        --     -22 .. -16 (144 points): 7 walk, 35 stand but drift, 102 fall;
+                        --   30 s: HIP_AMP 1.45 .. 1.65 (step 0.05), KNEE_AMP 1.15 .. 1.3, HIP_SHIFT -2 .. 0,
+                        --     KNEE_SHIFT -22 .. -16 (300 points): 37 walk, 23 of them at HIP_AMP 1.45
+                        --     (1.5: 1, 1.55: 3, 1.6: 7, 1.65: 3 of 60 each);
+                        --   30 s: HIP_AMP 1.35 .. 1.45, HIP_SHIFT -4, -3 (72 points): 9 walk, 7 at 1.45;
+                        --     HIP_AMP 1.35 and 1.4 are too slow (the boom's tilt saturates, carried back).
+                        -- Lower amplitudes walk too slowly (0.49 m/s at x1.3/x1.1), higher ones fall or stop
+                        -- stepping and ride the belt off. 60 s, this point and its 8 nearest neighbours
+                        -- (HIP_AMP +-0.025, KNEE_AMP +-0.05, shifts +-0.5 deg): 7 of 8 walk (HIP_AMP 1.475
+                        -- falls at 3.6 s); the drift is 0.003 m per 10 s with the boom's tilt within
+                        -- -0.27 .. +0.05 deg. Of the other 60 s candidates KNEE_AMP 1.2 had 6 of 8, KNEE_AMP
+                        -- 1.2 with KNEE_SHIFT -19 had 4 of 8. HIP_AMP is the sensitive axis: +0.025 falls.
 local CPG_FREQ = 1.0    -- Hz (seed)
 
 local function pattern(p, amp, shift)

@@ -4,7 +4,8 @@
 --   nms run scripts/fit_robot_cpg.lua [-D source=nms3|nms_ref] [-D gains=NAME]
 --       [-D duration=S] [-D t_min=S] [-D harmonics=6]
 -- Defaults: the run recorded in scenes/robot.lua (robot.cpg_fit: NMS-3, gains
--- nms_ref_robust, 30 s, strides after 10 s, 6 harmonics), so a plain run
+-- seed_ref, scenes/human.lua at its defaults, 30 s, strides after 10 s, 6
+-- harmonics), so a plain run
 -- reproduces the scene's coefficients and prints how far they are from them.
 -- -D source=nms_ref defaults to gains seed_ref, 10 s, t_min 3 (the robot's
 -- first patterns). NMS-3: the paper's springs replace GAS and SOL after the

@@ -55,11 +55,12 @@ T.near("seed formula moment, GAS taut", R.ankle_power(1, 12 * D2R, 10 * D2R, eng
 T.near("seed formula moment, GAS slack", R.ankle_power(1, 12 * D2R, 15 * D2R, eng), sol, 1e-12)
 
 -- 4. the CPG patterns come from the run the scene records (robot.cpg_fit:
--- NMS-3, gains nms_ref_robust): scripts/fit_robot_cpg.lua with its defaults
+-- NMS-3, gains seed_ref, the human scene's defaults): scripts/fit_robot_cpg.lua with its defaults
 -- refits that run; the scene stores the coefficients to 3 decimals, so they
 -- agree to 0.0005 deg plus the run's sensitivity to engine changes (if this
 -- fails after a change of the walker, refit, paste and re-check the robot walks)
-T.check("CPG source is NMS-3", rb.cpg_fit.source == "nms3" and rb.cpg_fit.gains == "nms_ref_robust",
+T.check("CPG source is NMS-3 with the seed's gains, no scene overrides",
+  rb.cpg_fit.source == "nms3" and rb.cpg_fit.gains == "seed_ref" and rb.cpg_fit.scene_overrides == nil,
   tostring(rb.cpg_fit.source) .. " / " .. tostring(rb.cpg_fit.gains))
 local fdir = nms.out_dir .. "/robot_fit"
 -- the binary under test (tests/run.sh passes it; build/asan under check-asan)
