@@ -94,12 +94,21 @@ if ok then
   T.check("ankle PPA > 1", (mt.ankle_ppa or 0) > 1, tostring(mt.ankle_ppa))
   T.check("speed within 0.05 m/s of the belt", math.abs((mt.speed_mps or 0) - 0.55) < 0.05, tostring(mt.speed_mps))
   -- the paper's robot (seed): peak at 55 % of the stride, PPA 2.7, Fr 0.09;
-  -- bands wide enough for the 10 s run (3 analysed strides), narrow enough
-  -- to catch a different gait (the NMS-ref patterns peaked at 65 %)
+  -- bands wide enough for the 10 s run (4 analysed strides), narrow enough
+  -- to catch a different gait (the NMS-ref patterns peaked at 65 %). Measured
+  -- with the seed_ref NMS-3 patterns (scenes/robot.lua), 10 s run: peak 55.0 %,
+  -- PPA 2.46, Froude 0.088, Pmax 3.92 W/kg, Pmin -1.59 W/kg, speed 0.551 m/s
+  -- (60 s: 54.9 %, 2.46, 0.088, 3.90, -1.59, 0.550)
   T.check("ankle peak 50 .. 60 % of the stride (paper 55)", mt.ankle_peak_pct > 50 and mt.ankle_peak_pct < 60,
     tostring(mt.ankle_peak_pct))
   T.check("ankle PPA 2.2 .. 3.2 (paper 2.7)", mt.ankle_ppa > 2.2 and mt.ankle_ppa < 3.2, tostring(mt.ankle_ppa))
   T.check("Froude 0.08 .. 0.10 (paper 0.09)", mt.froude > 0.08 and mt.froude < 0.10, tostring(mt.froude))
+  -- Pmax is 30 % above the paper's 3.0 W/kg with these patterns (the old
+  -- model's patterns gave 3.57): a band around the measurement, not the paper
+  T.check("ankle Pmax 3.4 .. 4.4 W/kg (measured 3.92, paper 3.0)",
+    mt.ankle_p_max_W_per_kg > 3.4 and mt.ankle_p_max_W_per_kg < 4.4, tostring(mt.ankle_p_max_W_per_kg))
+  T.check("ankle Pmin -2.0 .. -1.2 W/kg (measured -1.59, paper -1.1)",
+    mt.ankle_p_min_W_per_kg > -2.0 and mt.ankle_p_min_W_per_kg < -1.2, tostring(mt.ankle_p_min_W_per_kg))
   T.check("summary names the CPG source", tostring(summary.robot.cpg_source):find("NMS%-3") ~= nil,
     tostring(summary.robot.cpg_source))
   T.check("summary carries NMS-3's stride", type(summary.nms3) == "table" and (summary.nms3.strides or 0) >= 10,
