@@ -234,8 +234,10 @@ local ROOT = sole_y.l <= sole_y.r and "foot_l" or "foot_r"
 
 return {
   name = "robot",
-  dt = 0.0005,          -- s, as the human scene: servo loop (sqrt(kp kv / I) ~ 90 rad/s) and contact
-                        --    (sqrt(k / m) ~ 180 rad/s) get > 30 steps per period
+  dt = 0.0005,          -- s: servo loop (sqrt(kp kv / I) ~ 90 rad/s) and contact (sqrt(k / m) ~ 180 rad/s)
+                        --    get > 30 steps per period (the human scene now steps 0.125 ms). At half the
+                        --    step (0.25 ms) the robot walks 60 s too: 0.551 m/s, Pmax 3.80 W/kg, Pmin
+                        --    -1.58, PPA 2.41, peak 54.8 %, drift 0.013 m per 10 s
   gravity = 9.81,
   segments = segments,
   joints = joints,
