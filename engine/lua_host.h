@@ -39,6 +39,12 @@ int nms_lua_sim_figure(lua_State *L);
 /* Adds nms.core's system helpers to the table on top (engine/lua_sys.c). */
 void nms_lua_sys_functions(lua_State *L);
 
+/* Adds the perturbation methods to the sim method table on top (engine/lua_perturb.c). */
+void nms_lua_perturb_methods(lua_State *L);
+/* A segment's index by name; raises "<what>unknown segment 'x' (segments: ...)". */
+struct nms_model;
+int nms_lua_segment_index(lua_State *L, const struct nms_model *m, const char *name, const char *what);
+
 /* Checks that argument idx is a sim; raises a Lua error otherwise. */
 struct nms_sim *nms_lua_checksim(lua_State *L, int idx);
 

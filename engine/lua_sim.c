@@ -51,10 +51,7 @@ static int find_joint(lua_State *L, const nms_model *m, int idx) {
 }
 
 static int find_segment(lua_State *L, const nms_model *m, int idx) {
-  const char *name = luaL_checkstring(L, idx);
-  int s = nms_model_find_segment(m, name);
-  if (s < 0) return luaL_error(L, "unknown segment '%s'", name);
-  return s;
+  return nms_lua_segment_index(L, m, luaL_checkstring(L, idx), NULL);
 }
 
 /* the uservalue table of a sim: { cb = {fn...}, chan = {fn...}, act = actuation userdata } */
@@ -138,6 +135,14 @@ static void std_columns(lua_State *L, lsim *s) {
              SIDE[cd->leg]);
     add_col(L, s, n);
   }
+  /* perturbations (sum of the pushes acting, world frame), terrain, centre of pressure */
+  add_col(L, s, "push_fx_N");
+  add_col(L, s, "push_fy_N");
+  add_col(L, s, "push_torque_Nm");
+  add_col(L, s, "belt_speed_mps");
+  add_col(L, s, "com_height_m");
+  add_col(L, s, "cop_x_l_m");
+  add_col(L, s, "cop_x_r_m");
   s->nstd = s->rec.ncol;
 }
 
@@ -189,6 +194,28 @@ static void std_sample(lsim *s, double *row) {
     nms_sim_contact_force(sim, c, f, &t);
     row[i++] = t;
   }
+  const nms_perturb_state *pt = nms_sim_perturb(sim);
+  double pf[3] = {0, 0, 0};
+  for (int p = 0; pt->used && p < NMS_MAX_PUSHES; p++) {
+    pf[0] += pt->push[p].applied_force[0];
+    pf[1] += pt->push[p].applied_force[1];
+    pf[2] += pt->push[p].applied_torque;
+  }
+  row[i++] = pf[0];
+  row[i++] = pf[1];
+  row[i++] = pf[2];
+  row[i++] = m->ground.belt_speed;
+  row[i++] = k->com[1] - nms_sim_ground_height(sim, k->com[0]);
+  /* centre of pressure along x: the vertical-force-weighted contact x (0 in the air) */
+  double sx[2] = {0, 0}, sy[2] = {0, 0};
+  for (int c = 0; c < m->ncontact; c++) {
+    int l = m->contact[c].leg, t;
+    double f[2];
+    if (l < 0) continue;
+    nms_sim_contact_force(sim, c, f, &t);
+    if (f[1] > 0) sx[l] += f[1] * k->contact_pos[c][0], sy[l] += f[1];
+  }
+  for (int l = 0; l < 2; l++) row[i++] = sy[l] > 1e-6 ? sx[l] / sy[l] : 0;
 }
 
 static void sample(lua_State *L, int idx, lsim *s) {
@@ -595,6 +622,7 @@ static const luaL_Reg sim_methods[] = {
 int nms_open_sim(lua_State *L) {
   luaL_newmetatable(L, SIM_MT);
   luaL_newlib(L, sim_methods);
+  nms_lua_perturb_methods(L); /* push, set_belt_speed, ... (engine/lua_perturb.c) */
   lua_setfield(L, -2, "__index");
   lua_pushcfunction(L, l_gc);
   lua_setfield(L, -2, "__gc");

@@ -75,6 +75,8 @@ typedef struct nms_limits_def {
 typedef struct nms_fall_def {
   int joint_ranges;   /* stop when a joint leaves its range */
   double com_min_y;   /* stop when the CoM falls below, m (NAN: off) */
+  double com_min_height; /* stop when the CoM is less than this above the ground under it, m (NAN: off) */
+  double trunk_pitch_max; /* stop when the trunk leans more than this from upright, rad (NAN: off) */
   double hat_vx_min;  /* stop when the trunk's forward speed falls below (NAN: off) */
   int hat_segment;    /* which segment is the trunk (-1: none) */
 } nms_fall_def;

@@ -446,15 +446,20 @@ static void read_limits_fall(lua_State *L, int sidx, nms_model *m) {
   }
   m->fall.joint_ranges = 1;
   m->fall.com_min_y = NAN;
+  m->fall.com_min_height = NAN;
+  m->fall.trunk_pitch_max = NAN;
   m->fall.hat_vx_min = NAN;
   m->fall.hat_segment = -1;
   if (push_table(L, sidx, "fall", "fall", 0)) {
     int t = lua_gettop(L);
-    static const char *const fall_keys[] = {"joint_ranges", "com_min_y", "hat_vx_min", "trunk", NULL};
+    static const char *const fall_keys[] = {"joint_ranges", "com_min_y", "com_min_height", "trunk_pitch_max_deg",
+                                            "hat_vx_min", "trunk", NULL};
     nms_check_keys(L, t, "fall", fall_keys);
     m->fall.joint_ranges = nms_field_bool(L, t, "joint_ranges", "fall.joint_ranges", 1);
     m->fall.com_min_y = nms_field_number(L, t, "com_min_y", "fall.com_min_y", NAN, -100, 100, 0);
     m->fall.hat_vx_min = nms_field_number(L, t, "hat_vx_min", "fall.hat_vx_min", NAN, -100, 100, 0);
+    m->fall.com_min_height = nms_field_number(L, t, "com_min_height", "fall.com_min_height", NAN, -100, 100, 0);
+    m->fall.trunk_pitch_max = nms_field_number(L, t, "trunk_pitch_max_deg", "fall.trunk_pitch_max_deg", NAN, 0, 180, 0) * M_PI / 180;
     const char *hat = nms_field_string(L, t, "trunk", "fall.trunk", NULL);
     if (hat) {
       m->fall.hat_segment = nms_model_find_segment(m, hat);

@@ -7,6 +7,7 @@
 
 #include <math.h>
 #include <ode/ode.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,6 +36,8 @@ struct nms_sim {
   double limit_spring[NMS_MAX_JOINTS];
   nms_geyer_ground geyer;
   struct nms_actuation *act;
+  nms_perturb_state pt;           /* pushes, belt and ground changes (perturb.h) */
+  nms_ground_def ground0;         /* the scene's ground, put back by restoring an unperturbed state */
 };
 
 static int ode_ready;
@@ -322,6 +325,7 @@ nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen) {
   s->geyer.mu_stick = m->ground.mu_stick;
   s->geyer.v_lim = m->ground.v_lim;
   if (m->ground.model == NMS_GROUND_ODE) build_ground_geoms(s);
+  s->ground0 = m->ground;
 
   update_kin(s);
   for (int c = 0; c < m->ncontact; c++) {
@@ -430,6 +434,26 @@ static void apply_joint_torques(nms_sim *s) {
     s->st.joint_torque[j] = total;
     dBodyAddTorque(s->body[jd->a], 0, 0, total);
     dBodyAddTorque(s->body[jd->b], 0, 0, -total);
+  }
+}
+
+/* external pushes (perturb.h): forces at a point of a segment, torques */
+static void apply_pushes(nms_sim *s) {
+  for (int i = 0; i < NMS_MAX_PUSHES; i++) {
+    nms_push *p = &s->pt.push[i];
+    p->applied_force[0] = p->applied_force[1] = p->applied_torque = 0;
+    double w = nms_push_factor(p, s->st.step);
+    if (w == 0) continue;
+    double f[2] = {w * p->force[0], w * p->force[1]}, at[2];
+    if (p->frame == NMS_FRAME_BODY) rot(s->kin.seg_angle[p->segment], (double[2]){f[0], f[1]}, f);
+    nms_sim_point(s, p->segment, p->point, at, NULL);
+    dBodyAddForceAtPos(s->body[p->segment], f[0], f[1], 0, at[0], at[1], 0);
+    dBodyAddTorque(s->body[p->segment], 0, 0, w * p->torque);
+    p->applied_force[0] = f[0];
+    p->applied_force[1] = f[1];
+    p->applied_torque = w * p->torque;
+    p->applied_at[0] = at[0];
+    p->applied_at[1] = at[1];
   }
 }
 
@@ -616,6 +640,25 @@ static void check_fall(nms_sim *s) {
     end_run(s, NMS_FELL, why);
     return;
   }
+  if (!isnan(m->fall.com_min_height)) {
+    double h = s->kin.com[1] - nms_ground_height(&m->ground, s->kin.com[0]);
+    if (h < m->fall.com_min_height) {
+      snprintf(why, sizeof why, "centre of mass %.2f m above the ground (limit %.2f m)", h,
+               m->fall.com_min_height);
+      end_run(s, NMS_FELL, why);
+      return;
+    }
+  }
+  if (!isnan(m->fall.trunk_pitch_max) && m->fall.hat_segment >= 0) {
+    /* pitch from upright, + = leaning forward (the trunk's axis points up at 90 deg) */
+    double pitch = M_PI / 2 - s->kin.seg_angle[m->fall.hat_segment];
+    if (fabs(pitch) > m->fall.trunk_pitch_max) {
+      snprintf(why, sizeof why, "trunk pitch %.1f deg %s (limit %.1f deg)", fabs(pitch) * 180 / M_PI,
+               pitch > 0 ? "forward" : "backward", m->fall.trunk_pitch_max * 180 / M_PI);
+      end_run(s, NMS_FELL, why);
+      return;
+    }
+  }
   if (!isnan(m->fall.hat_vx_min) && m->fall.hat_segment >= 0 &&
       s->kin.seg_vel[m->fall.hat_segment][0] < m->fall.hat_vx_min) {
     snprintf(why, sizeof why, "trunk forward velocity below %.2f m/s", m->fall.hat_vx_min);
@@ -656,6 +699,7 @@ int nms_sim_step(nms_sim *s) {
   if (s->st.status != NMS_RUNNING) return 1;
   const nms_model *m = &s->m;
   apply_joint_torques(s);
+  if (s->pt.used) apply_pushes(s);
   if (m->ground.model == NMS_GROUND_GEYER)
     geyer_contacts(s);
   else
@@ -681,6 +725,111 @@ int nms_sim_step(nms_sim *s) {
   return s->st.status != NMS_RUNNING;
 }
 
+/* ---- perturbations (perturb.h) ---- */
+
+const nms_perturb_state *nms_sim_perturb(const nms_sim *s) { return &s->pt; }
+
+int nms_sim_add_push(nms_sim *s, const nms_push *p) {
+  for (int i = 0; i < NMS_MAX_PUSHES; i++) {
+    nms_push *q = &s->pt.push[i];
+    /* a free slot, or a pulse that is over */
+    if (q->in_use && (q->nsteps < 0 || s->st.step < q->start_step + q->nsteps)) continue;
+    *q = *p;
+    q->in_use = 1;
+    q->applied_force[0] = q->applied_force[1] = q->applied_torque = 0;
+    s->pt.used = 1;
+    return i;
+  }
+  return -1;
+}
+
+void nms_sim_clear_push(nms_sim *s, int i) {
+  if (i < 0 || i >= NMS_MAX_PUSHES) return;
+  memset(&s->pt.push[i], 0, sizeof s->pt.push[i]);
+}
+
+void nms_sim_set_belt_speed(nms_sim *s, double v) {
+  s->pt.used = s->pt.belt_changed = 1;
+  s->pt.belt_speed = v;
+  s->m.ground.belt_speed = v;
+}
+
+int nms_sim_set_ground_profile(nms_sim *s, const double (*vert)[2], int n, char *err, int errlen) {
+  if (s->m.ground.model != NMS_GROUND_GEYER) {
+    snprintf(err, (size_t)errlen, "changing the ground during a run needs ground.model = \"geyer\"");
+    return -1;
+  }
+  if (n < 2 || n > NMS_MAX_GROUND) {
+    snprintf(err, (size_t)errlen, "a ground profile needs 2 to %d vertices (got %d)", NMS_MAX_GROUND, n);
+    return -1;
+  }
+  for (int i = 0; i < n; i++) {
+    if (!isfinite(vert[i][0]) || !isfinite(vert[i][1])) {
+      snprintf(err, (size_t)errlen, "profile[%d]: not finite", i + 1);
+      return -1;
+    }
+    if (i && vert[i][0] < vert[i - 1][0]) {
+      snprintf(err, (size_t)errlen, "profile[%d]: x must not decrease along the profile", i + 1);
+      return -1;
+    }
+  }
+  s->m.ground.nvert = n;
+  memcpy(s->m.ground.vert, vert, (size_t)n * sizeof vert[0]);
+  s->pt.used = s->pt.ground_changed = 1;
+  s->pt.ground = s->m.ground;
+  return 0;
+}
+
+/* the segments on the far side of joint j from the root (its subtree) */
+static void subtree(const nms_model *m, int j, int in[NMS_MAX_SEGMENTS], int *moved) {
+  int root = m->init.root_segment;
+  int seen[NMS_MAX_SEGMENTS] = {0}, stack[NMS_MAX_SEGMENTS], top = 0;
+  /* flood from the root without crossing j; what is not reached moves */
+  seen[root] = 1;
+  stack[top++] = root;
+  while (top) {
+    int a = stack[--top];
+    for (int k = 0; k < m->njoint; k++) {
+      if (k == j) continue;
+      int o = m->joint[k].a == a ? m->joint[k].b : m->joint[k].b == a ? m->joint[k].a : -1;
+      if (o >= 0 && !seen[o]) seen[o] = 1, stack[top++] = o;
+    }
+  }
+  for (int i = 0; i < m->nseg; i++) in[i] = !seen[i];
+  *moved = in[m->joint[j].a] ? m->joint[j].a : m->joint[j].b;
+}
+
+void nms_sim_set_segment_velocity(nms_sim *s, int seg, double vx, double vy, double omega) {
+  dBodySetLinearVel(s->body[seg], vx, vy, 0);
+  dBodySetAngularVel(s->body[seg], 0, 0, omega);
+  update_kin(s);
+}
+
+void nms_sim_set_joint_rate(nms_sim *s, int j, double rate) {
+  const nms_model *m = &s->m;
+  int in[NMS_MAX_SEGMENTS], moved;
+  subtree(m, j, in, &moved);
+  /* turn the subtree rigidly about the pivot: joints inside it keep their rates */
+  double d = rate - s->kin.joint_rate[j];
+  double dw = moved == m->joint[j].a ? d : -d;
+  const nms_joint_def *jd = &m->joint[j];
+  double pv[2];
+  nms_sim_point(s, jd->a, m->seg[jd->a].points[jd->pa].p, pv, NULL);
+  for (int i = 0; i < m->nseg; i++) {
+    if (!in[i]) continue;
+    const dReal *p = dBodyGetPosition(s->body[i]), *v = dBodyGetLinearVel(s->body[i]);
+    const dReal *w = dBodyGetAngularVel(s->body[i]);
+    double rx = p[0] - pv[0], ry = p[1] - pv[1];
+    dBodySetLinearVel(s->body[i], v[0] - dw * ry, v[1] + dw * rx, 0);
+    dBodySetAngularVel(s->body[i], 0, 0, w[2] + dw);
+  }
+  update_kin(s);
+}
+
+void nms_sim_fall(nms_sim *s, const char *why) {
+  if (s->st.status == NMS_RUNNING) end_run(s, NMS_FELL, why);
+}
+
 /* ---- save, restore, hash ---- */
 
 void nms_sim_save(const nms_sim *s, nms_snapshot *out) {
@@ -694,10 +843,14 @@ void nms_sim_save(const nms_sim *s, nms_snapshot *out) {
     memcpy(b->avel, dBodyGetAngularVel(s->body[i]), sizeof b->avel);
     b->angle = s->st.body_angle[i];
   }
+  out->perturb = s->pt;
 }
 
 void nms_sim_restore(nms_sim *s, const nms_snapshot *in) {
   s->st = in->state;
+  s->pt = in->perturb;
+  s->m.ground = s->pt.ground_changed ? s->pt.ground : s->ground0;
+  s->m.ground.belt_speed = s->pt.belt_changed ? s->pt.belt_speed : s->ground0.belt_speed;
   for (int i = 0; i < s->m.nseg; i++) {
     const nms_body_state *b = &in->body[i];
     dBodySetPosition(s->body[i], b->pos[0], b->pos[1], b->pos[2]);
@@ -715,7 +868,10 @@ uint64_t nms_sim_hash(const nms_sim *s) {
   nms_sim_save(s, &snap);
   const unsigned char *p = (const unsigned char *)&snap;
   uint64_t h = 1469598103934665603ull;
-  for (size_t i = 0; i < sizeof snap; i++) {
+  /* the perturbation block only once used: unperturbed runs hash as they
+   * did before it existed (it is the snapshot's last member) */
+  size_t n = s->pt.used ? sizeof snap : offsetof(nms_snapshot, perturb);
+  for (size_t i = 0; i < n; i++) {
     h ^= p[i];
     h *= 1099511628211ull;
   }

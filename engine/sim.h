@@ -68,6 +68,25 @@ void nms_sim_contact_force(const nms_sim *s, int c, double f[2], int *touching);
 /* Ground height under x (m), for drawing and tests. */
 double nms_sim_ground_height(const nms_sim *s, double x);
 
+/* ---- perturbations (engine/perturb.h); between steps ---- */
+const nms_perturb_state *nms_sim_perturb(const nms_sim *s);
+/* Adds a push (copied; in_use is set). Returns its slot, or -1 when all
+ * NMS_MAX_PUSHES slots hold pushes that still act. */
+int nms_sim_add_push(nms_sim *s, const nms_push *p);
+void nms_sim_clear_push(nms_sim *s, int slot);
+/* Belt speed from now on, m/s (surface moving towards -x). */
+void nms_sim_set_belt_speed(nms_sim *s, double v);
+/* Replaces the ground's polyline (Geyer ground only): 0, or -1 and a message. */
+int nms_sim_set_ground_profile(nms_sim *s, const double (*vert)[2], int n, char *err, int errlen);
+/* Sets a segment's CoM velocity (m/s) and angular rate (rad/s); the joints
+ * pull the others along in the next step. */
+void nms_sim_set_segment_velocity(nms_sim *s, int seg, double vx, double vy, double omega);
+/* Sets a joint's rate (rad/s) by turning the part of the body beyond it
+ * (away from the scene's root segment) rigidly about the joint. */
+void nms_sim_set_joint_rate(nms_sim *s, int joint, double rate);
+/* Ends the run as a fall with the given reason (script-defined rules). */
+void nms_sim_fall(nms_sim *s, const char *why);
+
 /* The current pose as a GL-free figure (render/figure.h). */
 int nms_sim_fill_figure(const nms_sim *s, struct nmv_figure *fig);
 

@@ -9,6 +9,7 @@
 #include "act_state.h"
 #include "contact.h"
 #include "model.h"
+#include "perturb.h"
 
 /* A body as ODE holds it, plus its planar angle: the angle, not ODE's
  * re-normalised quaternion, is what restore puts back, so that a restored
@@ -38,6 +39,8 @@ typedef struct nms_state {
 typedef struct nms_snapshot {
   nms_state state;
   nms_body_state body[NMS_MAX_SEGMENTS];
+  /* last, so that the hash can leave it out while unused (engine/perturb.h) */
+  nms_perturb_state perturb;
 } nms_snapshot;
 
 #endif
