@@ -152,7 +152,7 @@ static int l_push(lua_State *L) {
   p.profile = option(L, 2, "profile", nms_push_profile_names, NMS_PUSH_CONSTANT, what);
   double dt = m->dt, now = nms_sim_time(s);
   double start = opt_field(L, 2, "start", now, what);
-  if (start < now - 0.5 * dt) return luaL_error(L, "sim:push.start: %g s is in the past (t = %g s)", start, now);
+  if (start < now - 0.5 * dt) return luaL_error(L, "sim:push.start: %f s is in the past (t = %f s)", start, now);
   p.start_step = (int64_t)llround(start / dt);
   lua_getfield(L, 2, "duration");
   int held = lua_isnil(L, -1);

@@ -65,6 +65,15 @@ int nms_lua_sim_figure(lua_State *L) {
     lua_rawseti(L, -2, i + 1);
   }
   lua_setfield(L, -2, "contacts");
+  lua_createtable(L, f.npushes, 0);
+  for (int i = 0; i < f.npushes; i++) {
+    lua_createtable(L, 0, 3);
+    push_xy(L, f.pushes[i].p), lua_setfield(L, -2, "p");
+    push_xy(L, f.pushes[i].force), lua_setfield(L, -2, "f");
+    setnum(L, "torque", f.pushes[i].torque);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "pushes");
   lua_createtable(L, f.nground, 0);
   for (int i = 0; i < f.nground; i++) push_xy(L, f.ground[i]), lua_rawseti(L, -2, i + 1);
   lua_setfield(L, -2, "ground");

@@ -117,6 +117,13 @@ int nms_sim_fill_figure(const nms_sim *s, nmv_figure *f) {
     if (t || fabs(fc[1]) > 1e-9)
       nmv_figure_add_contact(f, k->contact_pos[c][0], k->contact_pos[c][1], fc[0], fc[1]);
   }
+  const nms_perturb_state *pt = nms_sim_perturb(s);
+  for (int i = 0; pt->used && i < NMS_MAX_PUSHES; i++) {
+    const nms_push *p = &pt->push[i];
+    if (p->applied_force[0] != 0 || p->applied_force[1] != 0 || p->applied_torque != 0)
+      nmv_figure_add_push(f, p->applied_at[0], p->applied_at[1], p->applied_force[0], p->applied_force[1],
+                          p->applied_torque);
+  }
   for (int i = 0; i < m->ground.nvert; i++)
     nmv_figure_add_ground(f, m->ground.vert[i][0], m->ground.vert[i][1]);
   if (m->ground.belt_speed != 0) {

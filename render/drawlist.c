@@ -37,7 +37,7 @@ void nmv_drawlist_reset(nmv_drawlist *dl, int width, int height) {
 
 static const char *const tag_names[NMV_TAG_COUNT] = {"background", "ground", "belt",   "segment",
                                                      "joint",      "muscle", "spring", "cable",
-                                                     "contact",    "grf",    "text"};
+                                                     "contact",    "grf",    "text",   "push"};
 static const char *const type_names[] = {"line", "circle", "tri", "text"};
 
 const char *nmv_tag_name(int tag) {
@@ -379,6 +379,35 @@ static void build_grf(builder *b, const nmv_figure *f) {
   }
 }
 
+/* external pushes: a magenta arrow ending at the point it acts on (at least
+ * 0.12 m long, so a small push still shows), a circle mark for a pure torque */
+static void build_pushes(builder *b, const nmv_figure *f) {
+  float ink[4];
+  set_rgb(ink, 0.80f, 0.10f, 0.65f);
+  for (int i = 0; i < f->npushes; i++) {
+    const nmv_push *p = &f->pushes[i];
+    float e[2], a[2];
+    px(b, p->p[0], p->p[1], e);
+    double fn = sqrt(p->force[0] * p->force[0] + p->force[1] * p->force[1]);
+    if (fn > 0) {
+      double len = fn * NMV_PUSH_M_PER_N;
+      if (len < 0.12) len = 0.12;
+      px(b, p->p[0] - p->force[0] / fn * len, p->p[1] - p->force[1] / fn * len, a);
+      double dx = e[0] - a[0], dy = e[1] - a[1], l = sqrt(dx * dx + dy * dy);
+      if (!(l >= 2.0)) continue;
+      double ux = dx / l, uy = dy / l;
+      double head = fmaxf_(8.0f, (float)(0.05 * b->t.k));
+      if (head > 0.5 * l) head = 0.5 * l;
+      float base[2] = {(float)(e[0] - ux * head), (float)(e[1] - uy * head)};
+      float lft[2] = {(float)(base[0] - uy * 0.5 * head), (float)(base[1] + ux * 0.5 * head)};
+      float rgt[2] = {(float)(base[0] + uy * 0.5 * head), (float)(base[1] - ux * 0.5 * head)};
+      line_px(b, NMV_TAG_PUSH, i, ink, fmaxf_(3.0f, (float)(0.012 * b->t.k)), a, base);
+      tri_px(b, NMV_TAG_PUSH, i, ink, e, lft, rgt);
+    }
+    if (p->torque != 0) circle_px(b, NMV_TAG_PUSH, i, ink, fmaxf_(5.0f, (float)(0.03 * b->t.k)), e);
+  }
+}
+
 static void build_text(builder *b, const nmv_figure *f) {
   const nmv_rect *r = &b->t.rect;
   float ink[4], size = (float)floor(r->h / 30.0 + 0.5);
@@ -422,6 +451,7 @@ int nmv_build(nmv_drawlist *dl, const nmv_figure *fig, const nmv_view *view) {
   build_joints(&b, fig);
   if (view->draw_muscles) build_muscles(&b, fig);
   if (view->draw_grf) build_grf(&b, fig);
+  build_pushes(&b, fig);
   if (view->draw_text) build_text(&b, fig);
   return dl->overflow > before ? -1 : 0;
 }

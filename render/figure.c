@@ -40,6 +40,15 @@ int nmv_figure_add_muscle(nmv_figure *f, const double *pts, int n, double activa
   return f->nmuscles++;
 }
 
+int nmv_figure_add_push(nmv_figure *f, double x, double y, double fx, double fy, double torque) {
+  if (f->npushes >= NMV_MAX_PUSHES) return -1;
+  nmv_push *p = &f->pushes[f->npushes];
+  p->p[0] = x, p->p[1] = y;
+  p->force[0] = fx, p->force[1] = fy;
+  p->torque = torque;
+  return f->npushes++;
+}
+
 int nmv_figure_add_contact(nmv_figure *f, double x, double y, double fx, double fy) {
   if (f->ncontacts >= NMV_MAX_CONTACTS) return -1;
   nmv_contact *c = &f->contacts[f->ncontacts];

@@ -23,6 +23,8 @@
  *                                             -- (zigzag), 2 cable spring; kind
  *                                             -- may also be "muscle"|"spring"|"cable"
  *     contacts = { {p={x,y}, f={fx,fy}}, ... },            -- GRF in N on the body
+ *     pushes   = { {p={x,y}, f={fx,fy}, torque=0}, ... },  -- external pushes acting
+ *                                             -- (N, N m): an arrow ending at p
  *     ground   = { {x,y}, {x,y}, ... },       -- polyline, left to right; empty =
  *                                             -- flat ground at y = 0
  *     treadmill = { speed=1.3, phase=0.42 },  -- absent = no belt; speed m/s,
@@ -40,6 +42,7 @@
 #define NMV_MAX_CONTACTS 16
 #define NMV_MAX_GROUND 64
 #define NMV_TITLE_LEN 64
+#define NMV_MAX_PUSHES 8
 
 /* side of the body a part belongs to (sets its colour) */
 enum { NMV_LEFT = 0, NMV_RIGHT = 1, NMV_CENTRE = 2 };
@@ -77,6 +80,13 @@ typedef struct nmv_contact {
   double force[2];
 } nmv_contact;
 
+/* An external push acting now: force (N) at point p, torque (N m). */
+typedef struct nmv_push {
+  double p[2];
+  double force[2];
+  double torque;
+} nmv_push;
+
 typedef struct nmv_camera {
   double center[2];    /* m, world point at the image centre */
   double m_per_height; /* m of world per image height; <= 0 means 2.0 */
@@ -89,6 +99,8 @@ typedef struct nmv_figure {
   nmv_muscle muscles[NMV_MAX_MUSCLES];
   nmv_contact contacts[NMV_MAX_CONTACTS];
   double ground[NMV_MAX_GROUND][2];
+  int npushes;
+  nmv_push pushes[NMV_MAX_PUSHES];
   int treadmill;     /* 1: draw a belt with moving ticks */
   double belt_speed; /* m/s, printed */
   double belt_phase; /* m the belt has travelled; moves the ticks */
@@ -111,6 +123,7 @@ int nmv_figure_add_muscle(nmv_figure *f, const double *pts, int n, double activa
                           int side);
 int nmv_figure_add_contact(nmv_figure *f, double x, double y, double fx, double fy);
 int nmv_figure_add_ground(nmv_figure *f, double x, double y);
+int nmv_figure_add_push(nmv_figure *f, double x, double y, double fx, double fy, double torque);
 /* Copies at most NMV_TITLE_LEN-1 bytes of title (NULL = empty). */
 void nmv_figure_set_title(nmv_figure *f, const char *title);
 

@@ -233,6 +233,23 @@ int nmv_figure_from_lua(lua_State *L, int idx, nmv_figure *f) {
   }
   lua_settop(L, top);
 
+  n = open_list(L, t, "pushes", NMV_MAX_PUSHES);
+  for (int i = 0; i < n; i++) {
+    snprintf(w, sizeof w, "figure.pushes[%d]", i + 1);
+    if (lua_geti(L, -1, i + 1) != LUA_TTABLE) luaL_error(L, "%s: expected a table", w);
+    int e = lua_gettop(L);
+    double p[2], fo[2] = {0, 0};
+    field_point(L, e, "p", p, w);
+    if (lua_getfield(L, e, "f") != LUA_TNIL) {
+      pop_point(L, fo, w, "f", 0);
+    } else {
+      lua_pop(L, 1);
+    }
+    nmv_figure_add_push(f, p[0], p[1], fo[0], fo[1], opt_num(L, e, "torque", 0.0, w));
+    lua_pop(L, 1);
+  }
+  lua_settop(L, top);
+
   n = open_list(L, t, "ground", NMV_MAX_GROUND);
   for (int i = 0; i < n; i++) {
     double p[2];
