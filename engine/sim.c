@@ -643,8 +643,8 @@ static void check_fall(nms_sim *s) {
   if (!isnan(m->fall.com_min_height)) {
     double h = s->kin.com[1] - nms_ground_height(&m->ground, s->kin.com[0]);
     if (h < m->fall.com_min_height) {
-      snprintf(why, sizeof why, "centre of mass %.2f m above the ground (limit %.2f m)", h,
-               m->fall.com_min_height);
+      snprintf(why, sizeof why, "centre of mass below %.2f m above the ground (%.3f m)",
+               m->fall.com_min_height, h);
       end_run(s, NMS_FELL, why);
       return;
     }

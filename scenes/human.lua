@@ -70,7 +70,8 @@ return {
   -- ("motor"), the setting at which all four paper configurations converge
   -- in dt (README "Step size"); "clamp" and "law" stay selectable
   limits = { k = 0.3 * 180 / math.pi, w_max = math.pi / 180, damping = "motor" },
-  fall = { joint_ranges = true, com_min_y = 0.5, trunk = "hat" },
+  -- fall: the CoM less than 0.5 m above the ground under it (slopes, steps)
+  fall = { joint_ranges = true, com_min_height = 0.5, trunk = "hat" },
   -- 2.4 [CI]: left leg in stance, foot flat with the ball at the origin,
   -- everything moving forward at 1.3 m/s
   initial = {

@@ -245,7 +245,7 @@ return {
   -- soft stops: 10 N m/rad, a stiff plastic stop on a 2 kg robot (the human's
   -- 17 N m/rad carries 80 kg); damping scale 1 deg/s as the human's
   limits = { k = 10, w_max = math.pi / 180 },
-  fall = { joint_ranges = true, com_min_y = 0.18, trunk = "hat" }, -- half the standing CoM height (~0.36 m)
+  fall = { joint_ranges = true, com_min_height = 0.18, trunk = "hat" }, -- half the standing CoM height (~0.36 m)
   actuation = {
     muscles = false,
     servos = servos,

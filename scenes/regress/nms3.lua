@@ -10,7 +10,7 @@ return {
       fall_time_s = { 4.567875, 0.02 },
       n_steps = { 8, 0 },
     },
-    state_hash = "e82fbe3d45a57653",
+    state_hash = "e4c983b7854c2d13",
     walked = false,
   },
   name = "nms3",

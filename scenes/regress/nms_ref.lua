@@ -23,7 +23,7 @@ return {
       toe_off_pct = { 76.24810893, 0.02 },
       v_hat_mps = { 1.827332769, 0.02 },
     },
-    state_hash = "979cada7c6ca44f4",
+    state_hash = "5391ba7ffa0b6764",
     walked = false,
   },
   name = "nms_ref",

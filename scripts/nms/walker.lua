@@ -111,7 +111,7 @@ end
 
 -- The early stops of the seed's optimisation: CoM below 1 m, the trunk moving
 -- backwards, a joint out of its range.
-W.SEED_FALL = { com_min_y = 1.0, hat_vx_min = 0, joint_ranges = true }
+W.SEED_FALL = { com_min_height = 1.0, hat_vx_min = 0, joint_ranges = true }
 
 -- The muscles option of a configuration of the paper by name ("NMS-ref",
 -- "NMS-1", "NMS-2", "NMS-3"); an unknown name is an error naming the flag.
