@@ -380,7 +380,7 @@ static void build_grf(builder *b, const nmv_figure *f) {
 }
 
 /* external pushes: a magenta arrow ending at the point it acts on (at least
- * 0.12 m long, so a small push still shows), a circle mark for a pure torque */
+ * 0.15 m long, so a small push still shows), a circle mark for a pure torque */
 static void build_pushes(builder *b, const nmv_figure *f) {
   float ink[4];
   set_rgb(ink, 0.80f, 0.10f, 0.65f);
@@ -391,7 +391,7 @@ static void build_pushes(builder *b, const nmv_figure *f) {
     double fn = sqrt(p->force[0] * p->force[0] + p->force[1] * p->force[1]);
     if (fn > 0) {
       double len = fn * NMV_PUSH_M_PER_N;
-      if (len < 0.12) len = 0.12;
+      if (len < 0.15) len = 0.15;
       px(b, p->p[0] - p->force[0] / fn * len, p->p[1] - p->force[1] / fn * len, a);
       double dx = e[0] - a[0], dy = e[1] - a[1], l = sqrt(dx * dx + dy * dy);
       if (!(l >= 2.0)) continue;

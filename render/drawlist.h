@@ -18,7 +18,7 @@
 #define NMV_ZIGZAG_TEETH 6 /* teeth per spring, whatever its length */
 #define NMV_ZIGZAG_LINES (2 * NMV_ZIGZAG_TEETH + 3)
 #define NMV_GRF_M_PER_N (1.0 / 1000.0) /* GRF arrows: 1 m per 1000 N */
-#define NMV_PUSH_M_PER_N (1.0 / 500.0) /* push arrows: 1 m per 500 N */
+#define NMV_PUSH_M_PER_N (1.0 / 2000.0) /* push arrows: 1 m per 2000 N (at least 0.15 m) */
 
 typedef enum nmv_prim_type {
   NMV_PRIM_LINE = 0,   /* p[0]..p[1], size = width in px, flat ends */
