@@ -15,6 +15,42 @@ function nms.sorted_keys(t)
   return keys
 end
 
+-- -D parameters: nms.params records every name the run asks for, so that a
+-- -D key no part of the run read (a misspelling: -D durration=1) is an error
+-- at the end naming the ones it did read (nms.check_params). Keys read by
+-- the library in forked workers (seed: nms.summary) or by the test harness
+-- (nms_bin) always count as read.
+do
+  local given, asked = nms.params or {}, {}
+  nms._params_given, nms._params_asked = given, asked
+  nms.PARAMS_ALWAYS_READ = { nms_bin = true, seed = true }
+  nms.params = setmetatable({}, {
+    __index = function(_, k) asked[k] = true; return given[k] end,
+    __newindex = function(_, k, v) given[k] = v end,
+    __pairs = function()
+      for k in pairs(given) do asked[k] = true end
+      return next, given, nil
+    end,
+  })
+end
+
+-- the -D keys given but never read: nil, or a message naming them and the names the run read
+function nms.check_params()
+  local unread, asked = {}, {}
+  for _, k in ipairs(nms.sorted_keys(nms._params_given)) do
+    if not nms._params_asked[k] and not nms.PARAMS_ALWAYS_READ[k] then unread[#unread + 1] = k end
+  end
+  if #unread == 0 then return end
+  for _, k in ipairs(nms.sorted_keys(nms._params_asked)) do
+    if type(k) == "string" and not nms.PARAMS_ALWAYS_READ[k] then asked[#asked + 1] = k end
+  end
+  local parts = {}
+  for _, k in ipairs(unread) do parts[#parts + 1] = ("-D %s=%s"):format(k, tostring(nms._params_given[k])) end
+  return ("%s: %s: no part of the run read %s (the parameters it read: %s)"):format(nms.script or "nms",
+    table.concat(parts, ", "), #unread == 1 and "this parameter" or "these parameters",
+    #asked > 0 and table.concat(asked, ", ") or "none")
+end
+
 local function deep_merge(base, over)
   if type(over) ~= "table" then return over end
   local out = {}
@@ -148,7 +184,18 @@ function nms.on_exit(fn) nms._exit_hooks[#nms._exit_hooks + 1] = fn end
 function nms.at_exit(failed)
   for _, fn in ipairs(nms._exit_hooks) do fn(failed) end
   nms._exit_hooks = {}
+  if not failed and not nms.interactive then
+    local msg = nms.check_params()
+    if msg then
+      io.stderr:write("nms: " .. msg .. "\n")
+      os.exit(2)
+    end
+  end
 end
+
+-- the output folder exists before the script runs (a script's own
+-- nms.write_json into it works from the first line)
+if nms.script then core.mkdir(nms.out_dir) end
 
 -- optional Lua modules (present once written)
 for _, name in ipairs({ "render", "plot", "gait", "optimize", "muscles", "walker" }) do

@@ -2,11 +2,44 @@
 -- with a script's options, checked in C (engine/lua_actuation.c).
 local M = {}
 
--- A gain set: a table, a name in scenes/gains/ ("seed_ref"), or a path.
--- Returns the table and where it came from (for messages).
+-- The gain set used when none is named: by nms.muscles.attach(sim, {}), the
+-- walker (nms.walker.DEFAULT_GAINS), the experiment scripts and the optimiser's
+-- start. The one definition; README "Gains" says why it is this one.
+M.DEFAULT_GAINS = "nms_ref_robust"
+
+-- Table I of Geyer & Herr 2010 as a base set name
+M.TABLE_I = "table_I"
+
+local function gain_names()
+  local names = {}
+  for _, i in ipairs(nms.reflex.info()) do names[#names + 1] = i.name end
+  return names
+end
+
+-- A gain set: a table, a name in scenes/gains/ ("seed_ref"), "table_I", or a
+-- path. A table starts from its `base` set (a name or path; default
+-- M.DEFAULT_GAINS) and overrides the gains it names:
+--   {base = "seed_ref", G_SOL = 1.2}
+-- A gain-set file's own table is complete over Table I (what it does not name
+-- is Table I's). Returns the table and where it came from (for messages).
 function M.gains(g)
-  if g == nil then g = "seed_ref" end
-  if type(g) == "table" then return g, "gains table" end
+  if g == nil then g = M.DEFAULT_GAINS end
+  if g == M.TABLE_I then return nms.reflex.defaults(), "Table I (Geyer & Herr 2010)" end
+  if type(g) == "table" then
+    local known = {}
+    for _, n in ipairs(gain_names()) do known[n] = true end
+    local base_name = g.base or M.DEFAULT_GAINS
+    for _, k in ipairs(nms.sorted_keys(g)) do
+      if k ~= "base" and not known[k] then
+        error(("gains: unknown gain '%s' (gains: %s; base = a set name)"):format(tostring(k),
+          table.concat(gain_names(), ", ")), 0)
+      end
+    end
+    local base = M.gains(base_name)
+    local out = nms.reflex.resolve(base)
+    for k, v in pairs(g) do if k ~= "base" then out[k] = v end end
+    return out, ("gains table over %s"):format(type(base_name) == "table" and "a table" or tostring(base_name))
+  end
   local path = g
   if not g:find("/") and not g:find("%.lua$") then path = nms.home .. "/scenes/gains/" .. g .. ".lua" end
   local chunk, err = loadfile(path)
@@ -15,11 +48,25 @@ function M.gains(g)
     local p = io.popen("ls '" .. nms.home .. "/scenes/gains' 2>/dev/null")
     for f in p:lines() do have[#have + 1] = (f:gsub("%.lua$", "")) end
     p:close()
-    error(("unknown gain set '%s' (%s; the sets in scenes/gains: %s)"):format(g, err, table.concat(have, ", ")), 2)
+    error(("unknown gain set '%s' (%s; the sets in scenes/gains: %s, or %s)"):format(g, err, table.concat(have, ", "),
+      M.TABLE_I), 0)
   end
   local t = chunk()
   if type(t) ~= "table" then error(path .. ": a gain-set file must return a table", 2) end
   return t, path
+end
+
+-- the gains of table g outside Table I's ranges, as "G_SOL = 5 (0.97..2.17)"
+function M.out_of_range(g)
+  local full = nms.reflex.resolve(g)
+  local bad = {}
+  for _, i in ipairs(nms.reflex.info()) do
+    local v = full[i.name]
+    if type(v) == "number" and ((i.lo and v < i.lo) or (i.hi and v > i.hi)) then
+      bad[#bad + 1] = ("%s = %g (%s..%s)"):format(i.name, v, tostring(i.lo or "-inf"), tostring(i.hi or "inf"))
+    end
+  end
+  return bad
 end
 
 -- M.attach(sim, {gains = ..., muscles = {GAS = {mode = "spring", ...}}, ...}) -> actuation
@@ -28,7 +75,20 @@ function M.attach(sim, opts)
   local scene = nms.scene_of(sim) or {}
   local cfg = nms.merge(scene.actuation or {}, opts)
   if cfg.muscles == nil then cfg.muscles = {} end
-  if cfg.muscles ~= false then cfg.gains, cfg.gains_source = M.gains(cfg.gains) end
+  local strict = cfg.strict
+  cfg.strict = nil
+  if cfg.muscles ~= false then
+    local ok, g, src = pcall(M.gains, cfg.gains)
+    if not ok then error(g, 2) end
+    cfg.gains, cfg.gains_source = g, src
+    local bad = M.out_of_range(g)
+    if #bad > 0 then
+      local msg = ("gains (%s): %s outside Table I's range%s"):format(src, table.concat(bad, "; "),
+        strict and "" or " (strict = true makes this an error)")
+      if strict then error(msg, 2) end
+      io.stderr:write("nms: warning: " .. msg .. "\n")
+    end
+  end
   local ok, act = pcall(nms.actuation.new, sim, cfg, "muscle layer (scene actuation + options)")
   if not ok then error(act, 2) end -- blame the script line that called attach
   sim:set_actuation(act)

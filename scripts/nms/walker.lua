@@ -3,10 +3,9 @@
 -- one stride as the seed paper does, and write the outputs.
 local W = {}
 
--- The gains NMS-ref walks with by default: the optimiser's nms_ref_robust.
--- The seed's own gains ("seed_ref") fall at 3.4 s once the step is small
--- enough for the results to converge (README "Step size"); they stay selectable.
-W.DEFAULT_GAINS = "nms_ref_robust"
+-- The gains NMS-ref walks with by default: the one default of the muscle
+-- layer (scripts/nms/muscles.lua M.DEFAULT_GAINS, the place to change it).
+W.DEFAULT_GAINS = (nms.muscles_lua or require("nms.muscles")).DEFAULT_GAINS
 
 -- W.build{gains =, muscles =, dt =, scene_overrides =} -> sim
 function W.build(opts)

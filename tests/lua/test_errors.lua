@@ -63,8 +63,45 @@ p = script("ok.lua", "print('ran')\n")
 rc, out = run(p, "-D duration")
 T.check("-D without '=': non-zero exit", rc ~= 0, "exit " .. tostring(rc) .. "\n" .. out)
 T.check("-D without '=': the script did not run", not out:find("ran", 1, true), out)
+p = script("reads.lua", "print('ran ' .. nms.param('duration', 10))\n")
 rc, out = run(p, "-D duration=3")
-T.check("-D key=value: runs", rc == 0 and out:find("ran", 1, true) ~= nil, out)
+T.check("-D key=value: runs", rc == 0 and out:find("ran 3", 1, true) ~= nil, out)
+
+-- a -D key no part of the run read is an error naming the ones it read
+rc, out = run(p, "-D durration=1")
+T.check("misspelt -D key: exit 2", rc == 2, "exit " .. tostring(rc) .. "\n" .. out)
+T.check("misspelt -D key: named, with the parameters the run read",
+  out:find("-D durration=1: no part of the run read this parameter (the parameters it read: duration)", 1, true) ~= nil, out)
+
+-- the output folder exists before the script's first line
+p = script("writes_first.lua", "nms.write_json(nms.out_dir .. '/mine.json', {a = 1})\nprint('wrote')\n")
+rc, out = run(p)
+T.check("-o exists before the script runs", rc == 0 and out:find("wrote", 1, true) ~= nil, out)
+
+-- gains: a partial table starts from its base; out of range warns, strict errors
+p = script("gains_base.lua", [[
+local sim = nms.load("human")
+nms.muscles.attach(sim, { gains = { base = "seed_ref", G_SOL = 1.3 } })
+local g = nms.actuation.describe(sim:actuation()).gains
+local seed = nms.reflex.resolve((nms.muscles.gains("seed_ref")))
+print(("G_SOL=%g G_VAS=%s seed_VAS=%s"):format(g.G_SOL, tostring(g.G_VAS), tostring(seed.G_VAS)))
+local s2 = nms.load("human")
+nms.muscles.attach(s2, {})
+local d = nms.actuation.describe(s2:actuation()).gains
+local def = nms.reflex.resolve((nms.muscles.gains(nms.muscles.DEFAULT_GAINS)))
+print("default_same=" .. tostring(d.G_VAS == def.G_VAS and d.G_SOL == def.G_SOL))
+nms.muscles.attach(nms.load("human"), { gains = { G_SOL = 5 } })
+print("warned and ran")
+nms.muscles.attach(nms.load("human"), { gains = { G_SOL = 5 }, strict = true })
+]])
+rc, out = run(p)
+local g_sol, g_vas, s_vas = out:match("G_SOL=(%S+) G_VAS=(%S+) seed_VAS=(%S+)")
+T.check("gains {base = 'seed_ref', G_SOL = 1.3}: G_SOL overridden", g_sol == "1.3", out)
+T.check("... the rest from seed_ref", g_vas ~= nil and g_vas == s_vas, out)
+T.check("attach(sim, {}) uses nms.muscles.DEFAULT_GAINS", out:find("default_same=true", 1, true) ~= nil, out)
+T.check("a gain outside Table I's range warns with the range",
+  out:find("G_SOL = 5 (0.97..2.17) outside Table I's range", 1, true) ~= nil and out:find("warned and ran", 1, true) ~= nil, out)
+T.check("strict = true makes it an error naming the script line", rc ~= 0 and out:find("gains_base.lua:13:", 1, true) ~= nil, out)
 
 -- an output written before a crash stays intact
 p = script("crash_after_write.lua",
