@@ -44,6 +44,8 @@ static void find_home(char *home, size_t n) {
   snprintf(home, n, ".");
 }
 
+void nms_host_home(char *buf, size_t n) { find_home(buf, n); }
+
 static int traceback(lua_State *L) {
   const char *msg = lua_tostring(L, 1);
   if (!msg) {
@@ -138,6 +140,12 @@ lua_State *nms_host_new(const nms_host_opts *o) {
     lua_setfield(L, -2, o->param_key[i]);
   }
   lua_setfield(L, nms, "params");
+  lua_createtable(L, o->nargs, 0);
+  for (int i = 0; i < o->nargs; i++) {
+    lua_pushstring(L, o->args[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, nms, "args");
 
   open_module(L, nms, "core", nms_open_sim);
   open_module(L, nms, "json", nms_open_json);

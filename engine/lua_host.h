@@ -13,7 +13,13 @@ typedef struct nms_host_opts {
   int nparams;
   const char *param_key[64], *param_val[64];
   int interactive;
+  int nargs;            /* words after the command (nms regress PATH ...): nms.args */
+  const char *args[64];
 } nms_host_opts;
+
+/* The folder holding scripts/nms/init.lua ($NMS_HOME, the source tree or
+ * share/nms), into buf. */
+void nms_host_home(char *buf, size_t n);
 
 /* Creates the Lua state with `nms` loaded; NULL on failure (message printed). */
 lua_State *nms_host_new(const nms_host_opts *o);

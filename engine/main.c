@@ -1,5 +1,6 @@
 /* nms: the command line. */
 #include <lauxlib.h>
+#include <limits.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -9,10 +10,14 @@ static void usage(FILE *f) {
   fprintf(f,
           "usage: nms run SCRIPT.lua [-o DIR] [-D key=value ...]\n"
           "       nms -i [SCRIPT.lua] [-o DIR] [-D key=value ...]\n"
+          "       nms regress [--update] [PATH ...] [-o DIR] [-D workers=N]\n"
           "       nms --help | --version\n"
           "\n"
           "  run SCRIPT   run a scenario script; outputs go to DIR (default out/<scenario>/)\n"
           "  -i           interactive Lua prompt with the nms module loaded, after SCRIPT\n"
+          "  regress      run regression scenes (a scene file, a folder of them, or the\n"
+          "               project's scenes/regress/); print what moved; --update rewrites\n"
+          "               the expected values; exit 0 all pass, 1 a scene moved, 2 an error\n"
           "  -o DIR       output folder\n"
           "  -D key=value a parameter for the script, read as nms.params.key\n"
           "               (a number when it reads as one, else a string)\n"
@@ -46,6 +51,24 @@ int main(int argc, char **argv) {
         return 2;
       }
       o.script = argv[++i];
+    } else if (!strcmp(a, "regress") && !have_cmd) {
+      static char path[PATH_MAX + 32], home[PATH_MAX];
+      have_cmd = 1;
+      nms_host_home(home, sizeof home);
+      snprintf(path, sizeof path, "%s/scripts/regress.lua", home);
+      o.script = path;
+      /* the words after it (paths, --update) go to the script as nms.args */
+      for (i++; i < argc; i++) {
+        if (!strcmp(argv[i], "-o") || !strncmp(argv[i], "-D", 2)) {
+          i--;
+          break;
+        }
+        if (o.nargs >= 64) {
+          fprintf(stderr, "nms: regress: at most 64 paths\n");
+          return 2;
+        }
+        o.args[o.nargs++] = argv[i];
+      }
     } else if (!strcmp(a, "-i")) {
       have_cmd = 1;
       o.interactive = 1;

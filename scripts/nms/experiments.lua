@@ -423,7 +423,7 @@ end
 function E.status(r)
   if not r then return "no result" end
   if r.error and not r.sim_time_s then return "error: " .. tostring(r.error):match("^[^\n]*") end
-  if r.walked then return ("walked %.0f s"):format(r.sim_time_s or 0) end
+  if r.walked then return ("walked %g s"):format(tonumber(("%.3f"):format(r.sim_time_s or 0))) end
   return ("fell at %s s (%s)"):format(fmtnum(r.fall_time_s, 2), tostring(r.fall_reason or "?"))
 end
 
@@ -935,7 +935,8 @@ function E.regress_run(scene, out)
     local args = {}
     for _, k in ipairs(nms.sorted_keys(run)) do args[#args + 1] = ("-D %s=%s"):format(k, tostring(run[k])) end
     local bin = nms.params.nms_bin or (nms.home .. "/build/nms") -- the binary under test
-    local cmd = ("%s run %s -o %s %s > %s/log.txt 2>&1"):format(bin, nms.home .. "/" .. scene.script, out,
+    local script = scene.script_path or (scene.script:sub(1, 1) == "/" and scene.script) or (nms.home .. "/" .. scene.script)
+    local cmd = ("%s run %s -o %s %s > %s/log.txt 2>&1"):format(bin, shq(script), out,
       table.concat(args, " "), out)
     nms.mkdir(out)
     os.execute(cmd)
@@ -986,7 +987,7 @@ function E.regress_compare(scene, r)
   if ex.state_hash then
     local ok = r.state_hash == ex.state_hash
     add(ok, ("state_hash: %s -> %s%s"):format(ex.state_hash, tostring(r.state_hash),
-      ok and "" or ("  (new hash to paste: state_hash = \"%s\", or run scripts/regress_update.lua)"):format(tostring(r.state_hash))))
+      ok and "" or ("  (new hash to paste: state_hash = \"%s\", or run nms regress --update)"):format(tostring(r.state_hash))))
   end
   return out
 end
@@ -1031,9 +1032,10 @@ end
 function E.regress_scene_text(scene)
   local t = {}
   for _, k in ipairs({ "name", "description", "runner", "config", "script", "run", "expected" }) do t[k] = scene[k] end
-  return ("-- Regression scene %s (%s): run by tests/lua/test_regress.lua; every metric must stay in\n" ..
-    "-- its band {value, tol_rel} and the state hash must match. Re-measure after an intended change\n" ..
-    "-- of the science with: build/nms run scripts/regress_update.lua [-D only=%s]\n" ..
+  return ("-- Regression scene %s (%s): checked by nms regress (the project's scenes also by\n" ..
+    "-- tests/lua/test_regress.lua); every metric must stay in its band {value, tol_rel} and the state\n" ..
+    "-- hash must match. Re-measure after an intended change with: nms regress --update <this file>\n" ..
+    "-- (or build/nms run scripts/regress_update.lua [-D only=%s])\n" ..
     "-- (the format is described in scripts/nms/experiments.lua, section regression)\n" ..
     "return %s\n"):format(scene.name, scene.description or (by[scene.config or ""] and by[scene.config].text) or "",
     scene.name, E.to_lua(t))
