@@ -406,8 +406,25 @@ end
 -- M.cycle(s, stride, columns, n) -> {gait_cycle_pct = {...}, <column> = {...},
 --   columns = {"gait_cycle_pct", ...} (order), side, t_start_s, t_end_s, n}
 -- Point k (1..n) is at t_start + (k-1)/(n-1) * stride time, linear interpolation.
+-- n = "full": every recorded sample of the stride, unresampled (keeps the true
+-- peaks that a 101-point resampling can cut; gait_cycle_pct is then uneven).
 function M.cycle(s, stride, columns, n)
   local who = "gait.cycle"
+  if n == "full" then
+    local i0, i1 = resolve(s, stride, who)
+    local t = s.t_s
+    columns = columns or M.cycle_columns(s, stride.side)
+    local cyc = { side = stride.side, t_start_s = t[i0], t_end_s = t[i1], n = i1 - i0 + 1,
+      columns = { "gait_cycle_pct" }, gait_cycle_pct = {} }
+    for i = i0, i1 do cyc.gait_cycle_pct[#cyc.gait_cycle_pct + 1] = 100 * (t[i] - t[i0]) / (t[i1] - t[i0]) end
+    for _, name in ipairs(columns) do
+      local y, out = col(s, name, who), {}
+      for i = i0, i1 do out[#out + 1] = y[i] end
+      cyc[name] = out
+      cyc.columns[#cyc.columns + 1] = name
+    end
+    return cyc
+  end
   n = n or 101
   if n < 2 then error(who .. ": n must be >= 2", 2) end
   local i0, i1 = resolve(s, stride, who)

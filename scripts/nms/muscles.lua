@@ -77,6 +77,23 @@ function M.attach(sim, opts)
   if cfg.muscles == nil then cfg.muscles = {} end
   local strict = cfg.strict
   cfg.strict = nil
+  -- engagement predicates get the sim as a third argument, fn(side, muscle,
+  -- sim), and each muscle its own (the engine keeps one Lua predicate: a
+  -- dispatcher by muscle name)
+  if type(cfg.muscles) == "table" then
+    local mus, preds = {}, {}
+    local function dispatch(side, muscle) return preds[muscle](side, muscle, sim) end
+    for k, v in pairs(cfg.muscles) do
+      if type(v) == "table" and type(v.engage) == "function" then
+        local c = {}
+        for kk, vv in pairs(v) do c[kk] = vv end
+        preds[k], c.engage = v.engage, dispatch
+        v = c
+      end
+      mus[k] = v
+    end
+    cfg.muscles = mus
+  end
   if cfg.muscles ~= false then
     local ok, g, src = pcall(M.gains, cfg.gains)
     if not ok then error(g, 2) end
