@@ -523,10 +523,19 @@ static int slot_start(lua_State *L, par_job *job, par_slot *s, int fn, int items
   return 0;
 }
 
+/* opts.on_done(done, n); its errors are ignored (a progress line must not end a map) */
+static void report_done(lua_State *L, int ref, lua_Integer done, lua_Integer n) {
+  if (ref == LUA_NOREF) return;
+  lua_rawgeti(L, LUA_REGISTRYINDEX, ref);
+  lua_pushinteger(L, done);
+  lua_pushinteger(L, n);
+  if (lua_pcall(L, 2, 0, 0) != LUA_OK) lua_pop(L, 1);
+}
+
 static int par_map(lua_State *L) {
   luaL_checkany(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
-  int workers = cpu_count_raw(), inl = 0;
+  int workers = cpu_count_raw(), inl = 0, on_done = LUA_NOREF;
   double timeout_s = 0;
   if (!lua_isnoneornil(L, 3)) {
     luaL_checktype(L, 3, LUA_TTABLE);
@@ -543,6 +552,13 @@ static int par_map(lua_State *L) {
     lua_getfield(L, 3, "inline");
     inl = lua_toboolean(L, -1);
     lua_pop(L, 3);
+    /* on_done(done, n): called in the parent as results arrive (progress lines) */
+    if (lua_getfield(L, 3, "on_done") != LUA_TNIL) {
+      if (!lua_isfunction(L, -1)) return luaL_argerror(L, 3, "field 'on_done' must be a function(done, n)");
+      on_done = luaL_ref(L, LUA_REGISTRYINDEX);
+    } else {
+      lua_pop(L, 1);
+    }
   }
   lua_settop(L, 2);
   lua_Integer n = luaL_len(L, 2);
@@ -564,7 +580,9 @@ static int par_map(lua_State *L) {
       if (!lua_isnil(L, -1)) nfailed++;
       lua_seti(L, err, i);
       lua_seti(L, res, i);
+      report_done(L, on_done, i, n);
     }
+    luaL_unref(L, LUA_REGISTRYINDEX, on_done);
     lua_pushinteger(L, nfailed);
     return 3;
   }
@@ -645,8 +663,10 @@ static int par_map(lua_State *L) {
       if (!lua_isnil(L, -1)) nfailed++;
       lua_pop(L, 1);
       done++;
+      report_done(L, on_done, done, n);
     }
   }
+  luaL_unref(L, LUA_REGISTRYINDEX, on_done);
   lua_pushcfunction(L, job_cleanup);
   lua_pushvalue(L, 5);
   lua_call(L, 1, 0); /* free the slots now rather than at the next GC */

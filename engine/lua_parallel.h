@@ -12,7 +12,10 @@
  *                             no limit),
  *              inline = false (true: run fn in this process under pcall,
  *                              no fork, no isolation, no time limit; for
- *                              debugging only) }
+ *                              debugging only),
+ *              on_done = function(done, n) called in the parent each time
+ *                              an evaluation finishes (progress; errors in
+ *                              it are ignored) }
  *     Each evaluation runs in a child made by fork(), which copies the whole
  *     Lua state, so fn and its upvalues are available there. workers = 1
  *     still forks (one child at a time): isolation is the point.

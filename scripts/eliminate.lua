@@ -26,7 +26,7 @@ local SC = {
 }
 local list, errs = nms.parallel.map(function(sc)
   return E.run("ref", E.merge(o, { extra = sc.extra, out = root .. "/" .. sc.id, springs = "paper", filmstrip = false }))
-end, SC, { workers = o.workers, timeout_s = 60 + 20 * o.duration })
+end, SC, { workers = o.workers, timeout_s = 60 + 20 * o.duration, progress = "eliminate" })
 local KEEP = { "v_hat_mps", "stride_time_s", "duty_factor", "metabolic_w_per_kg", "ankle_e_pos_J", "ankle_e_neg_J",
   "ankle_e_tot_J", "ankle_p_max_W", "ankle_p_min_W", "ankle_ppa", "apo_onset_pct", "toe_off_pct", "ankle_double_hump" }
 local head = { "scenario", "walked", "fall_time_s", "n_steps" }

@@ -33,7 +33,7 @@ if springs.note then print("  note: " .. springs.note) end
 
 local list, errs = nms.parallel.map(function(c)
   return E.run(c.key, E.merge(o, { out = root .. "/" .. c.key, springs_table = springs }))
-end, E.CONFIGS, { workers = o.workers, timeout_s = 60 + 20 * o.duration })
+end, E.CONFIGS, { workers = o.workers, timeout_s = 60 + 20 * o.duration, progress = "paper: configurations" })
 local results = {}
 for i, c in ipairs(E.CONFIGS) do
   local r = list[i]

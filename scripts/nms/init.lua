@@ -212,7 +212,7 @@ nms.optimize = nms.optimize_lua
 nms.gait = nms.gait_lua
 nms.walker = nms.walker_lua
 nms.muscles = nms.muscles_lua
-for _, name in ipairs({ "cost", "rng", "serialize", "perturb", "export" }) do
+for _, name in ipairs({ "cost", "rng", "serialize", "perturb", "export", "progress" }) do
   local ok, mod = pcall(require, "nms." .. name)
   if ok then nms[name] = mod end
 end
