@@ -217,4 +217,10 @@ for _, name in ipairs({ "cost", "rng", "serialize", "perturb", "export", "progre
   if ok then nms[name] = mod end
 end
 
+-- help() and help(fn) from docs/API.md (the prompt's help; also in scripts)
+do
+  local ok, H = pcall(require, "nms.help")
+  if ok then _G.help = H.help end
+end
+
 return nms
