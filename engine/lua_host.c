@@ -154,6 +154,8 @@ lua_State *nms_host_new(const nms_host_opts *o) {
   open_module(L, nms, "render", nms_open_render);
   open_module(L, nms, "parallel", nms_open_parallel);
   open_module(L, nms, "actuation", nms_open_actuation);
+  lua_pushcfunction(L, nms_lua_complete);
+  lua_setfield(L, nms, "complete");
 
   /* the global `nms`, also what require("nms") returns */
   lua_pushvalue(L, nms);

@@ -4,6 +4,12 @@
 #define NMS_LUA_HOST_H
 
 #include <lua.h>
+#include <signal.h>
+#include <stddef.h>
+
+/* Set by Ctrl-C at the prompt (engine/repl.c); sim:run and sim:step check it
+ * between steps and stop with an error, leaving the sim intact. */
+extern volatile sig_atomic_t nms_interrupt_flag;
 
 struct nms_sim;
 
@@ -30,6 +36,8 @@ int nms_host_run(lua_State *L, const nms_host_opts *o);
 int nms_host_dostring(lua_State *L, const char *code, const char *name);
 /* The interactive prompt (engine/repl.c). */
 int nms_repl(lua_State *L);
+/* nms.complete(text) -> sorted list of the prompt's completions (engine/repl.c). */
+int nms_lua_complete(lua_State *L);
 
 /* Binding modules (each pushes one table, put at nms.<name>). */
 int nms_open_sim(lua_State *L);

@@ -343,6 +343,14 @@ static int run_callbacks(lua_State *L, lsim *s, int64_t step) {
   return 0;
 }
 
+/* Ctrl-C at the prompt: stop between two steps (the state stays consistent) */
+static void check_interrupt(lua_State *L, lsim *s) {
+  if (!nms_interrupt_flag) return;
+  nms_interrupt_flag = 0;
+  lua_sethook(L, NULL, 0, 0);
+  luaL_error(L, "interrupted (Ctrl-C) at t = %f s; the sim is as it was after that step", nms_sim_time(s->sim));
+}
+
 /* one step with callbacks and recording; returns 1 when the run has ended */
 static int step_once(lua_State *L, lsim *s) {
   const nms_state *st = nms_sim_state(s->sim);
@@ -356,8 +364,10 @@ static int step_once(lua_State *L, lsim *s) {
 static int l_step(lua_State *L) {
   lsim *s = check_lsim(L, 1);
   lua_Integer n = luaL_optinteger(L, 2, 1);
-  for (lua_Integer i = 0; i < n; i++)
+  for (lua_Integer i = 0; i < n; i++) {
+    check_interrupt(L, s);
     if (step_once(L, s)) break;
+  }
   lua_pushboolean(L, nms_sim_state(s->sim)->status == NMS_RUNNING);
   return 1;
 }
@@ -370,7 +380,9 @@ static int l_run(lua_State *L) {
   const nms_model *m = nms_sim_model(s->sim);
   int64_t target = nms_sim_state(s->sim)->step + (int64_t)llround(dur / m->dt);
   int r = 0;
-  while (nms_sim_state(s->sim)->step < target && !(r = step_once(L, s))) {
+  while (nms_sim_state(s->sim)->step < target) {
+    check_interrupt(L, s);
+    if ((r = step_once(L, s))) break;
   }
   lua_pushboolean(L, nms_sim_state(s->sim)->status == NMS_RUNNING);
   return 1;
