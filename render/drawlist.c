@@ -408,6 +408,43 @@ static void build_pushes(builder *b, const nmv_figure *f) {
   }
 }
 
+/* the key: muscle activation 0 / 0.5 / 1 swatches (when muscles are drawn),
+ * GRF, and the push colour when a push acts */
+static void build_legend(builder *b, const nmv_figure *f) {
+  const nmv_rect *r = &b->t.rect;
+  float size = (float)floor(r->h / 40.0 + 0.5), ink[4], c[4];
+  if (size < 9) size = 9;
+  set_rgb(ink, 0.10f, 0.10f, 0.12f);
+  float x = (float)r->x + 8.0f, y = (float)(r->y + r->h) - 8.0f, w = 2.2f * size;
+  char s[NMV_TEXT_LEN];
+  if (b->v->draw_muscles && f->nmuscles > 0) {
+    text_px(b, "muscle activation", x, y, size, NMV_ALIGN_LEFT, ink);
+    float xx = x + 10.5f * size;
+    for (int k = 0; k <= 2; k++) {
+      nmv_activation_color(0.5 * k, c);
+      float a[2] = {xx, y - 0.35f * size}, e[2] = {xx + w, y - 0.35f * size};
+      line_px(b, NMV_TAG_TEXT, -1, c, 0.5f * size, a, e);
+      snprintf(s, sizeof s, "%g", 0.5 * k);
+      text_px(b, s, xx + w + 0.3f * size, y, size, NMV_ALIGN_LEFT, ink);
+      xx += w + 2.6f * size;
+    }
+    y -= 1.4f * size;
+  }
+  if (f->npushes > 0) {
+    set_rgb(c, 0.80f, 0.10f, 0.65f);
+    float a[2] = {x, y - 0.35f * size}, e[2] = {x + w, y - 0.35f * size};
+    line_px(b, NMV_TAG_TEXT, -1, c, 0.3f * size, a, e);
+    text_px(b, "push (1 m per 2000 N)", x + w + 0.4f * size, y, size, NMV_ALIGN_LEFT, ink);
+    y -= 1.4f * size;
+  }
+  if (b->v->draw_grf && f->ncontacts > 0) {
+    set_rgb(c, 0.10f, 0.55f, 0.20f);
+    float a[2] = {x, y - 0.35f * size}, e[2] = {x + w, y - 0.35f * size};
+    line_px(b, NMV_TAG_TEXT, -1, c, 0.3f * size, a, e);
+    text_px(b, "ground force (1 m per 1000 N)", x + w + 0.4f * size, y, size, NMV_ALIGN_LEFT, ink);
+  }
+}
+
 static void build_text(builder *b, const nmv_figure *f) {
   const nmv_rect *r = &b->t.rect;
   float ink[4], size = (float)floor(r->h / 30.0 + 0.5);
@@ -452,6 +489,7 @@ int nmv_build(nmv_drawlist *dl, const nmv_figure *fig, const nmv_view *view) {
   if (view->draw_muscles) build_muscles(&b, fig);
   if (view->draw_grf) build_grf(&b, fig);
   build_pushes(&b, fig);
+  if (view->draw_legend) build_legend(&b, fig);
   if (view->draw_text) build_text(&b, fig);
   return dl->overflow > before ? -1 : 0;
 }

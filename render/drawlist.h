@@ -81,6 +81,7 @@ typedef struct nmv_view {
   int draw_muscles;      /* muscles and springs */
   int draw_grf;          /* contacts and force arrows */
   int draw_text;         /* NMV_TEXT_* bits: title, clock, belt speed */
+  int draw_legend;       /* a key to the colours (muscle activation, push), bottom left; default off */
   float alpha;           /* multiplies every colour's alpha (filmstrip ghosts) */
   float tint;            /* 0..1, mixes segment colours toward white (ghosts) */
 } nmv_view;

@@ -291,7 +291,7 @@ typedef struct opts {
   double center[2], scale;
   const char *title, *font, *mode;
   double spread;
-  int muscles, grf;
+  int muscles, grf, legend;
 } opts;
 
 static void read_opts(lua_State *L, int idx, opts *o, int w, int h) {
@@ -323,6 +323,8 @@ static void read_opts(lua_State *L, int idx, opts *o, int w, int h) {
   o->spread = opt_num(L, t, "spread", 0.0, "opts");
   o->muscles = opt_int(L, t, "muscles", 0, "opts");
   o->grf = opt_int(L, t, "grf", 0, "opts");
+  if (lua_getfield(L, t, "legend") != LUA_TNIL) o->legend = lua_toboolean(L, -1);
+  lua_pop(L, 1);
 }
 
 /* the view of one figure through the options' camera */
@@ -333,6 +335,7 @@ static nmv_view make_view(const opts *o, const nmv_figure *f) {
   if (!o->follow) v.camera.center[0] = 0.0;
   if (o->has_center) v.camera.center[0] = o->center[0], v.camera.center[1] = o->center[1];
   if (o->has_scale) v.camera.m_per_height = o->scale;
+  v.draw_legend = o->legend;
   return v;
 }
 
@@ -505,16 +508,48 @@ static int l_filmstrip(lua_State *L) {
 
   double lo[2], hi[2];
   bbox(figs, n, side ? 0.0 : o.spread, lo, hi);
+  /* side by side: a title band across the top (the title no longer runs into
+   * the first panel's clock), and a scale at which every panel holds its
+   * whole figure (swing legs included) around the figure's own centre */
+  int band = 0;
+  double side_mh = 0;
+  if (side) {
+    static nmv_figure title_fig; /* text only */
+    if (figs[0].title[0]) {
+      band = o.h / 14 > 18 ? o.h / 14 : 18;
+      nmv_figure_clear(&title_fig);
+      nmv_figure_set_title(&title_fig, figs[0].title);
+      nmv_view tv = make_view(&o, &title_fig);
+      tv.rect = (nmv_rect){0, 0, o.w, band};
+      tv.draw_ground = 0;
+      tv.draw_text = NMV_TEXT_TITLE;
+      if (nmv_build(&st->dl, &title_fig, &tv)) fprintf(stderr, "nms: render: filmstrip draw list full\n");
+    }
+    double wmax = 0;
+    for (int i = 0; i < n; i++) {
+      double flo[2], fhi[2];
+      bbox(&figs[i], 1, 0.0, flo, fhi);
+      if (fhi[0] - flo[0] > wmax) wmax = fhi[0] - flo[0];
+    }
+    double pw = (double)o.w / n, ph = (double)(o.h - band);
+    double mh = (hi[1] - lo[1]) * 1.15 + 0.1, mw = (wmax * 1.15 + 0.1) * ph / pw;
+    side_mh = mh > mw ? mh : mw;
+  }
   for (int i = 0; i < n; i++) {
     nmv_view v = make_view(&o, &figs[i]);
     v.draw_muscles = o.muscles, v.draw_grf = o.grf;
     if (side) {
-      /* panel i: its own camera x (following the figure), shared height */
+      /* panel i: its own camera x (the figure's centre), shared scale */
       int x0 = (int)((long)o.w * i / n), x1 = (int)((long)o.w * (i + 1) / n);
-      v.rect = (nmv_rect){x0, 0, x1 - x0, o.h};
-      if (!o.has_scale) v.camera.m_per_height = (hi[1] - lo[1]) * 1.15 + 0.1;
-      if (!o.has_center) v.camera.center[1] = 0.5 * (lo[1] + hi[1]);
-      v.draw_text = i == 0 ? NMV_TEXT_TITLE | NMV_TEXT_CLOCK : NMV_TEXT_CLOCK;
+      v.rect = (nmv_rect){x0, band, x1 - x0, o.h - band};
+      if (!o.has_scale) v.camera.m_per_height = side_mh;
+      if (!o.has_center) {
+        double flo[2], fhi[2];
+        bbox(&figs[i], 1, 0.0, flo, fhi);
+        v.camera.center[0] = 0.5 * (flo[0] + fhi[0]);
+        v.camera.center[1] = 0.5 * (lo[1] + hi[1]);
+      }
+      v.draw_text = NMV_TEXT_CLOCK;
     } else {
       /* one view over all figures; earlier ones paler, ground and text once */
       if (!o.has_scale) {

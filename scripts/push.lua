@@ -101,7 +101,7 @@ if frames and nms.render_lua then
     sim:run(width / 2)
     local fig = sim:figure()
     fig.title = ("NMS-ref, %s push %.0f N"):format(d, br[d].lo)
-    nms.render.figure_png(fig, nms.out_dir .. "/push_" .. d .. ".png", { width = 480, height = 360 })
+    nms.render.figure_png(fig, nms.out_dir .. "/push_" .. d .. ".png", { width = 480, height = 360, legend = true })
   end
 end
 nms.write_json(nms.out_dir .. "/summary.json", out)

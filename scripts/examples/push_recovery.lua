@@ -9,7 +9,7 @@ sim:record({ every = 8 })
 -- a half-sine pulse on the HAT's centre of mass, world frame
 sim:push({ segment = "hat", force = { force, 0 }, start = at, duration = width, profile = "half_sine" })
 sim:run(at + width / 2)
-nms.render.snapshot(sim, nms.out_dir .. "/push.png", { width = 480, height = 360 })
+nms.render.snapshot(sim, nms.out_dir .. "/push.png", { width = 480, height = 360, legend = true })
 sim:run(width / 2 + after)
 local st, why, t = sim:status()
 local ix = nms.perturb.impulse(sim:series())

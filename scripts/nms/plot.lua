@@ -87,6 +87,28 @@ function P.read_csv(path)
   return csv
 end
 
+-- a CSV path, or a table of columns ({name = {values}}: sim:series(), a
+-- gait.cycle table) read as one
+local function as_csv(src)
+  if type(src) ~= "table" then return P.read_csv(src) end
+  local names = src.columns or nms.sorted_keys(src)
+  local csv = { path = "table", rows = {}, index = {}, header = {} }
+  for _, nm in ipairs(names) do
+    if type(src[nm]) == "table" then
+      csv.header[#csv.header + 1] = nm
+      csv.index[nm] = #csv.header
+    end
+  end
+  local n = #csv.header > 0 and #src[csv.header[1]] or 0
+  for i = 1, n do
+    local row = {}
+    for c, nm in ipairs(csv.header) do row[c] = src[nm][i] end
+    csv.rows[i] = row
+  end
+  return csv
+end
+P.as_csv = as_csv
+
 local function column(csv, name, level)
   local i = csv.index[name]
   if not i then
@@ -125,6 +147,16 @@ local function num(v)
 end
 
 -- writes columns (lists of equal length) as a whitespace table
+-- vertical marker lines (e.g. where a push acts) at x values, with a label
+local function markers(j, m, label)
+  if m == nil then return end
+  if type(m) ~= "table" then m = { m } end
+  for _, x in ipairs(m) do
+    j.add(("set arrow from %s, graph 0 to %s, graph 1 nohead lw 2 dt 2 lc rgb '#cc1aa6' front"):format(num(x), num(x)))
+    j.add(("set label %s at %s, graph 0.95 offset 0.5,0 tc rgb '#cc1aa6' front"):format(gq(label or "push"), num(x)))
+  end
+end
+
 local function write_dat(path, cols)
   local f = assert(io.open(path, "w"))
   for i = 1, #cols[1] do
@@ -219,7 +251,7 @@ local panels = {
 
 function P.gait_cycle(opts)
   local what = "plot.gait_cycle"
-  local csv = P.read_csv(need(opts, "csv", what))
+  local csv = as_csv(need(opts, "csv", what))
   local out = need(opts, "out", what)
   local cols = need(opts, "columns", what)
   local xname = opts.x or (csv.index.gait_cycle_pct and "gait_cycle_pct") or "cycle_pct"
@@ -245,6 +277,17 @@ function P.gait_cycle(opts)
   for _, p in ipairs(shown) do
     local y = column(csv, cols[p.key])
     if opts.geyer and p.key ~= "ankle_power" then y = P.to_clinical(p.key, y) end
+    -- the power band is in W/kg: a column in W is divided by the body mass,
+    -- never drawn in W against it
+    if p.key == "ankle_power" and cols[p.key]:find("_W$") then
+      if not opts.mass then
+        error(("%s: columns.ankle_power '%s' is in W and the panel (and its human band) in W/kg: give mass = kg"
+          .. " (sim:model().mass)"):format(what, cols[p.key]), 2)
+      end
+      local w = {}
+      for i = 1, #y do w[i] = y[i] / opts.mass end
+      y = w
+    end
     local sim = j.dat({ x, y })
     local items = {}
     local r = ref and ref[p.key]
@@ -258,6 +301,8 @@ function P.gait_cycle(opts)
     end
     items[#items + 1] = ("%s using 1:2 with lines lw 2.5 lc rgb '#c0392b' title %s"):format(gq(sim), gq(opts.label or "simulation"))
     j.add("set ylabel " .. gq(p.ylabel))
+    j.add("unset arrow; unset label")
+    markers(j, opts.marker, opts.marker_label)
     j.add("plot " .. table.concat(items, ", "))
   end
   j.add("unset multiplot")
@@ -294,7 +339,7 @@ end
 
 function P.lines(opts)
   local what = "plot.lines"
-  local csv = P.read_csv(need(opts, "csv", what))
+  local csv = as_csv(need(opts, "csv", what))
   local out = need(opts, "out", what)
   local ys = need(opts, "y", what)
   if type(ys) == "string" then ys = { ys } end
@@ -305,6 +350,7 @@ function P.lines(opts)
   j.add("set xlabel " .. gq(opts.xlabel or opts.x))
   if opts.ylabel then j.add("set ylabel " .. gq(opts.ylabel)) end
   if opts.logy then j.add("set logscale y") end
+  markers(j, opts.marker, opts.marker_label)
   local cols, items = { x }, {}
   for i, name in ipairs(ys) do cols[i + 1] = column(csv, name) end
   local d = j.dat(cols)

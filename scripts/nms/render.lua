@@ -50,7 +50,7 @@ function M.record(sim, opts)
   local ropts = {
     width = opts.width or 640, height = opts.height or 480,
     follow = opts.follow ~= false, scale = opts.scale, center = opts.center,
-    title = opts.title,
+    title = opts.title, legend = opts.legend,
   }
   local function shoot(s)
     local fig = s:figure()
