@@ -1,0 +1,58 @@
+-- The studies of issue 15 as the short scripts in scripts/examples/ (and
+-- scripts/push.lua), run through the real binary with a few simulated
+-- seconds each; each check reads what the script printed or wrote.
+local T = require("nms.test")
+local _, exe = T.sh("readlink /proc/$PPID/exe")
+local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local out = nms.out_dir
+nms.mkdir(out)
+local function run(script, args, name)
+  return T.sh(("%s run %s/%s -o %s/%s %s"):format(bin, nms.home, script, out, name, args or ""))
+end
+
+-- push recovery: one push, and the threshold search (coarse here)
+local rc, o = run("scripts/examples/push_recovery.lua", "-D at=1.5 -D after=1.5 -D force=-300", "push_recovery")
+T.check("push_recovery: a 300 N backward push at 1.5 s is recovered", rc == 0 and o:find("impulse -19.1 N s): recovered", 1, true), o)
+rc, o = run("scripts/push.lua", "-D at=2 -D hold=1.5 -D tol=400 -D frames=0", "push")
+local okj, s = pcall(nms.read_json, out .. "/push/summary.json")
+T.check("push.lua: brackets forward and backward thresholds", rc == 0 and okj and s.forward.survived_N < s.forward.fell_N
+  and s.backward.survived_N < s.backward.fell_N and s.evaluations == 8, o)
+if okj then T.check("push.lua: NMS-ref takes a larger push backward than forward", s.backward.survived_N > s.forward.survived_N) end
+
+-- terrain: falls judged against the local ground
+rc, o = run("scripts/examples/terrain.lua", "-D terrain=downhill -D duration=4", "downhill")
+T.check("terrain downhill: walks onto a 5 % slope", rc == 0 and o:find("downhill: walked", 1, true), o)
+rc, o = run("scripts/examples/terrain.lua", "-D terrain=uphill -D duration=6", "uphill")
+T.check("terrain uphill: falls, the reason against the local ground", rc == 0
+  and o:find("uphill: fell at 5.19 s: centre of mass below 0.50 m above the ground", 1, true), o)
+rc, o = run("scripts/examples/terrain.lua", "-D terrain=step_up -D duration=4", "step_up")
+T.check("terrain step_up: walks up a 2 cm step", rc == 0 and o:find("step_up: walked", 1, true), o)
+
+-- a SOL spring with its own rule that sees the sim; the full-resolution cycle keeps the peak
+rc, o = run("scripts/examples/sol_spring_predicate.lua", "-D duration=7.5", "sol")
+local full, c101, metric = o:match("full%-resolution cycle: (%d+) W, of the 101%-point cycle (%d+) W %(the metric: (%d+) W%)")
+T.check("sol_spring_predicate: walks with the custom rule", rc == 0 and o:find("custom rule: walked", 1, true), o)
+T.check("... the full-resolution cycle's peak is the metric's", full ~= nil and full == metric, o)
+
+-- gain study: partial tables over a base, in parallel
+rc, o = run("scripts/examples/gain_study.lua", "-D duration=2 -D factors=0.95,1.05", "gains")
+T.check("gain_study: one row per factor", rc == 0 and o:find("| 0.95 | 1.051 | walked", 1, true) and o:find("| 1.05 | 1.162 | walked", 1, true), o)
+
+-- plots in the reference units, with the push marked
+rc, o = run("scripts/examples/plots.lua", "-D duration=5.6", "plots")
+local function exists(p) local f = io.open(p); if f then f:close() end; return f ~= nil end
+T.check("plots: cycle, speed and frame written", rc == 0 and exists(out .. "/plots/cycle.png") and exists(out .. "/plots/speed.png")
+  and exists(out .. "/plots/frame.png"), o)
+
+-- export
+rc, o = run("scripts/examples/export_opensim.lua", "-D duration=0.5", "export")
+T.check("export_opensim: four files, read back", rc == 0 and o:find("501 rows x 10 columns, inDegrees=yes", 1, true), o)
+
+-- the user's own regression scene
+rc, o = T.sh(("%s regress %s/scripts/examples/regress_scenes -o %s/regress"):format(bin, nms.home, out))
+T.check("regress_scenes: the example scene holds (exit 0)", rc == 0 and o:find("ok    short_walk", 1, true), o)
+
+-- the prompt
+rc, o = T.sh(("printf 'help(sim.push)\\nsim:run(0.2)\\nprint((\"t=%%%%.3f\"):format(sim:time()))\\n' | %s -i %s/scripts/examples/interactive.lua"):format(bin, nms.home))
+T.check("interactive: help and a run at the prompt", rc == 0 and o:find("`sim:push{", 1, true) and o:find("t=0.200", 1, true), o)
+T.finish()
