@@ -209,11 +209,25 @@ static void read_segments(lua_State *L, int sidx, nms_model *m) {
   lua_pop(L, 1);
 }
 
+/* "a, b, c": the segment names (kind 0) or the point names of segment seg (kind 1) */
+static const char *name_list(const nms_model *m, int kind, int seg, char *buf, size_t n) {
+  size_t len = 0;
+  buf[0] = 0;
+  int cnt = kind ? m->seg[seg].npoints : m->nseg;
+  for (int i = 0; i < cnt && len + 2 < n; i++) {
+    int w = snprintf(buf + len, n - len, "%s%s", i ? ", " : "", kind ? m->seg[seg].points[i].name : m->seg[i].name);
+    if (w < 0) break;
+    len += (size_t)w;
+  }
+  return buf;
+}
+
 static int seg_ref(lua_State *L, const nms_model *m, int tidx, const char *key, const char *path) {
   const char *name = nms_field_string(L, tidx, key, path, NULL);
   if (!name) nms_scene_error(L, path, "missing (a segment name)");
   int s = nms_model_find_segment(m, name);
-  if (s < 0) nms_scene_error(L, path, "unknown segment '%s'", name);
+  char names[512];
+  if (s < 0) nms_scene_error(L, path, "unknown segment '%s' (segments: %s)", name, name_list(m, 0, 0, names, sizeof names));
   return s;
 }
 
@@ -222,7 +236,10 @@ static int point_ref(lua_State *L, const nms_model *m, int seg, int tidx, const 
   const char *name = nms_field_string(L, tidx, key, path, NULL);
   if (!name) nms_scene_error(L, path, "missing (a point name of segment '%s')", m->seg[seg].name);
   int p = nms_model_find_point(m, seg, name);
-  if (p < 0) nms_scene_error(L, path, "segment '%s' has no point '%s'", m->seg[seg].name, name);
+  char names[512];
+  if (p < 0)
+    nms_scene_error(L, path, "segment '%s' has no point '%s' (points: %s)", m->seg[seg].name, name,
+                    name_list(m, 1, seg, names, sizeof names));
   return p;
 }
 
@@ -463,7 +480,9 @@ static void read_limits_fall(lua_State *L, int sidx, nms_model *m) {
     const char *hat = nms_field_string(L, t, "trunk", "fall.trunk", NULL);
     if (hat) {
       m->fall.hat_segment = nms_model_find_segment(m, hat);
-      if (m->fall.hat_segment < 0) nms_scene_error(L, "fall.trunk", "unknown segment '%s'", hat);
+      char names[512];
+      if (m->fall.hat_segment < 0)
+        nms_scene_error(L, "fall.trunk", "unknown segment '%s' (segments: %s)", hat, name_list(m, 0, 0, names, sizeof names));
     }
     lua_pop(L, 1);
   }

@@ -7,6 +7,7 @@ local _, exe = T.sh("readlink /proc/$PPID/exe")
 local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
 local dir = nms.out_dir .. "/scenes"
 nms.mkdir(dir)
+os.remove(dir .. "/broken.lua") -- left by an earlier version of this test
 local src = assert(io.open(nms.home .. "/scripts/examples/regress_scenes/short_walk.lua")):read("a")
 src = src:gsub('script = "%.%./regress_short_walk%.lua"', ('script = %q'):format(nms.home .. "/scripts/examples/regress_short_walk.lua"))
 local scene = dir .. "/short_walk.lua"
@@ -37,7 +38,7 @@ rc, out = regress(nms.out_dir .. "/nope.lua")
 T.check("a missing path: exit 2, named", rc == 2 and out:find("nope.lua: no such scene file or folder", 1, true) ~= nil, out)
 rc, out = regress("--frobnicate")
 T.check("an unknown option: exit 2", rc == 2 and out:find("unknown option '--frobnicate'", 1, true) ~= nil, out)
-nms.write_file(dir .. "/broken.lua", "return {")
-rc, out = regress(dir .. "/broken.lua")
+nms.write_file(nms.out_dir .. "/broken.lua", "return {")
+rc, out = regress(nms.out_dir .. "/broken.lua")
 T.check("a scene that does not load: exit 2", rc == 2 and out:find("ERROR broken: does not load", 1, true) ~= nil, out)
 T.finish()
