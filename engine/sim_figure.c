@@ -140,7 +140,8 @@ int nms_sim_fill_figure(const nms_sim *s, nmv_figure *f) {
   if (hip >= 0) height += m->seg[m->joint[hip].b].length;
   if (knee >= 0) height += m->seg[m->joint[knee].a].length;
   f->camera.center[0] = k->seg_pos[h][0];
-  f->camera.center[1] = 0.5 * height;
+  /* on slopes and steps the camera rides the ground under the trunk (0 on flat ground) */
+  f->camera.center[1] = nms_sim_ground_height(s, k->seg_pos[h][0]) + 0.5 * height;
   f->camera.m_per_height = 1.3 * height;
   return 0;
 }

@@ -206,7 +206,12 @@ static void build_ground(builder *b, const nmv_figure *f) {
     float a[2], c[2], ab[2], cb[2];
     px(b, g[i][0], g[i][1], a);
     px(b, g[i + 1][0], g[i + 1][1], c);
-    ab[0] = a[0], ab[1] = bottom, cb[0] = c[0], cb[1] = bottom;
+    /* down to below the view AND below both ends: a slope that leaves the
+     * view downwards must not fill the sky above it */
+    float bot = bottom > a[1] ? bottom : a[1];
+    if (c[1] > bot) bot = c[1];
+    ab[0] = a[0], ab[1] = bot + 1, cb[0] = c[0], cb[1] = bot + 1;
+    if (bot == bottom) ab[1] = cb[1] = bottom; /* the view's bottom, as before */
     tri_px(b, NMV_TAG_GROUND, i, fill, a, c, cb);
     tri_px(b, NMV_TAG_GROUND, i, fill, a, cb, ab);
   }
