@@ -69,7 +69,9 @@ end
 local runs = {}
 for _, c in ipairs(E.CONFIGS) do
   local r = results[c.key]
-  local cyc = r.has_metrics and E.read_cycle(root .. "/" .. c.key) or nil
+  -- the full-resolution cycle (true peaks; cycle.csv is the 101-point table)
+  local full = E.file_exists(root .. "/" .. c.key .. "/cycle_full.csv") and "cycle_full.csv" or nil
+  local cyc = r.has_metrics and E.read_cycle(root .. "/" .. c.key, full) or nil
   if cyc then
     runs[#runs + 1] = { key = c.key, label = c.name .. (r.walked and "" or " (fell)"), cycle = cyc,
       fl = E.file_exists(root .. "/" .. c.key .. "/force_length.csv") and E.read_cycle(root .. "/" .. c.key, "force_length.csv") or nil,

@@ -70,6 +70,8 @@ function W.run(opts)
     extra.analysed_stride = { t_start_s = stride.t_start_s, t_end_s = stride.t_end_s, side = stride.side }
     local cyc = nms.gait_lua.cycle(series, stride)
     nms.gait_lua.write_cycle_csv(dir .. "/cycle.csv", cyc)
+    -- every recorded sample of the stride: what plots draw, so peaks are the true ones
+    nms.gait_lua.write_cycle_csv(dir .. "/cycle_full.csv", nms.gait_lua.cycle(series, stride, nil, "full"))
   else
     extra.analysed_stride = nms.json.null
     extra.metrics_error = why
