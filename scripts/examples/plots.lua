@@ -15,8 +15,13 @@ nms.render.snapshot(sim, nms.out_dir .. "/frame.png", { width = 640, height = 48
 sim:run(nms.param("duration", 6) - sim:time())
 local s = sim:series()
 -- the left stride that contains the push
-local stride = nms.gait.stride(s, { side = "l", t_start = at - 1.2 })
-while stride and stride.t_end_s < at do stride = nms.gait.stride(s, { side = "l", t_start = stride.t_end_s }) end
+local function stride_from(t)
+  local ok, st = pcall(nms.gait.stride, s, { side = "l", t_start = t })
+  return ok and st or nil
+end
+local stride = stride_from(at - 1.2)
+while stride and stride.t_end_s < at do stride = stride_from(stride.t_end_s) end
+if not stride then print("no complete left stride contains the push (run longer: -D duration=)") end
 local files = {}
 if stride then
   local cyc = nms.gait.cycle(s, stride, nil, "full")
