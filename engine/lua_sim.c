@@ -457,7 +457,17 @@ static int l_point(lua_State *L) {
   const nms_model *m = nms_sim_model(s->sim);
   int i = find_segment(L, m, 2);
   int p = nms_model_find_point(m, i, luaL_checkstring(L, 3));
-  if (p < 0) return luaL_error(L, "segment '%s' has no point '%s'", m->seg[i].name, lua_tostring(L, 3));
+  if (p < 0) {
+    luaL_Buffer b;
+    luaL_buffinit(L, &b);
+    for (int k = 0; k < m->seg[i].npoints; k++) {
+      if (k) luaL_addstring(&b, ", ");
+      luaL_addstring(&b, m->seg[i].points[k].name);
+    }
+    luaL_pushresult(&b);
+    return luaL_error(L, "segment '%s' has no point '%s' (points: %s)", m->seg[i].name, lua_tostring(L, 3),
+                      lua_tostring(L, -1));
+  }
   double pos[2], vel[2];
   nms_sim_point(s->sim, i, m->seg[i].points[p].p, pos, vel);
   lua_pushnumber(L, pos[0]);

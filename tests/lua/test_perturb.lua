@@ -155,6 +155,10 @@ do
   sim:step(10)
   ok, err = pcall(sim.push, sim, { segment = "hat", start = 0 })
   T.check("a start in the past is an error", not ok and tostring(err):find("in the past", 1, true), tostring(err))
+  ok, err = pcall(sim.point, sim, "foot_l", "toe")
+  T.check("sim:point: unknown point lists the points", not ok and tostring(err):find("(points: ankle, ball, heel)", 1, true), tostring(err))
+  ok, err = pcall(nms.load, "human", { fall = { trunk = "torso" } })
+  T.check("scene: an unknown segment lists the segments", not ok and tostring(err):find("fall.trunk: unknown segment 'torso' (segments: hat,", 1, true), tostring(err))
   ok, err = pcall(sim.segment, sim, "torso")
   T.check("sim:segment: unknown segment lists the segments", not ok and tostring(err):find("segments: hat", 1, true), tostring(err))
 end
