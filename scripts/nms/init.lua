@@ -24,8 +24,34 @@ do
   local given, asked = nms.params or {}, {}
   nms._params_given, nms._params_asked = given, asked
   nms.PARAMS_ALWAYS_READ = { nms_bin = true, seed = true }
+  -- edit distance (insertions, deletions, substitutions), for "did you mean"
+  local function distance(a, b)
+    local prev = {}
+    for j = 0, #b do prev[j] = j end
+    for i = 1, #a do
+      local cur = { [0] = i }
+      for j = 1, #b do
+        local c = a:sub(i, i) == b:sub(j, j) and 0 or 1
+        cur[j] = math.min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + c)
+      end
+      prev = cur
+    end
+    return prev[#b]
+  end
   nms.params = setmetatable({}, {
-    __index = function(_, k) asked[k] = true; return given[k] end,
+    __index = function(_, k)
+      asked[k] = true
+      -- asked for a name not given while a given, unread key is one or two
+      -- edits away: a misspelling, said now rather than after the run
+      if given[k] == nil and type(k) == "string" and #k > 3 then
+        for g in pairs(given) do
+          if type(g) == "string" and not asked[g] and not nms.PARAMS_ALWAYS_READ[g] and distance(g, k) <= 2 then
+            error(("-D %s=%s: not a parameter of this run; did you mean -D %s=?"):format(g, tostring(given[g]), k), 0)
+          end
+        end
+      end
+      return given[k]
+    end,
     __newindex = function(_, k, v) given[k] = v end,
     __pairs = function()
       for k in pairs(given) do asked[k] = true end

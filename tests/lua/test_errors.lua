@@ -67,11 +67,15 @@ p = script("reads.lua", "print('ran ' .. nms.param('duration', 10))\n")
 rc, out = run(p, "-D duration=3")
 T.check("-D key=value: runs", rc == 0 and out:find("ran 3", 1, true) ~= nil, out)
 
--- a -D key no part of the run read is an error naming the ones it read
+-- a misspelt -D key is an error as soon as the run asks for the name it resembles
 rc, out = run(p, "-D durration=1")
-T.check("misspelt -D key: exit 2", rc == 2, "exit " .. tostring(rc) .. "\n" .. out)
-T.check("misspelt -D key: named, with the parameters the run read",
-  out:find("-D durration=1: no part of the run read this parameter (the parameters it read: duration)", 1, true) ~= nil, out)
+T.check("misspelt -D key: an error before the script goes on", rc ~= 0 and not out:find("ran", 1, true), "exit " .. tostring(rc) .. "\n" .. out)
+T.check("misspelt -D key: did you mean", out:find("-D durration=1: not a parameter of this run; did you mean -D duration=?", 1, true) ~= nil, out)
+-- a -D key no part of the run read is an error at the end naming the ones it read
+rc, out = run(p, "-D colour=red")
+T.check("unread -D key: exit 2", rc == 2, "exit " .. tostring(rc) .. "\n" .. out)
+T.check("unread -D key: named, with the parameters the run read",
+  out:find("-D colour=red: no part of the run read this parameter (the parameters it read: duration)", 1, true) ~= nil, out)
 
 -- the output folder exists before the script's first line
 p = script("writes_first.lua", "nms.write_json(nms.out_dir .. '/mine.json', {a = 1})\nprint('wrote')\n")
