@@ -36,7 +36,11 @@ T.check("... the full-resolution cycle's peak is the metric's", full ~= nil and 
 
 -- gain study: partial tables over a base, in parallel
 rc, o = run("scripts/examples/gain_study.lua", "-D duration=2 -D factors=0.95,1.05", "gains")
-T.check("gain_study: one row per factor", rc == 0 and o:find("| 0.95 | 1.051 | walked", 1, true) and o:find("| 1.05 | 1.162 | walked", 1, true), o)
+local G0 = nms.reflex.resolve((nms.muscles.gains(nms.muscles.DEFAULT_GAINS))).G_SOL
+T.check("gain_study: one row per factor, G_SOL scaled from the default set", rc == 0
+  and o:find(("| 0.95 | %.3f | "):format(0.95 * G0), 1, true) and o:find(("| 1.05 | %.3f | "):format(1.05 * G0), 1, true), o)
+T.check("gain_study: with nms_ref_robust both walk 2 s", nms.muscles.DEFAULT_GAINS ~= "nms_ref_robust"
+  or (o:find("| 0.95 | 1.051 | walked", 1, true) and o:find("| 1.05 | 1.162 | walked", 1, true)), o)
 
 -- plots in the reference units, with the push marked
 rc, o = run("scripts/examples/plots.lua", "-D duration=5.6", "plots")
