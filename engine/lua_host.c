@@ -57,6 +57,8 @@ static void push_where(lua_State *L) {
   lua_pushliteral(L, "");
 }
 
+void nms_host_home(char *buf, size_t n) { find_home(buf, n); }
+
 static int traceback(lua_State *L) {
   const char *msg = lua_tostring(L, 1);
   if (!msg) {
@@ -176,6 +178,12 @@ lua_State *nms_host_new(const nms_host_opts *o) {
     lua_setfield(L, -2, o->param_key[i]);
   }
   lua_setfield(L, nms, "params");
+  lua_createtable(L, o->nargs, 0);
+  for (int i = 0; i < o->nargs; i++) {
+    lua_pushstring(L, o->args[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, nms, "args");
 
   open_module(L, nms, "core", nms_open_sim);
   open_module(L, nms, "json", nms_open_json);
@@ -185,6 +193,8 @@ lua_State *nms_host_new(const nms_host_opts *o) {
   open_module(L, nms, "parallel", nms_open_parallel);
   open_module(L, nms, "mpi", nms_open_mpi);
   open_module(L, nms, "actuation", nms_open_actuation);
+  lua_pushcfunction(L, nms_lua_complete);
+  lua_setfield(L, nms, "complete");
 
   /* the global `nms`, also what require("nms") returns */
   lua_pushvalue(L, nms);

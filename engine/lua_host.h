@@ -4,6 +4,12 @@
 #define NMS_LUA_HOST_H
 
 #include <lua.h>
+#include <signal.h>
+#include <stddef.h>
+
+/* Set by Ctrl-C at the prompt (engine/repl.c); sim:run and sim:step check it
+ * between steps and stop with an error, leaving the sim intact. */
+extern volatile sig_atomic_t nms_interrupt_flag;
 
 struct nms_sim;
 
@@ -13,7 +19,13 @@ typedef struct nms_host_opts {
   int nparams;
   const char *param_key[64], *param_val[64];
   int interactive;
+  int nargs;            /* words after the command (nms regress PATH ...): nms.args */
+  const char *args[64];
 } nms_host_opts;
+
+/* The folder holding scripts/nms/init.lua ($NMS_HOME, the source tree or
+ * share/nms), into buf. */
+void nms_host_home(char *buf, size_t n);
 
 /* Creates the Lua state with `nms` loaded; NULL on failure (message printed). */
 lua_State *nms_host_new(const nms_host_opts *o);
@@ -24,6 +36,8 @@ int nms_host_run(lua_State *L, const nms_host_opts *o);
 int nms_host_dostring(lua_State *L, const char *code, const char *name);
 /* The interactive prompt (engine/repl.c). */
 int nms_repl(lua_State *L);
+/* nms.complete(text) -> sorted list of the prompt's completions (engine/repl.c). */
+int nms_lua_complete(lua_State *L);
 
 /* Binding modules (each pushes one table, put at nms.<name>). */
 int nms_open_sim(lua_State *L);
@@ -51,6 +65,11 @@ void nms_guard_finishing(lua_State *L);
 int nms_guard_exit_code(void);
 /* "" while not interrupted, else why ("SIGINT", "wall-clock budget ...") */
 const char *nms_host_interrupted(void);
+/* Adds the perturbation methods to the sim method table on top (engine/lua_perturb.c). */
+void nms_lua_perturb_methods(lua_State *L);
+/* A segment's index by name; raises "<what>unknown segment 'x' (segments: ...)". */
+struct nms_model;
+int nms_lua_segment_index(lua_State *L, const struct nms_model *m, const char *name, const char *what);
 
 /* Checks that argument idx is a sim; raises a Lua error otherwise. */
 struct nms_sim *nms_lua_checksim(lua_State *L, int idx);

@@ -77,10 +77,7 @@ static int find_joint(lua_State *L, const nms_model *m, int idx) {
 }
 
 static int find_segment(lua_State *L, const nms_model *m, int idx) {
-  const char *name = luaL_checkstring(L, idx);
-  int s = nms_model_find_segment(m, name);
-  if (s < 0) return luaL_error(L, "unknown segment '%s'", name);
-  return s;
+  return nms_lua_segment_index(L, m, luaL_checkstring(L, idx), NULL);
 }
 
 /* the uservalue table of a sim: { cb = {fn...}, chan = {fn...}, act = actuation userdata } */
@@ -177,6 +174,14 @@ static void std_columns(lua_State *L, lsim *s) {
     snprintf(n, sizeof n, "sheet_v_%s_mps", SIDE[l]), add_col(L, s, n);
     snprintf(n, sizeof n, "sheet_F_%s_N", SIDE[l]), add_col(L, s, n);
   }
+  /* perturbations (sum of the pushes acting, world frame), terrain, centre of pressure */
+  add_col(L, s, "push_fx_N");
+  add_col(L, s, "push_fy_N");
+  add_col(L, s, "push_torque_Nm");
+  add_col(L, s, "belt_speed_mps");
+  add_col(L, s, "com_height_m");
+  add_col(L, s, "cop_x_l_m");
+  add_col(L, s, "cop_x_r_m");
   s->nstd = s->rec.ncol;
 }
 
@@ -235,6 +240,28 @@ static void std_sample(lsim *s, double *row) {
     row[i++] = k->sheet_rate[j];
     row[i++] = nms_sim_state(sim)->sheet_force[j];
   }
+  const nms_perturb_state *pt = nms_sim_perturb(sim);
+  double pf[3] = {0, 0, 0};
+  for (int p = 0; pt->used && p < NMS_MAX_PUSHES; p++) {
+    pf[0] += pt->push[p].applied_force[0];
+    pf[1] += pt->push[p].applied_force[1];
+    pf[2] += pt->push[p].applied_torque;
+  }
+  row[i++] = pf[0];
+  row[i++] = pf[1];
+  row[i++] = pf[2];
+  row[i++] = m->ground.belt_speed;
+  row[i++] = k->com[1] - nms_sim_ground_height(sim, k->com[0]);
+  /* centre of pressure along x: the vertical-force-weighted contact x (0 in the air) */
+  double sx[2] = {0, 0}, sy[2] = {0, 0};
+  for (int c = 0; c < m->ncontact; c++) {
+    int l = m->contact[c].leg, t;
+    double f[2];
+    if (l < 0) continue;
+    nms_sim_contact_force(sim, c, f, &t);
+    if (f[1] > 0) sx[l] += f[1] * k->contact_pos[c][0], sy[l] += f[1];
+  }
+  for (int l = 0; l < 2; l++) row[i++] = sy[l] > 1e-6 ? sx[l] / sy[l] : 0;
 }
 
 static void sample(lua_State *L, int idx, lsim *s) {
@@ -494,6 +521,14 @@ static int run_callbacks(lua_State *L, lsim *s, int64_t step) {
   return 0;
 }
 
+/* Ctrl-C at the prompt: stop between two steps (the state stays consistent) */
+static void check_interrupt(lua_State *L, lsim *s) {
+  if (!nms_interrupt_flag) return;
+  nms_interrupt_flag = 0;
+  lua_sethook(L, NULL, 0, 0);
+  luaL_error(L, "interrupted (Ctrl-C) at t = %f s; the sim is as it was after that step", nms_sim_time(s->sim));
+}
+
 /* one step with callbacks and recording; returns 1 when the run has ended */
 static int step_once(lua_State *L, lsim *s) {
   if (s->sampling) luaL_error(L, "sim: a recording channel may not step the sim");
@@ -509,8 +544,10 @@ static int step_once(lua_State *L, lsim *s) {
 static int l_step(lua_State *L) {
   lsim *s = check_lsim(L, 1);
   lua_Integer n = luaL_optinteger(L, 2, 1);
-  for (lua_Integer i = 0; i < n; i++)
+  for (lua_Integer i = 0; i < n; i++) {
+    check_interrupt(L, s);
     if (step_once(L, s)) break;
+  }
   lua_pushboolean(L, nms_sim_state(s->sim)->status == NMS_RUNNING);
   return 1;
 }
@@ -525,7 +562,9 @@ static int l_run(lua_State *L) {
   const nms_model *m = nms_sim_model(s->sim);
   int64_t target = nms_sim_state(s->sim)->step + (int64_t)llround(dur / m->dt);
   int r = 0;
-  while (nms_sim_state(s->sim)->step < target && !(r = step_once(L, s))) {
+  while (nms_sim_state(s->sim)->step < target) {
+    check_interrupt(L, s);
+    if ((r = step_once(L, s))) break;
   }
   lua_pushboolean(L, nms_sim_state(s->sim)->status == NMS_RUNNING);
   return 1;
@@ -609,7 +648,17 @@ static int l_point(lua_State *L) {
   const nms_model *m = nms_sim_model(s->sim);
   int i = find_segment(L, m, 2);
   int p = nms_model_find_point(m, i, luaL_checkstring(L, 3));
-  if (p < 0) return luaL_error(L, "segment '%s' has no point '%s'", m->seg[i].name, lua_tostring(L, 3));
+  if (p < 0) {
+    luaL_Buffer b;
+    luaL_buffinit(L, &b);
+    for (int k = 0; k < m->seg[i].npoints; k++) {
+      if (k) luaL_addstring(&b, ", ");
+      luaL_addstring(&b, m->seg[i].points[k].name);
+    }
+    luaL_pushresult(&b);
+    return luaL_error(L, "segment '%s' has no point '%s' (points: %s)", m->seg[i].name, lua_tostring(L, 3),
+                      lua_tostring(L, -1));
+  }
   double pos[2], vel[2];
   nms_sim_point(s->sim, i, m->seg[i].points[p].p, pos, vel);
   lua_pushnumber(L, pos[0]);
@@ -803,6 +852,7 @@ static const luaL_Reg sim_methods[] = {
 int nms_open_sim(lua_State *L) {
   luaL_newmetatable(L, SIM_MT);
   luaL_newlib(L, sim_methods);
+  nms_lua_perturb_methods(L); /* push, set_belt_speed, ... (engine/lua_perturb.c) */
   lua_setfield(L, -2, "__index");
   lua_pushcfunction(L, l_gc);
   lua_setfield(L, -2, "__gc");

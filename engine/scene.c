@@ -220,11 +220,25 @@ static void read_segments(lua_State *L, int sidx, nms_model *m) {
   lua_pop(L, 1);
 }
 
+/* "a, b, c": the segment names (kind 0) or the point names of segment seg (kind 1) */
+static const char *name_list(const nms_model *m, int kind, int seg, char *buf, size_t n) {
+  size_t len = 0;
+  buf[0] = 0;
+  int cnt = kind ? m->seg[seg].npoints : m->nseg;
+  for (int i = 0; i < cnt && len + 2 < n; i++) {
+    int w = snprintf(buf + len, n - len, "%s%s", i ? ", " : "", kind ? m->seg[seg].points[i].name : m->seg[i].name);
+    if (w < 0) break;
+    len += (size_t)w;
+  }
+  return buf;
+}
+
 static int seg_ref(lua_State *L, const nms_model *m, int tidx, const char *key, const char *path) {
   const char *name = nms_field_string(L, tidx, key, path, NULL);
   if (!name) nms_scene_error(L, path, "missing (a segment name)");
   int s = nms_model_find_segment(m, name);
-  if (s < 0) nms_scene_error(L, path, "unknown segment '%s'", name);
+  char names[512];
+  if (s < 0) nms_scene_error(L, path, "unknown segment '%s' (segments: %s)", name, name_list(m, 0, 0, names, sizeof names));
   return s;
 }
 
@@ -233,7 +247,10 @@ static int point_ref(lua_State *L, const nms_model *m, int seg, int tidx, const 
   const char *name = nms_field_string(L, tidx, key, path, NULL);
   if (!name) nms_scene_error(L, path, "missing (a point name of segment '%s')", m->seg[seg].name);
   int p = nms_model_find_point(m, seg, name);
-  if (p < 0) nms_scene_error(L, path, "segment '%s' has no point '%s'", m->seg[seg].name, name);
+  char names[512];
+  if (p < 0)
+    nms_scene_error(L, path, "segment '%s' has no point '%s' (points: %s)", m->seg[seg].name, name,
+                    name_list(m, 1, seg, names, sizeof names));
   return p;
 }
 
@@ -513,19 +530,26 @@ static void read_limits_fall(lua_State *L, int sidx, nms_model *m) {
   }
   m->fall.joint_ranges = 1;
   m->fall.com_min_y = NAN;
+  m->fall.com_min_height = NAN;
+  m->fall.trunk_pitch_max = NAN;
   m->fall.hat_vx_min = NAN;
   m->fall.hat_segment = -1;
   if (push_table(L, sidx, "fall", "fall", 0)) {
     int t = lua_gettop(L);
-    static const char *const fall_keys[] = {"joint_ranges", "com_min_y", "hat_vx_min", "trunk", NULL};
+    static const char *const fall_keys[] = {"joint_ranges", "com_min_y", "com_min_height", "trunk_pitch_max_deg",
+                                            "hat_vx_min", "trunk", NULL};
     nms_check_keys(L, t, "fall", fall_keys);
     m->fall.joint_ranges = nms_field_bool(L, t, "joint_ranges", "fall.joint_ranges", 1);
     m->fall.com_min_y = nms_field_number(L, t, "com_min_y", "fall.com_min_y", NAN, -100, 100, 0);
     m->fall.hat_vx_min = nms_field_number(L, t, "hat_vx_min", "fall.hat_vx_min", NAN, -100, 100, 0);
+    m->fall.com_min_height = nms_field_number(L, t, "com_min_height", "fall.com_min_height", NAN, -100, 100, 0);
+    m->fall.trunk_pitch_max = nms_field_number(L, t, "trunk_pitch_max_deg", "fall.trunk_pitch_max_deg", NAN, 0, 180, 0) * M_PI / 180;
     const char *hat = nms_field_string(L, t, "trunk", "fall.trunk", NULL);
     if (hat) {
       m->fall.hat_segment = nms_model_find_segment(m, hat);
-      if (m->fall.hat_segment < 0) nms_scene_error(L, "fall.trunk", "unknown segment '%s'", hat);
+      char names[512];
+      if (m->fall.hat_segment < 0)
+        nms_scene_error(L, "fall.trunk", "unknown segment '%s' (segments: %s)", hat, name_list(m, 0, 0, names, sizeof names));
     }
     lua_pop(L, 1);
   }

@@ -37,7 +37,7 @@ void nmv_drawlist_reset(nmv_drawlist *dl, int width, int height) {
 
 static const char *const tag_names[NMV_TAG_COUNT] = {"background", "ground", "belt",   "segment",
                                                      "joint",      "muscle", "spring", "cable",
-                                                     "contact",    "grf",    "text"};
+                                                     "contact",    "grf",    "text",   "push"};
 static const char *const type_names[] = {"line", "circle", "tri", "text"};
 
 const char *nmv_tag_name(int tag) {
@@ -206,7 +206,12 @@ static void build_ground(builder *b, const nmv_figure *f) {
     float a[2], c[2], ab[2], cb[2];
     px(b, g[i][0], g[i][1], a);
     px(b, g[i + 1][0], g[i + 1][1], c);
-    ab[0] = a[0], ab[1] = bottom, cb[0] = c[0], cb[1] = bottom;
+    /* down to below the view AND below both ends: a slope that leaves the
+     * view downwards must not fill the sky above it */
+    float bot = bottom > a[1] ? bottom : a[1];
+    if (c[1] > bot) bot = c[1];
+    ab[0] = a[0], ab[1] = bot + 1, cb[0] = c[0], cb[1] = bot + 1;
+    if (bot == bottom) ab[1] = cb[1] = bottom; /* the view's bottom, as before */
     tri_px(b, NMV_TAG_GROUND, i, fill, a, c, cb);
     tri_px(b, NMV_TAG_GROUND, i, fill, a, cb, ab);
   }
@@ -379,6 +384,72 @@ static void build_grf(builder *b, const nmv_figure *f) {
   }
 }
 
+/* external pushes: a magenta arrow ending at the point it acts on (at least
+ * 0.15 m long, so a small push still shows), a circle mark for a pure torque */
+static void build_pushes(builder *b, const nmv_figure *f) {
+  float ink[4];
+  set_rgb(ink, 0.80f, 0.10f, 0.65f);
+  for (int i = 0; i < f->npushes; i++) {
+    const nmv_push *p = &f->pushes[i];
+    float e[2], a[2];
+    px(b, p->p[0], p->p[1], e);
+    double fn = sqrt(p->force[0] * p->force[0] + p->force[1] * p->force[1]);
+    if (fn > 0) {
+      double len = fn * NMV_PUSH_M_PER_N;
+      if (len < 0.15) len = 0.15;
+      px(b, p->p[0] - p->force[0] / fn * len, p->p[1] - p->force[1] / fn * len, a);
+      double dx = e[0] - a[0], dy = e[1] - a[1], l = sqrt(dx * dx + dy * dy);
+      if (!(l >= 2.0)) continue;
+      double ux = dx / l, uy = dy / l;
+      double head = fmaxf_(8.0f, (float)(0.05 * b->t.k));
+      if (head > 0.5 * l) head = 0.5 * l;
+      float base[2] = {(float)(e[0] - ux * head), (float)(e[1] - uy * head)};
+      float lft[2] = {(float)(base[0] - uy * 0.5 * head), (float)(base[1] + ux * 0.5 * head)};
+      float rgt[2] = {(float)(base[0] + uy * 0.5 * head), (float)(base[1] - ux * 0.5 * head)};
+      line_px(b, NMV_TAG_PUSH, i, ink, fmaxf_(3.0f, (float)(0.012 * b->t.k)), a, base);
+      tri_px(b, NMV_TAG_PUSH, i, ink, e, lft, rgt);
+    }
+    if (p->torque != 0) circle_px(b, NMV_TAG_PUSH, i, ink, fmaxf_(5.0f, (float)(0.03 * b->t.k)), e);
+  }
+}
+
+/* the key: muscle activation 0 / 0.5 / 1 swatches (when muscles are drawn),
+ * GRF, and the push colour when a push acts */
+static void build_legend(builder *b, const nmv_figure *f) {
+  const nmv_rect *r = &b->t.rect;
+  float size = (float)floor(r->h / 40.0 + 0.5), ink[4], c[4];
+  if (size < 9) size = 9;
+  set_rgb(ink, 0.10f, 0.10f, 0.12f);
+  float x = (float)r->x + 8.0f, y = (float)(r->y + r->h) - 8.0f, w = 2.2f * size;
+  char s[NMV_TEXT_LEN];
+  if (b->v->draw_muscles && f->nmuscles > 0) {
+    text_px(b, "muscle activation", x, y, size, NMV_ALIGN_LEFT, ink);
+    float xx = x + 10.5f * size;
+    for (int k = 0; k <= 2; k++) {
+      nmv_activation_color(0.5 * k, c);
+      float a[2] = {xx, y - 0.35f * size}, e[2] = {xx + w, y - 0.35f * size};
+      line_px(b, NMV_TAG_TEXT, -1, c, 0.5f * size, a, e);
+      snprintf(s, sizeof s, "%g", 0.5 * k);
+      text_px(b, s, xx + w + 0.3f * size, y, size, NMV_ALIGN_LEFT, ink);
+      xx += w + 2.6f * size;
+    }
+    y -= 1.4f * size;
+  }
+  if (f->npushes > 0) {
+    set_rgb(c, 0.80f, 0.10f, 0.65f);
+    float a[2] = {x, y - 0.35f * size}, e[2] = {x + w, y - 0.35f * size};
+    line_px(b, NMV_TAG_TEXT, -1, c, 0.3f * size, a, e);
+    text_px(b, "push (1 m per 2000 N)", x + w + 0.4f * size, y, size, NMV_ALIGN_LEFT, ink);
+    y -= 1.4f * size;
+  }
+  if (b->v->draw_grf && f->ncontacts > 0) {
+    set_rgb(c, 0.10f, 0.55f, 0.20f);
+    float a[2] = {x, y - 0.35f * size}, e[2] = {x + w, y - 0.35f * size};
+    line_px(b, NMV_TAG_TEXT, -1, c, 0.3f * size, a, e);
+    text_px(b, "ground force (1 m per 1000 N)", x + w + 0.4f * size, y, size, NMV_ALIGN_LEFT, ink);
+  }
+}
+
 static void build_text(builder *b, const nmv_figure *f) {
   const nmv_rect *r = &b->t.rect;
   float ink[4], size = (float)floor(r->h / 30.0 + 0.5);
@@ -422,6 +493,8 @@ int nmv_build(nmv_drawlist *dl, const nmv_figure *fig, const nmv_view *view) {
   build_joints(&b, fig);
   if (view->draw_muscles) build_muscles(&b, fig);
   if (view->draw_grf) build_grf(&b, fig);
+  build_pushes(&b, fig);
+  if (view->draw_legend) build_legend(&b, fig);
   if (view->draw_text) build_text(&b, fig);
   return dl->overflow > before ? -1 : 0;
 }

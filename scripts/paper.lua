@@ -34,7 +34,7 @@ if springs.note then print("  note: " .. springs.note) end
 
 local list, errs = nms.parallel.map(function(c)
   return E.run(c.key, E.merge(o, { out = root .. "/" .. c.key, springs_table = springs, report_index = "../index.html" }))
-end, E.CONFIGS, { workers = o.workers, timeout_s = 60 + 20 * o.duration })
+end, E.CONFIGS, { workers = o.workers, timeout_s = 60 + 20 * o.duration, progress = "paper: configurations" })
 local results = {}
 for i, c in ipairs(E.CONFIGS) do
   local r = list[i]
@@ -79,7 +79,9 @@ end
 local runs = {}
 for _, c in ipairs(E.CONFIGS) do
   local r = results[c.key]
-  local cyc = r.has_metrics and E.read_cycle(root .. "/" .. c.key) or nil
+  -- the full-resolution cycle (true peaks; cycle.csv is the 101-point table)
+  local full = E.file_exists(root .. "/" .. c.key .. "/cycle_full.csv") and "cycle_full.csv" or nil
+  local cyc = r.has_metrics and E.read_cycle(root .. "/" .. c.key, full) or nil
   if cyc then
     runs[#runs + 1] = { key = c.key, label = c.name .. (r.walked and "" or " (fell)"), cycle = cyc,
       fl = E.file_exists(root .. "/" .. c.key .. "/force_length.csv") and E.read_cycle(root .. "/" .. c.key, "force_length.csv") or nil,

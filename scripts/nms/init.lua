@@ -15,6 +15,68 @@ function nms.sorted_keys(t)
   return keys
 end
 
+-- -D parameters: nms.params records every name the run asks for, so that a
+-- -D key no part of the run read (a misspelling: -D durration=1) is an error
+-- at the end naming the ones it did read (nms.check_params). Keys read by
+-- the library in forked workers (seed: nms.summary) or by the test harness
+-- (nms_bin) always count as read.
+do
+  local given, asked = nms.params or {}, {}
+  nms._params_given, nms._params_asked = given, asked
+  nms.PARAMS_ALWAYS_READ = { nms_bin = true, seed = true }
+  -- edit distance (insertions, deletions, substitutions), for "did you mean"
+  local function distance(a, b)
+    local prev = {}
+    for j = 0, #b do prev[j] = j end
+    for i = 1, #a do
+      local cur = { [0] = i }
+      for j = 1, #b do
+        local c = a:sub(i, i) == b:sub(j, j) and 0 or 1
+        cur[j] = math.min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + c)
+      end
+      prev = cur
+    end
+    return prev[#b]
+  end
+  nms.params = setmetatable({}, {
+    __index = function(_, k)
+      asked[k] = true
+      -- asked for a name not given while a given, unread key is one or two
+      -- edits away: a misspelling, said now rather than after the run
+      if given[k] == nil and type(k) == "string" and #k > 3 then
+        for g in pairs(given) do
+          if type(g) == "string" and not asked[g] and not nms.PARAMS_ALWAYS_READ[g] and distance(g, k) <= 2 then
+            error(("-D %s=%s: not a parameter of this run; did you mean -D %s=?"):format(g, tostring(given[g]), k), 0)
+          end
+        end
+      end
+      return given[k]
+    end,
+    __newindex = function(_, k, v) given[k] = v end,
+    __pairs = function()
+      for k in pairs(given) do asked[k] = true end
+      return next, given, nil
+    end,
+  })
+end
+
+-- the -D keys given but never read: nil, or a message naming them and the names the run read
+function nms.check_params()
+  local unread, asked = {}, {}
+  for _, k in ipairs(nms.sorted_keys(nms._params_given)) do
+    if not nms._params_asked[k] and not nms.PARAMS_ALWAYS_READ[k] then unread[#unread + 1] = k end
+  end
+  if #unread == 0 then return end
+  for _, k in ipairs(nms.sorted_keys(nms._params_asked)) do
+    if type(k) == "string" and not nms.PARAMS_ALWAYS_READ[k] then asked[#asked + 1] = k end
+  end
+  local parts = {}
+  for _, k in ipairs(unread) do parts[#parts + 1] = ("-D %s=%s"):format(k, tostring(nms._params_given[k])) end
+  return ("%s: %s: no part of the run read %s (the parameters it read: %s)"):format(nms.script or "nms",
+    table.concat(parts, ", "), #unread == 1 and "this parameter" or "these parameters",
+    #asked > 0 and table.concat(asked, ", ") or "none")
+end
+
 local function deep_merge(base, over)
   if type(over) ~= "table" then return over end
   local out = {}
@@ -306,7 +368,19 @@ function nms.at_exit(failed, why)
   end
   close_streams(failed or hook_err ~= nil, why or hook_err)
   if hook_err then error(hook_err, 0) end
+  -- -D keys that no part of the run read: an error after the outputs are whole
+  if not failed and not nms.interactive then
+    local msg = nms.check_params()
+    if msg then
+      io.stderr:write("nms: " .. msg .. "\n")
+      os.exit(2)
+    end
+  end
 end
+
+-- the output folder exists before the script runs (a script's own
+-- nms.write_json into it works from the first line)
+if nms.script then core.mkdir(nms.out_dir) end
 
 -- optional Lua modules (present once written)
 for _, name in ipairs({ "render", "plot", "gait", "optimize", "muscles", "walker" }) do
@@ -323,12 +397,17 @@ nms.optimize = nms.optimize_lua
 nms.gait = nms.gait_lua
 nms.walker = nms.walker_lua
 nms.muscles = nms.muscles_lua
-for _, name in ipairs({ "cost", "rng", "serialize" }) do
+for _, name in ipairs({ "cost", "rng", "serialize", "perturb", "export", "progress" }) do
   local ok, mod = pcall(require, "nms." .. name)
   if ok then nms[name] = mod end
 end
 
 -- the backend of nms.parallel.map: -D backend=fork (default) | mpi
 require("nms.mpi_map").install(nms.parallel, nms.params.backend)
+-- help() and help(fn) from docs/API.md (the prompt's help; also in scripts)
+do
+  local ok, H = pcall(require, "nms.help")
+  if ok then _G.help = H.help end
+end
 
 return nms

@@ -60,7 +60,7 @@ function M.record(sim, opts)
   local ropts = {
     width = opts.width or 640, height = opts.height or 480,
     follow = opts.follow ~= false, scale = opts.scale, center = opts.center,
-    title = opts.title,
+    title = opts.title, legend = opts.legend,
   }
   -- the engine runs on_step callbacks before the step whose counter is a
   -- multiple of every_steps, so the first one comes at the current time again:

@@ -3,9 +3,10 @@
 -- one stride as the seed paper does, and write the outputs.
 local W = {}
 
--- The gains NMS-ref walks with by default: the seed paper's ("seed_ref",
--- scenes/gains/seed_ref.lua), on Geyer's Simulink model (scenes/human.lua).
-W.DEFAULT_GAINS = "seed_ref"
+-- The gains NMS-ref walks with by default: the one default of the muscle
+-- layer (scripts/nms/muscles.lua M.DEFAULT_GAINS, the place to change it):
+-- the seed paper's ("seed_ref"), on Geyer's Simulink model (scenes/human.lua).
+W.DEFAULT_GAINS = (nms.muscles_lua or require("nms.muscles")).DEFAULT_GAINS
 
 -- The human model every walker run builds: -D model=NAME picks another scene
 -- ("human_appendix": the paper appendix's wiring, one-piece thigh, ground-
@@ -82,6 +83,8 @@ function W.run(opts)
     extra.analysed_stride = { t_start_s = stride.t_start_s, t_end_s = stride.t_end_s, side = stride.side }
     local cyc = nms.gait_lua.cycle(series, stride)
     nms.gait_lua.write_cycle_csv(dir .. "/cycle.csv", cyc)
+    -- every recorded sample of the stride: what plots draw, so peaks are the true ones
+    nms.gait_lua.write_cycle_csv(dir .. "/cycle_full.csv", nms.gait_lua.cycle(series, stride, nil, "full"))
   else
     extra.analysed_stride = nms.json.null
     extra.metrics_error = why
@@ -122,7 +125,7 @@ end
 
 -- The early stops of the seed's optimisation: CoM below 1 m, the trunk moving
 -- backwards, a joint out of its range.
-W.SEED_FALL = { com_min_y = 1.0, hat_vx_min = 0, joint_ranges = true }
+W.SEED_FALL = { com_min_height = 1.0, hat_vx_min = 0, joint_ranges = true }
 
 -- The muscles option of a configuration of the paper by name ("NMS-ref",
 -- "NMS-1", "NMS-2", "NMS-3"); an unknown name is an error naming the flag.
