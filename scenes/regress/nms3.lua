@@ -1,6 +1,7 @@
--- Regression scene nms3 (NMS-3: GAS and SOL MTUs replaced by springs (paper springs, 10 s)): run by tests/lua/test_regress.lua; every metric must stay in
--- its band {value, tol_rel} and the state hash must match. Re-measure after an intended change
--- of the science with: build/nms run scripts/regress_update.lua [-D only=nms3]
+-- Regression scene nms3 (NMS-3: GAS and SOL MTUs replaced by springs (paper springs, 10 s)): checked by nms regress (the project's scenes also by
+-- tests/lua/test_regress.lua); every metric must stay in its band {value, tol_rel} and the state
+-- hash must match. Re-measure after an intended change with: nms regress --update <this file>
+-- (or build/nms run scripts/regress_update.lua [-D only=nms3])
 -- (the format is described in scripts/nms/experiments.lua, section regression)
 return {
   config = "nms3",

@@ -1,6 +1,7 @@
--- Regression scene nms_ref_appendix (NMS-ref: the Geyer & Herr reflex walker (paper springs, 10 s), appendix model: the seed's gains fall): run by tests/lua/test_regress.lua; every metric must stay in
--- its band {value, tol_rel} and the state hash must match. Re-measure after an intended change
--- of the science with: build/nms run scripts/regress_update.lua [-D only=nms_ref_appendix]
+-- Regression scene nms_ref_appendix (NMS-ref: the Geyer & Herr reflex walker (paper springs, 10 s), appendix model: the seed's gains fall): checked by nms regress (the project's scenes also by
+-- tests/lua/test_regress.lua); every metric must stay in its band {value, tol_rel} and the state
+-- hash must match. Re-measure after an intended change with: nms regress --update <this file>
+-- (or build/nms run scripts/regress_update.lua [-D only=nms_ref_appendix])
 -- (the format is described in scripts/nms/experiments.lua, section regression)
 return {
   config = "ref",
@@ -23,7 +24,7 @@ return {
       toe_off_pct = { 76.24810893, 0.02 },
       v_hat_mps = { 1.827332769, 0.02 },
     },
-    state_hash = "cd4d82125ad03a34",
+    state_hash = "3f16857765453424",
     walked = false,
   },
   name = "nms_ref_appendix",

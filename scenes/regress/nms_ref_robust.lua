@@ -1,6 +1,7 @@
--- Regression scene nms_ref_robust (NMS-ref: the Geyer & Herr reflex walker (paper springs, 10 s), appendix model, gains nms_ref_robust): run by tests/lua/test_regress.lua; every metric must stay in
--- its band {value, tol_rel} and the state hash must match. Re-measure after an intended change
--- of the science with: build/nms run scripts/regress_update.lua [-D only=nms_ref_robust]
+-- Regression scene nms_ref_robust (NMS-ref: the Geyer & Herr reflex walker (paper springs, 10 s), appendix model, gains nms_ref_robust): checked by nms regress (the project's scenes also by
+-- tests/lua/test_regress.lua); every metric must stay in its band {value, tol_rel} and the state
+-- hash must match. Re-measure after an intended change with: nms regress --update <this file>
+-- (or build/nms run scripts/regress_update.lua [-D only=nms_ref_robust])
 -- (the format is described in scripts/nms/experiments.lua, section regression)
 return {
   config = "ref",

@@ -40,7 +40,8 @@ function H.fields()
   for _, k in ipairs(nms.sorted_keys(nms)) do
     local v = rawget(nms, k)
     if type(k) == "string" and not k:find("^_") and type(v) ~= "function" then
-      if type(v) == "table" and k ~= "params" and k ~= "args" and k ~= "PARAMS_ALWAYS_READ" then
+      if type(v) == "table" and k ~= "params" and k ~= "args" and k ~= "PARAMS_ALWAYS_READ"
+        and k ~= "PARAM_RANGES" then
         if not seen[v] then
           seen[v] = true
           for _, kk in ipairs(nms.sorted_keys(v)) do

@@ -130,7 +130,7 @@ end
 
 -- velocities: a joint's rate set by turning its subtree; the others keep theirs
 do
-  local sim = nms.load("human", { gravity = 0, initial = { pos = { 0, 1 } } })
+  local sim = nms.load("human", { gravity = 0, ground = { k_y = 78480, k_x = 7848 }, initial = { pos = { 0, 1 } } })
   local before = sim:joint("hip_l").rate
   sim:set_joint_rate("knee_r", 3)
   T.near("set_joint_rate: the knee's rate", sim:joint("knee_r").rate, 3, 1e-12)
