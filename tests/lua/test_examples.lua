@@ -23,8 +23,11 @@ if okj then T.check("push.lua: NMS-ref takes a larger push backward than forward
 rc, o = run("scripts/examples/terrain.lua", "-D terrain=downhill -D duration=4", "downhill")
 T.check("terrain downhill: walks onto a 5 % slope", rc == 0 and o:find("downhill: walked", 1, true), o)
 rc, o = run("scripts/examples/terrain.lua", "-D terrain=uphill -D duration=6", "uphill")
-T.check("terrain uphill: falls, the reason against the local ground", rc == 0
-  and o:find("uphill: fell at 5.19 s: centre of mass below 0.50 m above the ground", 1, true), o)
+-- Geyer's model with the seed's gains walks the 5 % slope (10 s: 9.5 m; the
+-- appendix model with nms_ref_robust fell at 5.19 s); the height is reported
+-- above the local ground (0.21 m up the slope after 6 s)
+T.check("terrain uphill: walks, the CoM height against the local ground", rc == 0
+  and o:find("uphill: walked 6.0 s", 1, true) and o:find("above the local ground at the end", 1, true), o)
 rc, o = run("scripts/examples/terrain.lua", "-D terrain=step_up -D duration=4", "step_up")
 T.check("terrain step_up: walks up a 2 cm step", rc == 0 and o:find("step_up: walked", 1, true), o)
 
