@@ -186,6 +186,11 @@ lua_State *nms_host_new(const nms_host_opts *o) {
   lua_setfield(L, nms, "args");
 
   open_module(L, nms, "core", nms_open_sim);
+  /* the perturbation methods join the sim's (a layer above lua_sim.c) */
+  lua_getfield(L, nms, "core");
+  lua_getfield(L, -1, "sim_methods");
+  nms_lua_perturb_methods(L);
+  lua_pop(L, 2);
   open_module(L, nms, "json", nms_open_json);
   open_module(L, nms, "mtu", nms_open_mtu);
   open_module(L, nms, "reflex", nms_open_reflex);

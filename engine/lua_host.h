@@ -65,10 +65,13 @@ void nms_guard_finishing(lua_State *L);
 int nms_guard_exit_code(void);
 /* "" while not interrupted, else why ("SIGINT", "wall-clock budget ...") */
 const char *nms_host_interrupted(void);
-/* Adds the perturbation methods to the sim method table on top (engine/lua_perturb.c). */
+/* Adds the perturbation methods to the sim method table on top (engine/lua_perturb.c);
+ * the host calls it on nms.core.sim_methods after nms_open_sim. */
 void nms_lua_perturb_methods(lua_State *L);
-/* A segment's index by name; raises "<what>unknown segment 'x' (segments: ...)". */
 struct nms_model;
+/* "a, b, c": the model's segment (joints = 0) or joint names, pushed on the stack. */
+const char *nms_lua_names(lua_State *L, const struct nms_model *m, int joints);
+/* A segment's index by name; raises "<what>unknown segment 'x' (segments: ...)". */
 int nms_lua_segment_index(lua_State *L, const struct nms_model *m, const char *name, const char *what);
 
 /* Checks that argument idx is a sim; raises a Lua error otherwise. */

@@ -1,7 +1,7 @@
 /* Lua bindings of the perturbations (engine/perturb.h): sim:push,
  * sim:clear_push, sim:pushes, sim:set_velocity, sim:set_joint_rate,
  * sim:set_belt_speed, sim:set_ground, sim:fall. Added to the sim's methods
- * by nms_open_sim. */
+ * (nms.core.sim_methods) by the host, after nms_open_sim. */
 #include <lauxlib.h>
 #include <math.h>
 #include <string.h>
@@ -9,29 +9,10 @@
 #include "lua_host.h"
 #include "sim.h"
 
-/* "a, b, c" of the model's segment (or joint) names, pushed on the stack */
-static const char *push_names(lua_State *L, const nms_model *m, int joints) {
-  luaL_Buffer b;
-  luaL_buffinit(L, &b);
-  int n = joints ? m->njoint : m->nseg;
-  for (int k = 0; k < n; k++) {
-    if (k) luaL_addstring(&b, ", ");
-    luaL_addstring(&b, joints ? m->joint[k].name : m->seg[k].name);
-  }
-  luaL_pushresult(&b);
-  return lua_tostring(L, -1);
-}
-
-int nms_lua_segment_index(lua_State *L, const nms_model *m, const char *name, const char *what) {
-  int s = nms_model_find_segment(m, name);
-  if (s >= 0) return s;
-  return luaL_error(L, "%sunknown segment '%s' (segments: %s)", what ? what : "", name, push_names(L, m, 0));
-}
-
 static int joint_index(lua_State *L, const nms_model *m, const char *name, const char *what) {
   int j = nms_model_find_joint(m, name);
   if (j >= 0) return j;
-  return luaL_error(L, "%sunknown joint '%s' (joints: %s)", what, name, push_names(L, m, 1));
+  return luaL_error(L, "%sunknown joint '%s' (joints: %s)", what, name, nms_lua_names(L, m, 1));
 }
 
 /* every key of table t must be one of keys (names the bad one and the good ones) */
@@ -120,7 +101,7 @@ static int l_push(lua_State *L) {
   nms_push p;
   memset(&p, 0, sizeof p);
   lua_getfield(L, 2, "segment");
-  if (!lua_isstring(L, -1)) return luaL_error(L, "sim:push.segment: needed (segments: %s)", push_names(L, m, 0));
+  if (!lua_isstring(L, -1)) return luaL_error(L, "sim:push.segment: needed (segments: %s)", nms_lua_names(L, m, 0));
   p.segment = nms_lua_segment_index(L, m, lua_tostring(L, -1), "sim:push.segment: ");
   lua_pop(L, 1);
   const nms_segment_def *sd = &m->seg[p.segment];

@@ -62,6 +62,26 @@ static lsim *check_lsim(lua_State *L, int i) {
 
 nms_sim *nms_lua_checksim(lua_State *L, int idx) { return check_lsim(L, idx)->sim; }
 
+/* "a, b, c" of the model's segment (or joint) names, pushed on the stack */
+const char *nms_lua_names(lua_State *L, const nms_model *m, int joints) {
+  luaL_Buffer b;
+  luaL_buffinit(L, &b);
+  int n = joints ? m->njoint : m->nseg;
+  for (int k = 0; k < n; k++) {
+    if (k) luaL_addstring(&b, ", ");
+    luaL_addstring(&b, joints ? m->joint[k].name : m->seg[k].name);
+  }
+  luaL_pushresult(&b);
+  return lua_tostring(L, -1);
+}
+
+int nms_lua_segment_index(lua_State *L, const nms_model *m, const char *name, const char *what) {
+  int s = nms_model_find_segment(m, name);
+  if (s >= 0) return s;
+  return luaL_error(L, "%sunknown segment '%s' (segments: %s)", what ? what : "", name, nms_lua_names(L, m, 0));
+}
+
+
 static int find_joint(lua_State *L, const nms_model *m, int idx) {
   const char *name = luaL_checkstring(L, idx);
   int j = nms_model_find_joint(m, name);
@@ -852,7 +872,6 @@ static const luaL_Reg sim_methods[] = {
 int nms_open_sim(lua_State *L) {
   luaL_newmetatable(L, SIM_MT);
   luaL_newlib(L, sim_methods);
-  nms_lua_perturb_methods(L); /* push, set_belt_speed, ... (engine/lua_perturb.c) */
   lua_setfield(L, -2, "__index");
   lua_pushcfunction(L, l_gc);
   lua_setfield(L, -2, "__gc");
