@@ -23,7 +23,8 @@ end
 do
   local given, asked = nms.params or {}, {}
   nms._params_given, nms._params_asked = given, asked
-  nms.PARAMS_ALWAYS_READ = { nms_bin = true, seed = true }
+  -- (backend, report, max_wall_s: read by the library in every run)
+  nms.PARAMS_ALWAYS_READ = { nms_bin = true, seed = true, backend = true, report = true, max_wall_s = true }
   -- edit distance (insertions, deletions, substitutions), for "did you mean"
   local function distance(a, b)
     local prev = {}
