@@ -63,6 +63,7 @@ void nms_actuation_bind(nms_actuation *a, nms_sim *s) {
   const nms_kin *k = nms_sim_kin(s);
   memset(as, 0, sizeof *as);
   a->dt = m->dt;
+  a->law_evals = 0;
   a->hat_segment = m->fall.hat_segment;
   for (int l = 0; l < 2; l++)
     for (int j = 0; j < 3; j++) a->joint_of[l][j] = m->leg_joint[l][j];
@@ -79,6 +80,9 @@ void nms_actuation_bind(nms_actuation *a, nms_sim *s) {
     leg_angles(a, k, l, phi);
     for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
       nms_mtu_def *d = &a->mtu[l][mu];
+      if (m->numerics.muscle_substeps > 0) d->p.substeps = m->numerics.muscle_substeps;
+      if (m->numerics.muscle_solver >= 0) d->p.solver = m->numerics.muscle_solver;
+      nmm_mtu_prepare(&d->p);
       d->mass = nmm_muscle_mass(d->p.F_max, d->p.l_opt, &d->up);
       double lm = nmm_geometry_length(&d->g, d->p.l_opt + d->p.l_slack, phi);
       as->lmtu[l][mu] = lm;
@@ -180,15 +184,23 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
     for (int l = 0; l < 2; l++)
       for (int mu = 0; mu < 7; mu++) stim[l][mu] = NMN_STIM_MIN;
   }
+  double lead = m->numerics.muscle_lead * a->dt;
   for (int l = 0; l < 2; l++) {
-    double phi[3], tl[3] = {0, 0, 0};
+    double phi[3], phi1[3], tl[3] = {0, 0, 0};
     leg_angles(a, k, l, phi);
+    /* the angles the MTU geometry is taken at: phi + lead h omega (numerics.muscle_lead) */
+    for (int j = 0; j < 3; j++) {
+      int sj = a->joint_of[l][j];
+      phi1[j] = lead != 0 && sj >= 0 ? phi[j] + lead * k->joint_rate[sj] : phi[j];
+    }
     for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
       nms_mtu_def *d = &a->mtu[l][mu];
       if (!d->present) continue;
       double u = d->stim_fixed ? d->stim_value : stim[l][mu];
       as->stim[l][mu] = u;
-      double lm = nmm_geometry_length(&d->g, d->p.l_opt + d->p.l_slack, phi);
+      double l0 = d->p.l_opt + d->p.l_slack;
+      double lm0 = nmm_geometry_length(&d->g, l0, phi);
+      double lm = lead != 0 ? nmm_geometry_length(&d->g, l0, phi1) : lm0;
       as->lmtu[l][mu] = lm;
       double F = 0;
       if (d->mode == NMS_MTU_SPRING && !as->replaced[l][mu] && as->touchdowns >= d->after_steps)
@@ -206,7 +218,9 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
         F = on ? nmm_linear_spring_force(d->k, d->l0, lm) : 0;
         as->metab[l][mu] = 0; /* a spring costs nothing */
       } else {
-        nmm_mtu_eval ev = nmm_mtu_step(&d->p, &as->mtu[l][mu], u, lm, a->dt);
+        /* the CE follows the MTU from its start length to its (predicted) end length */
+        nmm_mtu_eval ev = nmm_mtu_step_ramp(&d->p, &as->mtu[l][mu], u, lm0, lm, a->dt,
+                                            as->ev[l][mu].vce, &a->law_evals);
         as->ev[l][mu] = ev;
         F = ev.F;
         nmm_energy_rates er = nmm_umberger_rate(&d->up, &d->p, u, as->mtu[l][mu].act,
@@ -214,7 +228,7 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
         as->metab[l][mu] = er.total;
       }
       as->force[l][mu] = F;
-      nmm_geometry_torques(&d->g, phi, F, tl);
+      nmm_geometry_torques(&d->g, phi1, F, tl);
     }
     for (int j = 0; j < 3; j++)
       if (a->joint_of[l][j] >= 0) tau[a->joint_of[l][j]] += tl[j];

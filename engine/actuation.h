@@ -65,6 +65,7 @@ typedef struct nms_actuation {
   int joint_of[2][3];          /* sim joint of each leg joint */
   int hat_segment;
   double dt;
+  long law_evals;              /* muscle law evaluations since bind (a diagnostic, not state) */
   int ncols;
   const char *cols[NMS_MAX_COLS_ACT];
   char colbuf[NMS_MAX_COLS_ACT][40];

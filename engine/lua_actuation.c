@@ -67,7 +67,7 @@ static void read_muscle(lua_State *L, int t, nms_actuation *a, int mu, const cha
   static const char *const mus_keys[] = {"sides", "mode", "k", "l0", "after_steps", "engage", "pct_ft",
                                          "stim", "scale", "F_max", "l_opt", "v_max", "l_slack", "tau",
                                          "w", "c", "N", "K", "eps_ref", "eps_pe", "eps_be", "v_clamp",
-                                         "substeps", "fv_inverse", "pe_mode", NULL};
+                                         "substeps", "fv_inverse", "pe_mode", "solver", NULL};
   nms_check_keys(L, t, path, mus_keys);
   snprintf(f, sizeof f, "%s.sides", path);
   const char *sides = nms_field_string(L, t, "sides", f, "both");
@@ -403,6 +403,14 @@ static int l_energy(lua_State *L) {
   return 3;
 }
 
+/* nms.actuation.law_evals(sim) -> muscle law evaluations since the muscles were attached */
+static int l_law_evals(lua_State *L) {
+  nms_sim *sim = nms_lua_checksim(L, 1);
+  const nms_actuation *a = nms_sim_actuation(sim);
+  lua_pushinteger(L, a ? (lua_Integer)a->law_evals : 0);
+  return 1;
+}
+
 /* nms.actuation.set_stim(sim, name, side, value|nil): fix or release a stimulation */
 static int l_set_stim(lua_State *L) {
   nms_sim *sim = nms_lua_checksim(L, 1);
@@ -455,6 +463,7 @@ int nms_open_actuation(lua_State *L) {
   lua_pop(L, 1);
   static const luaL_Reg fns[] = {{"new", l_new},           {"muscle", l_muscle},
                                  {"energy", l_energy},     {"set_stim", l_set_stim},
+                                 {"law_evals", l_law_evals},
                                  {"describe", l_describe}, {NULL, NULL}};
   luaL_newlib(L, fns);
   return 1;

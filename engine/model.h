@@ -79,6 +79,21 @@ typedef struct nms_fall_def {
   int hat_segment;    /* which segment is the trunk (-1: none) */
 } nms_fall_def;
 
+/* How a step is integrated beyond its size (scene field `numerics`).
+ * Everything here is off by default, so a scene without it steps as before. */
+typedef struct nms_numerics_def {
+  /* MTU lengths and moment arms at phi + muscle_lead h omega: 0 the angles at
+   * the start of the step, 1 a prediction of those at its end */
+  double muscle_lead;
+  int muscle_substeps; /* 0: each muscle's own `substeps`; else CE sub-steps per step */
+  int muscle_solver;   /* -1: each muscle's own `solver`; else NMM_SOLVE_* (muscles/mtu.h) */
+  /* touch-down refinement: a step in which a contact point may arrive, and the
+   * steps within refine_window s after a point arrived, are made of `refine`
+   * physics sub-steps (1: off) under the step's muscle torques */
+  int refine;
+  double refine_window;
+} nms_numerics_def;
+
 typedef struct nms_initial_def {
   int root_segment, root_point;
   double root_pos[2], root_angle;   /* world position of the point, segment angle */
@@ -100,6 +115,7 @@ typedef struct nms_model {
   nms_limits_def limits;
   nms_fall_def fall;
   nms_initial_def init;
+  nms_numerics_def numerics;
   double total_mass;
   int leg_joint[2][3]; /* joint index per leg and kind (ankle, knee, hip), -1 if none */
   double joint_child_inertia[NMS_MAX_JOINTS]; /* reduced inertia of a and b about the pivot */

@@ -465,6 +465,35 @@ static void read_limits_fall(lua_State *L, int sidx, nms_model *m) {
   if (m->fall.hat_segment < 0) m->fall.hat_segment = nms_model_find_segment(m, "hat");
 }
 
+/* numerics = {muscle_lead = 0..1, muscle_substeps = n, muscle_solver = "bracket"|"newton",
+ *             refine = n, refine_window_s = s} (engine/model.h nms_numerics_def) */
+static void read_numerics(lua_State *L, int sidx, nms_model *m) {
+  nms_numerics_def *n = &m->numerics;
+  n->muscle_lead = 0;
+  n->muscle_substeps = 0;
+  n->muscle_solver = -1;
+  n->refine = 1;
+  n->refine_window = 0.005;
+  if (!push_table(L, sidx, "numerics", "numerics", 0)) return;
+  int t = lua_gettop(L);
+  static const char *const keys[] = {"muscle_lead", "muscle_substeps", "muscle_solver", "refine",
+                                     "refine_window_s", NULL};
+  nms_check_keys(L, t, "numerics", keys);
+  n->muscle_lead = nms_field_number(L, t, "muscle_lead", "numerics.muscle_lead", 0, 0, 1, 0);
+  n->muscle_substeps =
+      (int)nms_field_number(L, t, "muscle_substeps", "numerics.muscle_substeps", 0, 0, 1000, 0);
+  const char *sv = nms_field_string(L, t, "muscle_solver", "numerics.muscle_solver", NULL);
+  if (sv) {
+    if (!strcmp(sv, "bracket")) n->muscle_solver = 0;
+    else if (!strcmp(sv, "newton")) n->muscle_solver = 1;
+    else nms_scene_error(L, "numerics.muscle_solver", "must be \"bracket\" or \"newton\" (got \"%s\")", sv);
+  }
+  n->refine = (int)nms_field_number(L, t, "refine", "numerics.refine", 1, 1, 64, 0);
+  n->refine_window =
+      nms_field_number(L, t, "refine_window_s", "numerics.refine_window_s", 0.005, 0, 1, 0);
+  lua_pop(L, 1);
+}
+
 void nms_scene_read(lua_State *L, int idx, const char *source, nms_model *m) {
   idx = absidx(L, idx);
   memset(m, 0, sizeof *m);
@@ -474,7 +503,7 @@ void nms_scene_read(lua_State *L, int idx, const char *source, nms_model *m) {
   static const char *const top_keys[] = {"name", "description", "dt", "gravity", "planar_joints",
                                          "joint_rows", "segments", "joints", "contacts", "ground",
                                          "limits", "fall", "initial", "actuation",
-                                         "meta", "robot", NULL}; /* meta, robot: free-form, for scripts */
+                                         "numerics", "meta", "robot", NULL}; /* meta, robot: free-form, for scripts */
   nms_check_keys(L, idx, "scene", top_keys);
   snprintf(m->name, sizeof m->name, "%s", nms_field_string(L, idx, "name", "name", "scene"));
   m->dt = nms_field_number(L, idx, "dt", "dt", 0.0005, 1e-6, 0.01, 0);
@@ -491,5 +520,6 @@ void nms_scene_read(lua_State *L, int idx, const char *source, nms_model *m) {
   read_ground(L, idx, m);
   read_limits_fall(L, idx, m);
   read_initial(L, idx, m);
+  read_numerics(L, idx, m);
   nms_model_finish(m);
 }

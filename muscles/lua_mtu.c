@@ -94,6 +94,7 @@ static void check_positive(lua_State *L, const char *name, double v) {
 void nms_lua_read_mtu_params(lua_State *L, int table_idx, nmm_mtu_params *p) {
   static const char *const fv_opts[] = {"geyer", "song", NULL};
   static const char *const pe_opts[] = {"scaled", "subtracted", NULL};
+  static const char *const solver_opts[] = {"bracket", "newton", NULL};
   int t = lua_absindex(L, table_idx);
   luaL_checktype(L, t, LUA_TTABLE);
 
@@ -125,6 +126,8 @@ void nms_lua_read_mtu_params(lua_State *L, int table_idx, nmm_mtu_params *p) {
   }
   opt_option(L, t, "fv_inverse", fv_opts, &p->fv_inverse);
   opt_option(L, t, "pe_mode", pe_opts, &p->pe_mode);
+  opt_option(L, t, "solver", solver_opts, &p->solver);
+  nmm_mtu_prepare(p); /* c may have changed */
 }
 
 /* reads joint angles in degrees from the table at t; absent ones become NaN */
@@ -172,6 +175,7 @@ static int l_params(lua_State *L) {
   set_num(L, "v_clamp", p.v_clamp);
   lua_pushinteger(L, p.substeps);
   lua_setfield(L, -2, "substeps");
+  set_str(L, "solver", p.solver == NMM_SOLVE_NEWTON ? "newton" : "bracket");
   set_str(L, "fv_inverse", p.fv_inverse == NMM_FV_SONG ? "song" : "geyer");
   set_str(L, "pe_mode", p.pe_mode == NMM_PE_SUBTRACTED ? "subtracted" : "scaled");
   set_num(L, "l0", p.l_opt + p.l_slack);

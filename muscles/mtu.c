@@ -99,13 +99,23 @@ void nmm_mtu_default_params(nmm_muscle m, nmm_mtu_params *p) {
   p->pe_mode = NMM_PE_SCALED_BY_FV;
   p->v_clamp = 1.5;
   p->substeps = 1;
+  p->solver = NMM_SOLVE_BRACKET;
+  nmm_mtu_prepare(p);
 }
+
+void nmm_mtu_prepare(nmm_mtu_params *p) {
+  p->ln_c = log(p->c);
+  p->c_prep = p->c;
+}
+
+/* log(c), precomputed where the parameters were prepared */
+static double ln_c_of(const nmm_mtu_params *p) { return p->c_prep == p->c ? p->ln_c : log(p->c); }
 
 /* Geyer & Herr 2010 eq. f_l (geyer2010.md 5.3): exp(ln(c) |(lambda - 1)/w|^3) */
 double nmm_fl(const nmm_mtu_params *p, double lambda) {
-  double w = p->w, c = p->c;
+  double w = p->w;
   double x = fabs((lambda - 1.0) / w);
-  return exp(log(c) * x * x * x);
+  return exp(ln_c_of(p) * x * x * x);
 }
 
 /* Geyer & Herr 2010 eq. f_pe (geyer2010.md 5.3, [SL]): ((lambda-1)/eps_pe)^2, lambda > 1 */
@@ -209,8 +219,10 @@ void nmm_mtu_init_state(const nmm_mtu_params *p, double lmtu, double act0, nmm_m
 /* One backward-Euler step of l_ce at fixed activation act: solves
  * x = lce0 + h v_ce(act, x, lmtu) inside its guaranteed bracket (see the top). */
 static double implicit_lce(const nmm_mtu_params *p, double act, double lce0, double lmtu,
-                           double h, nmm_mtu_eval *ev_out, int *have_ev) {
+                           double h, nmm_mtu_eval *ev_out, int *have_ev, long *nevals) {
   *have_ev = 0;
+  long dummy = 0;
+  if (!nevals) nevals = &dummy;
   double V = p->v_max * p->l_opt;
   double vc = p->v_clamp > 1.0 ? p->v_clamp : 1.0;
   double tol = 1e-10 * p->l_opt;
@@ -221,6 +233,7 @@ static double implicit_lce(const nmm_mtu_params *p, double act, double lce0, dou
    * the guaranteed bracket [lce0 - h V, lce0 + h v_clamp V]. */
   double a, b, ra, rb;
   double r0 = -h * nmm_mtu_evaluate(p, act, lce0, lmtu).vce; /* r(lce0) */
+  *nevals += 2;
   if (r0 == 0.0) return lce0;
   double x1 = lce0 - r0, r1 = x1 - lce0 - h * nmm_mtu_evaluate(p, act, x1, lmtu).vce;
   if (r1 == 0.0) return x1;
@@ -232,12 +245,14 @@ static double implicit_lce(const nmm_mtu_params *p, double act, double lce0, dou
     a = lce0 > x1 ? lce0 : x1, ra = lce0 > x1 ? r0 : r1;
     b = lce0 + h * vc * V;
     rb = b - lce0 - h * nmm_mtu_evaluate(p, act, b, lmtu).vce;
+    ++*nevals;
     if (rb <= 0.0) return b;
   } else {
     /* root below both */
     b = lce0 < x1 ? lce0 : x1, rb = lce0 < x1 ? r0 : r1;
     a = lce0 - h * V;
     ra = a - lce0 - h * nmm_mtu_evaluate(p, act, a, lmtu).vce;
+    ++*nevals;
     if (ra >= 0.0) return a;
   }
 
@@ -248,6 +263,7 @@ static double implicit_lce(const nmm_mtu_params *p, double act, double lce0, dou
     x = (a * rb - b * ra) / (rb - ra);
     if (!(x > a && x < b)) x = 0.5 * (a + b); /* round-off guard */
     nmm_mtu_eval ev = nmm_mtu_evaluate(p, act, x, lmtu);
+    ++*nevals;
     double r = x - lce0 - h * ev.vce;
     *ev_out = ev;
     *have_ev = 1;
@@ -279,8 +295,156 @@ nmm_mtu_eval nmm_mtu_step(const nmm_mtu_params *p, nmm_mtu_state *s, double stim
     /* activation: exact for constant stimulation (geyer2010.md 5.5) */
     s->act = stim + (s->act - stim) * decay;
     /* CE length: backward Euler with the new activation */
-    s->lce = implicit_lce(p, s->act, s->lce, lmtu, h, &ev, &have);
+    s->lce = implicit_lce(p, s->act, s->lce, lmtu, h, &ev, &have, NULL);
   }
   /* the solver's last evaluation is at the returned length: reuse it */
   return have ? ev : nmm_mtu_evaluate(p, s->act, s->lce, lmtu);
+}
+
+/* ---- Newton solve (NMM_SOLVE_NEWTON) ----
+ * The same laws as nmm_mtu_evaluate, written out once more with their
+ * derivative d v_ce / d l_ce, for Newton's method on the backward-Euler
+ * residual r(x) = x - l0 - h v_ce(x). Every value is computed by the same
+ * expressions as in the pure laws above, so the evaluation returned at the
+ * solution is bit-identical to nmm_mtu_evaluate there. */
+static nmm_mtu_eval eval_deriv(const nmm_mtu_params *p, double lnc, double act, double lce,
+                               double lmtu, double *dvce) {
+  double F_max = p->F_max, l_opt = p->l_opt, l_slack = p->l_slack, v_max = p->v_max;
+  double w = p->w, N = p->N, K = p->K;
+  nmm_mtu_eval e;
+  double lambda = lce / l_opt;
+  double eps = (lmtu - lce - l_slack) / l_slack;
+  /* f_se and d f_se / d l_ce (d eps / d l_ce = -1/l_slack) */
+  double dfse = 0.0;
+  if (eps <= 0.0) {
+    e.fse = 0.0;
+  } else {
+    double x = eps / p->eps_ref;
+    e.fse = x * x;
+    dfse = -2.0 * x / (p->eps_ref * l_slack);
+  }
+  /* f_l = exp(ln c |u|^3), u = (lambda - 1)/w */
+  double u = (lambda - 1.0) / w, au = fabs(u);
+  e.fl = exp(lnc * au * au * au);
+  double dfl = e.fl * lnc * 3.0 * u * au / (w * l_opt);
+  /* f_pe, f_be */
+  double dfpe = 0.0, dfbe = 0.0;
+  if (lambda <= 1.0) {
+    e.fpe = 0.0;
+  } else {
+    double x = (lambda - 1.0) / p->eps_pe;
+    e.fpe = x * x;
+    dfpe = 2.0 * x / (p->eps_pe * l_opt);
+  }
+  double y = lambda - (1.0 - w);
+  if (y >= 0.0) {
+    e.fbe = 0.0;
+  } else {
+    y /= p->eps_be;
+    e.fbe = y * y;
+    dfbe = 2.0 * y / (p->eps_be * l_opt);
+  }
+  /* force balance */
+  double num, den, dnum, dden;
+  if (p->pe_mode == NMM_PE_SUBTRACTED) {
+    num = e.fse + e.fbe - e.fpe, dnum = dfse + dfbe - dfpe;
+    den = act * e.fl, dden = act * dfl;
+  } else {
+    num = e.fse + e.fbe, dnum = dfse + dfbe;
+    den = act * e.fl + e.fpe, dden = act * dfl + dfpe;
+  }
+  double dfv = 0.0;
+  if (den > 1e-300) {
+    e.fv = num / den;
+    dfv = (dnum - e.fv * dden) / den;
+  } else {
+    e.fv = num > 0.0 ? NMM_FV_BIG : 0.0;
+  }
+  /* inverse f_v (the branches of nmm_fv_inverse) and d v / d f_v */
+  double fv = e.fv, v, dv;
+  if (fv < 0.0) fv = 0.0, dfv = 0.0;
+  if (fv <= 1.0) {
+    v = (fv - 1.0) / (1.0 + K * fv);
+    double d = 1.0 + K * fv;
+    dv = (1.0 + K) / (d * d);
+  } else if (fv <= N) {
+    double q, dq;
+    if (p->fv_inverse == NMM_FV_SONG) {
+      double d = fv - N + 1.0;
+      q = (fv - N) / d, dq = 1.0 / (d * d);
+    } else {
+      q = (fv - N) / (N - 1.0), dq = 1.0 / (N - 1.0);
+    }
+    double a = 7.56 * K, d = 1.0 - a * q;
+    v = (1.0 + q) / d;
+    dv = (1.0 + a) / (d * d) * dq;
+  } else {
+    v = 1.0 + 0.01 * (fv - N);
+    dv = 0.01;
+  }
+  if (v > p->v_clamp) v = p->v_clamp, dv = 0.0;
+  if (v < -1.0) v = -1.0, dv = 0.0;
+  e.vce = v * v_max * l_opt;
+  *dvce = dv * dfv * v_max * l_opt;
+  e.F = F_max * e.fse;
+  e.Fce = act * F_max * e.fl * e.fv;
+  return e;
+}
+
+/* One backward-Euler step of l_ce by safeguarded Newton: start from the
+ * warm guess lce0 + h vce_hint, keep the guaranteed bracket
+ * [lce0 - h V, lce0 + h v_clamp V] (see the top) shrunk by every residual's
+ * sign, and bisect whenever a Newton step would leave it or the slope is not
+ * positive. Stops when the Newton correction of an evaluated point is below
+ * tol; that point and its evaluation are returned. */
+static double newton_lce(const nmm_mtu_params *p, double act, double lce0, double lmtu, double h,
+                         double vce_hint, nmm_mtu_eval *ev_out, long *nevals) {
+  double V = p->v_max * p->l_opt;
+  double vc = p->v_clamp > 1.0 ? p->v_clamp : 1.0;
+  double tol = 1e-10 * p->l_opt;
+  double lnc = ln_c_of(p);
+  double a = lce0 - h * V, b = lce0 + h * vc * V; /* r(a) <= 0 <= r(b) */
+  double x = lce0 + h * vce_hint;
+  if (!(x > a && x < b)) x = lce0;
+  long n = 0;
+  for (int it = 0; it < 100; it++) {
+    double dv;
+    nmm_mtu_eval ev = eval_deriv(p, lnc, act, x, lmtu, &dv);
+    n++;
+    double r = x - lce0 - h * ev.vce, dr = 1.0 - h * dv;
+    *ev_out = ev;
+    if (r == 0.0) break;
+    if (r < 0.0) a = x;
+    else b = x;
+    double step = dr > 0.0 ? r / dr : INFINITY;
+    if (fabs(step) <= tol || b - a <= tol) break;
+    double xn = x - step;
+    if (!(xn > a && xn < b)) xn = 0.5 * (a + b);
+    x = xn;
+  }
+  if (nevals) *nevals += n;
+  return x;
+}
+
+nmm_mtu_eval nmm_mtu_step_ramp(const nmm_mtu_params *p, nmm_mtu_state *s, double stim,
+                               double lmtu0, double lmtu1, double dt, double vce_hint,
+                               long *nevals) {
+  int n = p->substeps > 0 ? p->substeps : 1;
+  double h = dt / n;
+  double decay = exp(-h / p->tau);
+  nmm_mtu_eval ev;
+  int have = 0;
+  double vh = vce_hint;
+  for (int i = 0; i < n; i++) {
+    double lm = i + 1 == n ? lmtu1 : lmtu0 + (lmtu1 - lmtu0) * (double)(i + 1) / n;
+    s->act = stim + (s->act - stim) * decay;
+    if (p->solver == NMM_SOLVE_NEWTON) {
+      s->lce = newton_lce(p, s->act, s->lce, lm, h, vh, &ev, nevals);
+      have = 1;
+      vh = ev.vce;
+    } else {
+      s->lce = implicit_lce(p, s->act, s->lce, lm, h, &ev, &have, nevals);
+    }
+  }
+  return have ? ev : nmm_mtu_evaluate(p, s->act, s->lce, lmtu1);
 }

@@ -73,12 +73,28 @@ typedef struct nmm_mtu_params {
    * (0 < v <= 1) is reachable. */
   double v_clamp;
   int substeps; /* implicit sub-steps per nmm_mtu_step call (default 1) */
+  int solver;   /* NMM_SOLVE_BRACKET (default) or NMM_SOLVE_NEWTON, see nmm_mtu_step */
+  /* derived constant, filled by nmm_mtu_default_params and nmm_mtu_prepare:
+   * ln_c = log(c), valid while c_prep == c (else log(c) is taken per call) */
+  double ln_c, c_prep;
 } nmm_mtu_params;
+
+/* How nmm_mtu_step solves its backward-Euler equation for l_ce. Both solve it
+ * to the same tolerance inside the same guaranteed bracket; they differ in the
+ * iterates, so results agree to round-off, not bit for bit. */
+enum {
+  NMM_SOLVE_BRACKET = 0, /* regula falsi (Illinois) from {l_ce, explicit guess} */
+  NMM_SOLVE_NEWTON = 1   /* Newton with the analytic derivative, warm-started
+                            from the last velocity, bisection as safeguard */
+};
+
+/* Recomputes the derived constants of *p (ln_c) after c was changed. */
+void nmm_mtu_prepare(nmm_mtu_params *p);
 
 /* Fills *p with the Geyer 2010 values of muscle m: shared values of
  * geyer2010.md 5.1 and the per-muscle F_max, l_opt, v_max, l_slack of 5.2;
  * fv_inverse = NMM_FV_GEYER, pe_mode = NMM_PE_SCALED_BY_FV, v_clamp = 1.5,
- * substeps = 1. An out-of-range m gets the SOL row. */
+ * substeps = 1, solver = NMM_SOLVE_BRACKET. An out-of-range m gets the SOL row. */
 void nmm_mtu_default_params(nmm_muscle m, nmm_mtu_params *p);
 
 /* Active force-length factor f_l(lambda) = exp(ln c |(lambda-1)/w|^3), in (0, 1]. */
@@ -140,5 +156,16 @@ void nmm_mtu_init_state(const nmm_mtu_params *p, double lmtu, double act0, nmm_m
  * the new state. */
 nmm_mtu_eval nmm_mtu_step(const nmm_mtu_params *p, nmm_mtu_state *s, double stim, double lmtu,
                           double dt);
+
+/* The same step with the MTU length moving linearly from lmtu0 (start of the
+ * step) to lmtu1 (end) across the p->substeps sub-steps (sub-step i of n sees
+ * lmtu0 + (lmtu1 - lmtu0) i/n), so sub-stepping follows the skeleton instead of
+ * holding its start length. vce_hint [m/s] is the CE velocity of the previous
+ * step (the warm start of NMM_SOLVE_NEWTON; ignored by the bracket solver).
+ * *nevals, if not NULL, is increased by the number of law evaluations made.
+ * With lmtu0 == lmtu1 and the bracket solver this is nmm_mtu_step. */
+nmm_mtu_eval nmm_mtu_step_ramp(const nmm_mtu_params *p, nmm_mtu_state *s, double stim,
+                               double lmtu0, double lmtu1, double dt, double vce_hint,
+                               long *nevals);
 
 #endif
