@@ -72,6 +72,7 @@ void nms_actuation_bind(nms_actuation *a, nms_sim *s) {
     F_max[mu] = a->mtu[0][mu].p.F_max;
     l_opt[mu] = a->mtu[0][mu].p.l_opt;
   }
+  a->gains.delay_mid = m->numerics.delays;
   double hat_mass = a->hat_segment >= 0 ? m->seg[a->hat_segment].mass : m->total_mass;
   nmn_reflex_init(&as->reflex, &a->gains, F_max, l_opt, m->total_mass * m->gravity,
                   hat_mass * m->gravity, m->dt);
@@ -150,8 +151,10 @@ static int call_predicate(nms_actuation *a, nms_sim *s, int leg, int muscle, int
   return 0;
 }
 
-/* the human: reflexes -> MTUs/springs -> torques */
-static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINTS]) {
+/* the human: reflexes -> MTUs/springs -> torques, over a (sub-)step of h s;
+ * the reflexes run only on a step's first call (first = 1) */
+static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINTS], double h,
+                           int first) {
   const nms_model *m = nms_sim_model(s);
   nms_state *st = nms_sim_state_mut(s);
   nms_act_state *as = &st->act;
@@ -161,7 +164,10 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
   int any[2], heel[2], ball[2];
   double fy[2];
   for (int l = 0; l < 2; l++) leg_contacts(m, st, l, &any[l], &heel[l], &ball[l], &fy[l]);
-  if (a->reflex) {
+  if (!first) {
+    for (int l = 0; l < 2; l++)
+      for (int mu = 0; mu < 7; mu++) stim[l][mu] = as->stim[l][mu];
+  } else if (a->reflex) {
     nmn_sensors sn;
     memset(&sn, 0, sizeof sn);
     for (int l = 0; l < 2; l++) {
@@ -176,15 +182,15 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
       sn.dphi_knee[l] = kj >= 0 ? k->joint_rate[kj] : 0;
     }
     /* trunk lean theta = 90 deg - alpha_HAT, forward positive (geyer2010.md 1) */
-    int h = a->hat_segment >= 0 ? a->hat_segment : 0;
-    sn.theta = M_PI / 2 - k->seg_angle[h];
-    sn.dtheta = -k->seg_omega[h];
+    int hs = a->hat_segment >= 0 ? a->hat_segment : 0;
+    sn.theta = M_PI / 2 - k->seg_angle[hs];
+    sn.dtheta = -k->seg_omega[hs];
     nmn_reflex_step(&as->reflex, &a->gains, &sn, stim);
   } else {
     for (int l = 0; l < 2; l++)
       for (int mu = 0; mu < 7; mu++) stim[l][mu] = NMN_STIM_MIN;
   }
-  double lead = m->numerics.muscle_lead * a->dt;
+  double lead = m->numerics.muscle_lead * h;
   for (int l = 0; l < 2; l++) {
     double phi[3], phi1[3], tl[3] = {0, 0, 0};
     leg_angles(a, k, l, phi);
@@ -219,7 +225,7 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
         as->metab[l][mu] = 0; /* a spring costs nothing */
       } else {
         /* the CE follows the MTU from its start length to its (predicted) end length */
-        nmm_mtu_eval ev = nmm_mtu_step_ramp(&d->p, &as->mtu[l][mu], u, lm0, lm, a->dt,
+        nmm_mtu_eval ev = nmm_mtu_step_ramp(&d->p, &as->mtu[l][mu], u, lm0, lm, h,
                                             as->ev[l][mu].vce, &a->law_evals);
         as->ev[l][mu] = ev;
         F = ev.F;
@@ -267,8 +273,21 @@ static void robot_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINT
 }
 
 void nms_actuation_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINTS]) {
-  if (a->muscles) muscle_torques(a, s, tau);
+  if (a->muscles) muscle_torques(a, s, tau, a->dt, 1);
   if (a->nservo || a->ncable) robot_torques(a, s, tau);
+}
+
+void nms_actuation_torques_sub(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINTS], double h,
+                               int first) {
+  if (a->muscles) muscle_torques(a, s, tau, h, first);
+  if (a->nservo || a->ncable) {
+    /* the robot's CPG and servos run once per step; later sub-steps hold them */
+    if (first) {
+      memset(a->robot_tau, 0, sizeof a->robot_tau);
+      robot_torques(a, s, a->robot_tau);
+    }
+    for (int j = 0; j < NMS_MAX_JOINTS; j++) tau[j] += a->robot_tau[j];
+  }
 }
 
 void nms_actuation_after_step(nms_actuation *a, nms_sim *s) {

@@ -66,6 +66,7 @@ typedef struct nms_actuation {
   int hat_segment;
   double dt;
   long law_evals;              /* muscle law evaluations since bind (a diagnostic, not state) */
+  double robot_tau[NMS_MAX_JOINTS]; /* scratch: the robot's torques of this step (sub-steps) */
   int ncols;
   const char *cols[NMS_MAX_COLS_ACT];
   char colbuf[NMS_MAX_COLS_ACT][40];
@@ -77,6 +78,11 @@ void nms_actuation_default(nms_actuation *a);
 void nms_actuation_bind(nms_actuation *a, struct nms_sim *s);
 /* Adds the layer's joint torques (N m, increase the angle) for this step. */
 void nms_actuation_torques(nms_actuation *a, struct nms_sim *s, double tau[NMS_MAX_JOINTS]);
+/* The same for a sub-step of h s of a refined step (numerics.refine_muscles):
+ * the reflexes (and the robot's CPG and servos) run on the step's first
+ * sub-step only (first = 1), the MTUs on every one. */
+void nms_actuation_torques_sub(nms_actuation *a, struct nms_sim *s, double tau[NMS_MAX_JOINTS],
+                               double h, int first);
 /* Called after each step with the new kinematics (energy, touch-downs). */
 void nms_actuation_after_step(nms_actuation *a, struct nms_sim *s);
 /* Recorded columns: up to max names (owned by a); returns the count.

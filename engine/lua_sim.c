@@ -545,6 +545,20 @@ static int l_ground_height(lua_State *L) {
   return 1;
 }
 
+/* sim:stats() -> {refined_steps =, law_evals =}: counters of the numerics
+ * (steps split by touch-down refinement, muscle law evaluations); diagnostics,
+ * not part of the state */
+static int l_stats(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  const nms_actuation *a = nms_sim_actuation(s->sim);
+  lua_createtable(L, 0, 2);
+  lua_pushinteger(L, (lua_Integer)nms_sim_refined_steps(s->sim));
+  lua_setfield(L, -2, "refined_steps");
+  lua_pushinteger(L, a ? (lua_Integer)a->law_evals : 0);
+  lua_setfield(L, -2, "law_evals");
+  return 1;
+}
+
 static int l_tostring(lua_State *L) {
   lsim *s = luaL_checkudata(L, 1, SIM_MT);
   if (!s->sim) lua_pushstring(L, "nms.sim (destroyed)");
@@ -590,6 +604,7 @@ static const luaL_Reg sim_methods[] = {
     {"set_actuation", l_set_actuation},
     {"actuation", l_actuation},
     {"figure", nms_lua_sim_figure},
+    {"stats", l_stats},
     {NULL, NULL}};
 
 int nms_open_sim(lua_State *L) {

@@ -92,6 +92,8 @@ typedef struct nms_numerics_def {
    * physics sub-steps (1: off) under the step's muscle torques */
   int refine;
   double refine_window;
+  int refine_muscles; /* 1: the MTUs (not the reflexes) are sub-stepped with the physics */
+  int delays;         /* reflex delay lines: 0 "step", 1 "mid", 2 "mid_all" (nmn_gains.delay_mid) */
 } nms_numerics_def;
 
 typedef struct nms_initial_def {

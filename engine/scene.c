@@ -474,10 +474,12 @@ static void read_numerics(lua_State *L, int sidx, nms_model *m) {
   n->muscle_solver = -1;
   n->refine = 1;
   n->refine_window = 0.005;
+  n->refine_muscles = 0;
+  n->delays = 0;
   if (!push_table(L, sidx, "numerics", "numerics", 0)) return;
   int t = lua_gettop(L);
   static const char *const keys[] = {"muscle_lead", "muscle_substeps", "muscle_solver", "refine",
-                                     "refine_window_s", NULL};
+                                     "refine_window_s", "refine_muscles", "delays", NULL};
   nms_check_keys(L, t, "numerics", keys);
   n->muscle_lead = nms_field_number(L, t, "muscle_lead", "numerics.muscle_lead", 0, 0, 1, 0);
   n->muscle_substeps =
@@ -491,6 +493,14 @@ static void read_numerics(lua_State *L, int sidx, nms_model *m) {
   n->refine = (int)nms_field_number(L, t, "refine", "numerics.refine", 1, 1, 64, 0);
   n->refine_window =
       nms_field_number(L, t, "refine_window_s", "numerics.refine_window_s", 0.005, 0, 1, 0);
+  n->refine_muscles = nms_field_bool(L, t, "refine_muscles", "numerics.refine_muscles", 0);
+  const char *dl = nms_field_string(L, t, "delays", "numerics.delays", NULL);
+  if (dl) {
+    if (!strcmp(dl, "step")) n->delays = 0;
+    else if (!strcmp(dl, "mid")) n->delays = 1;
+    else if (!strcmp(dl, "mid_all")) n->delays = 2;
+    else nms_scene_error(L, "numerics.delays", "must be \"step\", \"mid\" or \"mid_all\" (got \"%s\")", dl);
+  }
   lua_pop(L, 1);
 }
 

@@ -35,6 +35,7 @@ struct nms_sim {
   double limit_spring[NMS_MAX_JOINTS];
   nms_geyer_ground geyer;
   struct nms_actuation *act;
+  long refined_steps; /* steps made of sub-steps (a diagnostic, not state) */
 };
 
 static int ode_ready;
@@ -347,6 +348,7 @@ void nms_sim_destroy(nms_sim *s) {
 const nms_model *nms_sim_model(const nms_sim *s) { return &s->m; }
 const nms_state *nms_sim_state(const nms_sim *s) { return &s->st; }
 const nms_kin *nms_sim_kin(const nms_sim *s) { return &s->kin; }
+long nms_sim_refined_steps(const nms_sim *s) { return s->refined_steps; }
 nms_state *nms_sim_state_mut(nms_sim *s) { return &s->st; }
 double nms_sim_time(const nms_sim *s) { return (double)s->st.step * s->m.dt; }
 void nms_sim_set_torque(nms_sim *s, int joint, double torque) {
@@ -412,14 +414,13 @@ static void read_limit_motors(nms_sim *s) {
   }
 }
 
-static void apply_joint_torques(nms_sim *s) {
+/* tau: the actuation layer's torques of this step; h: the (sub-)step */
+static void apply_joint_torques(nms_sim *s, const double tau[NMS_MAX_JOINTS], double h) {
   const nms_model *m = &s->m;
-  double tau[NMS_MAX_JOINTS] = {0};
-  if (s->act) nms_actuation_torques(s->act, s, tau);
   for (int j = 0; j < m->njoint; j++) {
     const nms_joint_def *jd = &m->joint[j];
     double phi = s->kin.joint_angle[j], dphi = s->kin.joint_rate[j];
-    double cap = m->limits.implicit_clamp ? m->joint_child_inertia[j] * fabs(dphi) / m->dt
+    double cap = m->limits.implicit_clamp ? m->joint_child_inertia[j] * fabs(dphi) / h
                                           : INFINITY;
     s->limit_motor[j] = 0;
     double lim = m->limits.motor ? motor_limit(s, j, phi, dphi)
@@ -438,10 +439,10 @@ static void apply_joint_torques(nms_sim *s) {
  * the constraint solver evaluate F = k d + c d' at the end of the step;
  * ODE's friction bound mu F_n is the stick limit. Explicit: the same laws
  * as forces from the start-of-step state. */
-static void geyer_contacts(nms_sim *s) {
+static void geyer_contacts(nms_sim *s, double h) {
   const nms_model *m = &s->m;
   const nms_geyer_ground *g = &s->geyer;
-  double h = m->dt, vb = m->ground.belt_speed;
+  double vb = m->ground.belt_speed;
   for (int c = 0; c < m->ncontact; c++) {
     nms_contact_state *cs = &s->st.contact[c];
     s->contact_joint[c] = 0;
@@ -520,10 +521,10 @@ static void geyer_contacts(nms_sim *s) {
   }
 }
 
-static void ode_contacts(nms_sim *s) {
+static void ode_contacts(nms_sim *s, double h) {
   const nms_model *m = &s->m;
   double erp, cfm;
-  nms_soft_erp_cfm(m->ground.stiffness, m->ground.damping, m->dt, &erp, &cfm);
+  nms_soft_erp_cfm(m->ground.stiffness, m->ground.damping, h, &erp, &cfm);
   for (int c = 0; c < m->ncontact; c++) {
     s->contact_joint[c] = 0;
     s->st.contact[c].f[0] = s->st.contact[c].f[1] = 0;
@@ -623,10 +624,13 @@ static void check_fall(nms_sim *s) {
   }
 }
 
-static void update_contacts_after_step(nms_sim *s) {
+/* returns how many contact points arrived (were not in contact before) */
+static int update_contacts_after_step(nms_sim *s, double h) {
   const nms_model *m = &s->m;
+  int arrived = 0;
   for (int c = 0; c < m->ncontact; c++) {
     nms_contact_state *cs = &s->st.contact[c];
+    int was = cs->in_contact;
     double depth, n[2], t[2], sc;
     nms_ground_probe(&m->ground, s->kin.contact_pos[c], &depth, n, t, &sc);
     double fn = 0, ft = 0;
@@ -643,35 +647,79 @@ static void update_contacts_after_step(nms_sim *s) {
     if (m->ground.model == NMS_GROUND_GEYER) {
       const double *v = s->kin.contact_vel[c];
       double vt = v[0] * t[0] + v[1] * t[1] + m->ground.belt_speed;
-      if (cs->in_contact) cs->anchor -= m->ground.belt_speed * m->dt; /* anchor rides the belt */
+      if (cs->in_contact) cs->anchor -= m->ground.belt_speed * h; /* anchor rides the belt */
       if (m->ground.friction == NMS_FRICTION_DRAGGED)
         nms_geyer_drag(&s->geyer, cs, depth >= 0, sc, vt, ft, fn);
       else
         nms_geyer_latch(&s->geyer, cs, depth >= 0, sc, vt, ft, fn);
     }
+    if (cs->in_contact && !was) arrived++;
   }
+  return arrived;
+}
+
+/* Touch-down refinement (numerics.refine): how many physics sub-steps this
+ * step takes. A step is refined while the window opened by the last arrival
+ * lasts, or when a free contact point could reach the ground within it
+ * (its height below twice the distance it falls in a step, plus 0.1 mm).
+ * Decided from the state alone, so fixed-step runs stay reproducible. */
+static int refine_count(nms_sim *s) {
+  const nms_model *m = &s->m;
+  int n = m->numerics.refine;
+  if (n <= 1) return 1;
+  if (s->st.refine_left > 0) return n;
+  if (m->ground.model != NMS_GROUND_GEYER) return 1;
+  for (int c = 0; c < m->ncontact; c++) {
+    if (s->st.contact[c].in_contact) continue;
+    double depth, nn[2], t[2], sc;
+    const double *v = s->kin.contact_vel[c];
+    nms_ground_probe(&m->ground, s->kin.contact_pos[c], &depth, nn, t, &sc);
+    double vn = v[0] * nn[0] + v[1] * nn[1];
+    if (depth >= -(2 * m->dt * (vn < 0 ? -vn : 0) + 1e-4)) return n;
+  }
+  return 1;
 }
 
 int nms_sim_step(nms_sim *s) {
   if (s->st.status != NMS_RUNNING) return 1;
   const nms_model *m = &s->m;
-  apply_joint_torques(s);
-  if (m->ground.model == NMS_GROUND_GEYER)
-    geyer_contacts(s);
-  else
-    ode_contacts(s);
-  if (!dWorldStep(s->world, m->dt)) {
+  /* the muscle layer once per step; the physics in n sub-steps under its
+   * torques (n = 1 unless a touch-down is being refined) */
+  int n = refine_count(s);
+  double h = n > 1 ? m->dt / n : m->dt;
+  int sub_muscles = n > 1 && m->numerics.refine_muscles;
+  double tau[NMS_MAX_JOINTS] = {0};
+  if (s->act && !sub_muscles) nms_actuation_torques(s->act, s, tau);
+  int arrived = 0;
+  for (int i = 0; i < n; i++) {
+    if (s->act && sub_muscles) {
+      /* refine_muscles: the MTUs follow the sub-steps too */
+      memset(tau, 0, sizeof tau);
+      nms_actuation_torques_sub(s->act, s, tau, h, i == 0);
+    }
+    apply_joint_torques(s, tau, h);
+    if (m->ground.model == NMS_GROUND_GEYER)
+      geyer_contacts(s, h);
+    else
+      ode_contacts(s, h);
+    if (!dWorldStep(s->world, h)) {
+      dJointGroupEmpty(s->contacts);
+      end_run(s, NMS_DIVERGED, "ODE step failed (out of memory)");
+      return 1;
+    }
+    if (m->limits.motor) read_limit_motors(s);
     dJointGroupEmpty(s->contacts);
-    end_run(s, NMS_DIVERGED, "ODE step failed (out of memory)");
-    return 1;
+    project_planar(s);
+    update_kin(s);
+    arrived += update_contacts_after_step(s, h);
   }
-  if (m->limits.motor) read_limit_motors(s);
-  dJointGroupEmpty(s->contacts);
-  project_planar(s);
   s->st.step++;
   s->st.belt_pos += m->ground.belt_speed * m->dt;
-  update_kin(s);
-  update_contacts_after_step(s);
+  if (m->numerics.refine > 1) {
+    if (s->st.refine_left > 0) s->st.refine_left--;
+    if (arrived) s->st.refine_left = (int)ceil(m->numerics.refine_window / m->dt);
+    s->refined_steps += n > 1;
+  }
   if (s->act) nms_actuation_after_step(s->act, s);
   if (!finite_state(s)) {
     end_run(s, NMS_DIVERGED, "non-finite state (NaN or Inf)");

@@ -44,6 +44,9 @@ double nms_sim_time(const nms_sim *s); /* step * dt, s */
 /* Advances one fixed step. Returns 0, or 1 once the run has ended (fall or
  * a non-finite state; see the state's fall fields). */
 int nms_sim_step(nms_sim *s);
+/* Steps so far that touch-down refinement (numerics.refine) split into
+ * sub-steps: a diagnostic, not part of the state. */
+long nms_sim_refined_steps(const nms_sim *s);
 
 /* External joint torque (N m, increases the angle) held until changed. */
 void nms_sim_set_torque(nms_sim *s, int joint, double torque);

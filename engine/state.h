@@ -29,6 +29,10 @@ typedef struct nms_state {
   double body_angle[NMS_MAX_SEGMENTS];         /* planar angle set after the last step, rad */
   double belt_pos;                              /* belt travel, m (drawing, anchors) */
   int status;                                   /* NMS_RUNNING, NMS_FELL, NMS_DIVERGED */
+  /* steps still to be refined after a touch-down (numerics.refine). It sits in
+   * what was padding before fall_step and is 0 unless refinement is on, so the
+   * state hash of a run without refinement is what it was before it existed */
+  int refine_left;
   int64_t fall_step;                            /* step at which the run ended */
   char fall_reason[96];
   nms_act_state act;                            /* muscles, springs, reflexes */

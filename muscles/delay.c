@@ -40,3 +40,12 @@ double nmn_delay_push(nmn_delay *d, double x) {
   d->head = d->head + 1 == d->n ? 0 : d->head + 1;
   return out;
 }
+
+double nmn_delay_push_mid(nmn_delay *d, double x) {
+  if (d->n == 0) return x;
+  int next = d->head + 1 == d->n ? 0 : d->head + 1;
+  double a = d->buf[d->head], b = d->n == 1 ? x : d->buf[next];
+  d->buf[d->head] = x;
+  d->head = next;
+  return 0.5 * (a + b);
+}

@@ -43,4 +43,12 @@ void nmn_delay_fill(nmn_delay *d, double x);
  * during the first n calls). */
 double nmn_delay_push(nmn_delay *d, double x);
 
+/* As nmn_delay_push, but returns the mean of the two oldest samples (for
+ * n = 1: of the oldest and x): the signal half a step later than the oldest.
+ * A stimulation computed at step k is held over [t_k, t_k + dt], whose
+ * middle is half a step after t_k; taking the sensor half a step later too
+ * keeps the transport delay at n dt to second order in dt instead of
+ * lagging it by dt/2. */
+double nmn_delay_push_mid(nmn_delay *d, double x);
+
 #endif

@@ -262,15 +262,19 @@ void nmn_reflex_step(nmn_reflex *r, const nmn_gains *g, const nmn_sensors *s,
     leg_inputs(r, g, s, leg, r->load_filt[leg], in);
     for (int k = 0; k < NMN_LINES_PER_LEG; k++) {
       if (first && g->delay_prefill) nmn_delay_fill(&r->leg[leg][k], in[k]);
-      d[leg][k] = nmn_delay_push(&r->leg[leg][k], in[k]);
+      int mid = g->delay_mid == 2 || (g->delay_mid == 1 && k != NMN_LINE_CONTACT);
+      d[leg][k] = mid ? nmn_delay_push_mid(&r->leg[leg][k], in[k])
+                      : nmn_delay_push(&r->leg[leg][k], in[k]);
     }
   }
   if (first && g->delay_prefill) {
     nmn_delay_fill(&r->theta, s->theta);
     nmn_delay_fill(&r->dtheta, s->dtheta);
   }
-  double theta = nmn_delay_push(&r->theta, s->theta);
-  double dtheta = nmn_delay_push(&r->dtheta, s->dtheta);
+  double theta = g->delay_mid ? nmn_delay_push_mid(&r->theta, s->theta)
+                              : nmn_delay_push(&r->theta, s->theta);
+  double dtheta = g->delay_mid ? nmn_delay_push_mid(&r->dtheta, s->dtheta)
+                               : nmn_delay_push(&r->dtheta, s->dtheta);
   double dth = theta - g->theta_ref;
 
   /* §7.4 stance = delayed contact (r->stance still holds the previous step); DSup of leg i is set when the other leg

@@ -99,6 +99,10 @@ typedef struct nmn_gains {
   int hip_wiring;      /* NMN_WIRING_PAPER or NMN_WIRING_SIMULINK */
   int load_norm;       /* NMN_LOAD_BODYWEIGHT or NMN_LOAD_HAT */
   int delay_prefill;   /* 0: lines start at 0 [SL]; 1: at the first sample */
+  /* numerics, not a gain (set from the scene's numerics.delays): 0 a line
+   * gives its oldest sample; 1 the mean of its two oldest (nmn_delay_push_mid)
+   * for every line but the contact flag; 2 for the contact flag too */
+  int delay_mid;
 } nmn_gains;
 
 /* One row of the gain table: a double field of nmn_gains, its Table I value
