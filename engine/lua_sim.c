@@ -383,10 +383,88 @@ static void setnum(lua_State *L, const char *k, double v) {
   lua_setfield(L, -2, k);
 }
 
+/* A joint given by its id (an integer from sim:joint_id, 1-based) or its name:
+ * the id skips the name search, for controllers that run every step. */
+static int joint_arg(lua_State *L, const nms_model *m, int idx) {
+  if (lua_isinteger(L, idx)) {
+    lua_Integer j = lua_tointeger(L, idx);
+    if (j < 1 || j > m->njoint) luaL_argerror(L, idx, "joint id out of range (see sim:joint_id)");
+    return (int)j - 1;
+  }
+  return find_joint(L, m, idx);
+}
+
+static int segment_arg(lua_State *L, const nms_model *m, int idx) {
+  if (lua_isinteger(L, idx)) {
+    lua_Integer i = lua_tointeger(L, idx);
+    if (i < 1 || i > m->nseg) luaL_argerror(L, idx, "segment id out of range (see sim:segment_id)");
+    return (int)i - 1;
+  }
+  return find_segment(L, m, idx);
+}
+
+/* sim:joint_id(name) -> id (integer), for sim:joint_state and sim:set_torque */
+static int l_joint_id(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  lua_pushinteger(L, find_joint(L, nms_sim_model(s->sim), 2) + 1);
+  return 1;
+}
+
+/* sim:segment_id(name) -> id (integer), for sim:segment_state */
+static int l_segment_id(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  lua_pushinteger(L, find_segment(L, nms_sim_model(s->sim), 2) + 1);
+  return 1;
+}
+
+/* sim:joint_state(id or name) -> angle (rad), rate (rad/s), torque (N m): no table */
+static int l_joint_state(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  int j = joint_arg(L, nms_sim_model(s->sim), 2);
+  const nms_kin *k = nms_sim_kin(s->sim);
+  lua_pushnumber(L, k->joint_angle[j]);
+  lua_pushnumber(L, k->joint_rate[j]);
+  lua_pushnumber(L, nms_sim_joint_torque(s->sim, j));
+  return 3;
+}
+
+/* sim:segment_state(id or name) -> x, y (m), vx, vy (m/s), angle (rad), omega (rad/s) */
+static int l_segment_state(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  int i = segment_arg(L, nms_sim_model(s->sim), 2);
+  const nms_kin *k = nms_sim_kin(s->sim);
+  lua_pushnumber(L, k->seg_pos[i][0]);
+  lua_pushnumber(L, k->seg_pos[i][1]);
+  lua_pushnumber(L, k->seg_vel[i][0]);
+  lua_pushnumber(L, k->seg_vel[i][1]);
+  lua_pushnumber(L, k->seg_angle[i]);
+  lua_pushnumber(L, k->seg_omega[i]);
+  return 6;
+}
+
+/* sim:joint_states(t) -> t: every joint's angle, rate, torque into the reused
+ * table t (t[3j-2], t[3j-1], t[3j] for joint id j), no allocation after the first call */
+static int l_joint_states(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  const nms_model *m = nms_sim_model(s->sim);
+  const nms_kin *k = nms_sim_kin(s->sim);
+  for (int j = 0; j < m->njoint; j++) {
+    lua_pushnumber(L, k->joint_angle[j]);
+    lua_rawseti(L, 2, 3 * j + 1);
+    lua_pushnumber(L, k->joint_rate[j]);
+    lua_rawseti(L, 2, 3 * j + 2);
+    lua_pushnumber(L, nms_sim_joint_torque(s->sim, j));
+    lua_rawseti(L, 2, 3 * j + 3);
+  }
+  lua_settop(L, 2);
+  return 1;
+}
+
 static int l_joint(lua_State *L) {
   lsim *s = check_lsim(L, 1);
   const nms_model *m = nms_sim_model(s->sim);
-  int j = find_joint(L, m, 2);
+  int j = joint_arg(L, m, 2);
   const nms_kin *k = nms_sim_kin(s->sim);
   lua_createtable(L, 0, 6);
   setnum(L, "angle_deg", k->joint_angle[j] * RAD2DEG);
@@ -400,7 +478,7 @@ static int l_joint(lua_State *L) {
 
 static int l_segment(lua_State *L) {
   lsim *s = check_lsim(L, 1);
-  int i = find_segment(L, nms_sim_model(s->sim), 2);
+  int i = segment_arg(L, nms_sim_model(s->sim), 2);
   const nms_kin *k = nms_sim_kin(s->sim);
   lua_createtable(L, 0, 6);
   setnum(L, "x", k->seg_pos[i][0]);
@@ -469,7 +547,7 @@ static int l_contacts(lua_State *L) {
 
 static int l_set_torque(lua_State *L) {
   lsim *s = check_lsim(L, 1);
-  int j = find_joint(L, nms_sim_model(s->sim), 2);
+  int j = joint_arg(L, nms_sim_model(s->sim), 2);
   double t = luaL_checknumber(L, 3);
   if (!isfinite(t)) return luaL_argerror(L, 3, "torque must be finite (N m)");
   nms_sim_set_torque(s->sim, j, t);
@@ -605,6 +683,9 @@ static const luaL_Reg sim_methods[] = {
     {"actuation", l_actuation},
     {"figure", nms_lua_sim_figure},
     {"stats", l_stats},
+    {"joint_id", l_joint_id},     {"segment_id", l_segment_id},
+    {"joint_state", l_joint_state}, {"segment_state", l_segment_state},
+    {"joint_states", l_joint_states},
     {NULL, NULL}};
 
 int nms_open_sim(lua_State *L) {

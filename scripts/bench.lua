@@ -33,6 +33,77 @@ elseif what == "nms_ref_coarse" then
     local r = rtf(sim, 10)
     print(("nms_ref_rtf_%gms: %.1f"):format(dt * 1e3, r))
   end
+elseif what == "lua_pd" then
+  -- the standing scene (scripts/stand.lua) under a PD controller written in
+  -- Lua: 6 joint reads, 2 segment reads, 6 set_torque per step. Its cost per
+  -- step = CPU time with the controller - without (a constant torque set once),
+  -- the best of 3 alternating runs of each; the table-building accessors
+  -- (sim:joint, sim:segment) for comparison
+  local dur = nms.param("seconds", 4)
+  local tdeg = { ankle = 85, knee = 178, hip = 180 }
+  local function stand()
+    local jd = {}
+    for _, sd in ipairs({ "l", "r" }) do for j, v in pairs(tdeg) do jd[j .. "_" .. sd] = v end end
+    return nms.load("human", { initial = { root = "foot_l", point = "ball", pos = { 0, 0 }, angle_deg = 0,
+      vx = 0, vy = 0, joints_deg = jd } })
+  end
+  local kp, kd, kda = 3000, 40, 300
+  local function fast(sim)
+    local ids, tg, dm, sh = {}, {}, {}, {}
+    for _, sd in ipairs({ "l", "r" }) do
+      for _, j in ipairs({ "ankle", "knee", "hip" }) do
+        local i = #ids + 1
+        ids[i], tg[i] = sim:joint_id(j .. "_" .. sd), math.rad(tdeg[j])
+        dm[i], sh[i] = j == "ankle" and kda or kd, j == "ankle" and sim:segment_id("shank_" .. sd) or false
+      end
+    end
+    sim:on_step(function(s)
+      for i = 1, 6 do
+        local a, r = s:joint_state(ids[i])
+        if sh[i] then r = select(6, s:segment_state(sh[i])) end
+        s:set_torque(ids[i], kp * (tg[i] - a) - dm[i] * r)
+      end
+    end, 1)
+  end
+  local function tables(sim)
+    local names, tg, dm, sh = {}, {}, {}, {}
+    for _, sd in ipairs({ "l", "r" }) do
+      for _, j in ipairs({ "ankle", "knee", "hip" }) do
+        local n = j .. "_" .. sd
+        names[#names + 1], tg[n] = n, math.rad(tdeg[j])
+        dm[n], sh[n] = j == "ankle" and kda or kd, j == "ankle" and ("shank_" .. sd) or nil
+      end
+    end
+    sim:on_step(function(s)
+      for _, n in ipairs(names) do
+        local j = s:joint(n)
+        local r = sh[n] and s:segment(sh[n]).omega or j.rate
+        s:set_torque(n, kp * (tg[n] - j.angle) - dm[n] * r)
+      end
+    end, 1)
+  end
+  local best, steps, hash = {}, nil, {}
+  for _ = 1, 3 do
+    for _, v in ipairs({ { "fast", fast }, { "tables", tables } }) do
+      for times = 1, 2 do
+        local sim = stand()
+        for _ = 1, times do v[2](sim) end
+        local c0 = core.cpu_time()
+        sim:run(dur)
+        local c = core.cpu_time() - c0
+        steps = sim:steps()
+        local key = v[1] .. times
+        if c < (best[key] or math.huge) then best[key] = c end
+        hash[key] = sim:hash()
+      end
+    end
+  end
+  assert(hash.fast1 == hash.fast2 and hash.fast1 == hash.tables1 and hash.tables1 == hash.tables2,
+    "bench lua_pd: the controllers must give the same run")
+  local fast_us = 1e6 * (best.fast2 - best.fast1) / steps
+  print(("lua_pd_us_per_step: %.2f"):format(fast_us))
+  print(("lua_pd_tables_us_per_step: %.2f"):format(1e6 * (best.tables2 - best.tables1) / steps))
+  print(("stand_physics_us_per_step: %.2f"):format(1e6 * best.fast1 / steps - fast_us))
 elseif what == "render" then
   if nms.render and nms.render.bench_fps then
     print(("render_fps: %.1f"):format(nms.render.bench_fps(640, 480, 300)))

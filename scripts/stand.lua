@@ -33,22 +33,24 @@ local sim = nms.load("human", {
               joints_deg = joints_deg },
 })
 
--- the PD controller: joint names in a fixed order (never pairs())
-local names, target, damp, shank = {}, {}, {}, {}
+-- the PD controller: joints in a fixed order (never pairs()), looked up once
+-- as ids; sim:joint_state and sim:segment_state return plain numbers, so a
+-- step of the controller builds no table (README "The Lua API")
+local ids, target, damp, shank = {}, {}, {}, {}
 for _, side in ipairs({ "l", "r" }) do
   for _, j in ipairs({ "ankle", "knee", "hip" }) do
-    local n = j .. "_" .. side
-    names[#names + 1] = n
-    target[n] = math.rad(target_deg[j])
-    damp[n] = j == "ankle" and kd_ankle or kd
-    shank[n] = j == "ankle" and ("shank_" .. side) or nil
+    local i = #ids + 1
+    ids[i] = sim:joint_id(j .. "_" .. side)
+    target[i] = math.rad(target_deg[j])
+    damp[i] = j == "ankle" and kd_ankle or kd
+    shank[i] = j == "ankle" and sim:segment_id("shank_" .. side) or false
   end
 end
 sim:on_step(function(s)
-  for _, n in ipairs(names) do
-    local j = s:joint(n)
-    local rate = shank[n] and s:segment(shank[n]).omega or j.rate
-    s:set_torque(n, kp * (target[n] - j.angle) - damp[n] * rate)
+  for i = 1, #ids do
+    local angle, rate = s:joint_state(ids[i])
+    if shank[i] then rate = select(6, s:segment_state(shank[i])) end
+    s:set_torque(ids[i], kp * (target[i] - angle) - damp[i] * rate)
   end
 end, 1)
 

@@ -1,0 +1,74 @@
+-- The number-returning accessors for controllers (README "The Lua API"):
+-- sim:joint_id / segment_id, sim:joint_state / segment_state /
+-- joint_states and sim:set_torque by id give exactly what the table
+-- accessors give, and a controller written with either makes the same run.
+local T = require("nms.test")
+
+local function walker()
+  local sim = nms.load("human")
+  nms.muscles.attach(sim, { gains = "nms_ref_robust" })
+  return sim
+end
+
+local sim = walker()
+sim:step(2000) -- 0.25 s into a walk: every joint moving
+local model = sim:model()
+
+-- ids are the 1-based positions in sim:model().joints / .segments
+for i, name in ipairs(model.joints) do
+  T.check(("joint_id(%s) = %d"):format(name, i), sim:joint_id(name) == i)
+end
+for i, name in ipairs(model.segments) do
+  T.check(("segment_id(%s) = %d"):format(name, i), sim:segment_id(name) == i)
+end
+
+-- the same numbers as the tables, by id and by name, bit for bit
+local all = sim:joint_states({})
+for i, name in ipairs(model.joints) do
+  local j = sim:joint(name)
+  local a, r, tq = sim:joint_state(i)
+  local a2, r2, tq2 = sim:joint_state(name)
+  T.check(name .. ": joint_state = joint() (angle, rate, torque)", a == j.angle and r == j.rate and tq == j.torque,
+    ("%.17g %.17g %.17g vs %.17g %.17g %.17g"):format(a, r, tq, j.angle, j.rate, j.torque))
+  T.check(name .. ": by name = by id", a2 == a and r2 == r and tq2 == tq)
+  T.check(name .. ": joint_states fills t[3i-2..3i]", all[3 * i - 2] == a and all[3 * i - 1] == r and all[3 * i] == tq)
+end
+for i, name in ipairs(model.segments) do
+  local g = sim:segment(name)
+  local x, y, vx, vy, ang, om = sim:segment_state(i)
+  T.check(name .. ": segment_state = segment()", x == g.x and y == g.y and vx == g.vx and vy == g.vy
+    and om == g.omega and math.abs(math.deg(ang) - g.angle_deg) < 1e-12)
+end
+-- the reused table is the one given, and keeps its identity
+local t = {}
+T.check("joint_states returns the table it was given", sim:joint_states(t) == t and #t == 3 * #model.joints)
+
+-- errors name what is wrong
+local ok, err = pcall(sim.joint_state, sim, 99)
+T.check("an id out of range is an error naming it", not ok and tostring(err):find("joint id out of range", 1, true), err)
+ok, err = pcall(sim.set_torque, sim, 0, 1)
+T.check("set_torque with id 0 is an error", not ok and tostring(err):find("joint id out of range", 1, true), err)
+ok, err = pcall(sim.segment_state, sim, "no_such_segment")
+T.check("an unknown segment name is an error", not ok and tostring(err):find("unknown segment", 1, true), err)
+
+-- a PD torque on the hips through ids and through names: the same run
+local function run(by_id)
+  local s = walker()
+  local ids = { s:joint_id("hip_l"), s:joint_id("hip_r") }
+  local names = { "hip_l", "hip_r" }
+  s:on_step(function(x)
+    for k = 1, 2 do
+      if by_id then
+        local a, r = x:joint_state(ids[k])
+        x:set_torque(ids[k], 5 * (math.pi - a) - 0.5 * r)
+      else
+        local j = x:joint(names[k])
+        x:set_torque(names[k], 5 * (math.pi - j.angle) - 0.5 * j.rate)
+      end
+    end
+  end)
+  s:step(800)
+  return s:hash()
+end
+T.check("a controller through ids makes the same run as through names", run(true) == run(false))
+T.finish()
