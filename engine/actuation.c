@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ground.h"
 #include "sim.h"
 
 void nms_actuation_default(nms_actuation *a) {
@@ -38,6 +39,29 @@ static void leg_angles(const nms_actuation *a, const nms_kin *k, int leg, double
     int sj = a->joint_of[leg][j];
     phi[j] = sj >= 0 ? k->joint_angle[sj] : M_PI;
   }
+}
+
+/* The share of the last step during which a leg touched the ground, from
+ * the state alone: a point in contact that is still approaching and
+ * arrived less than a step ago (depth / |v_n| < dt) counts for that part, one
+ * that left less than a step ago (height / v_n < dt) for the part before it
+ * left; the leg takes its largest point. */
+static double leg_contact_frac(const nms_model *m, const nms_state *st, const nms_kin *k, int leg) {
+  double f = 0;
+  for (int c = 0; c < m->ncontact; c++) {
+    if (m->contact[c].leg != leg) continue;
+    double depth, n[2], t[2], sc;
+    nms_ground_probe(&m->ground, k->contact_pos[c], &depth, n, t, &sc);
+    const double *v = k->contact_vel[c];
+    double vn = v[0] * n[0] + v[1] * n[1], fc;
+    if (st->contact[c].in_contact) {
+      fc = vn < 0 && depth < -vn * m->dt ? depth / (-vn * m->dt) : 1.0;
+    } else {
+      fc = vn > 0 && -depth < vn * m->dt ? 1.0 + depth / (vn * m->dt) : 0.0;
+    }
+    if (fc > f) f = fc;
+  }
+  return f;
 }
 
 static void leg_contacts(const nms_model *m, const nms_state *st, int leg, int *any, int *heel,
@@ -73,6 +97,7 @@ void nms_actuation_bind(nms_actuation *a, nms_sim *s) {
     l_opt[mu] = a->mtu[0][mu].p.l_opt;
   }
   a->gains.delay_mid = m->numerics.delays;
+  a->gains.contact_frac = m->numerics.contact_frac && m->ground.model == NMS_GROUND_GEYER;
   double hat_mass = a->hat_segment >= 0 ? m->seg[a->hat_segment].mass : m->total_mass;
   nmn_reflex_init(&as->reflex, &a->gains, F_max, l_opt, m->total_mass * m->gravity,
                   hat_mass * m->gravity, m->dt);
@@ -173,6 +198,7 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
     for (int l = 0; l < 2; l++) {
       sn.load[l] = fy[l] > 0 ? fy[l] : 0;
       sn.contact[l] = any[l];
+      sn.contact_frac[l] = a->gains.contact_frac ? leg_contact_frac(m, st, k, l) : any[l];
       for (int mu = 0; mu < 7; mu++) {
         sn.F[l][mu] = as->force[l][mu];
         sn.lce[l][mu] = as->mtu[l][mu].lce;

@@ -94,6 +94,7 @@ typedef struct nms_numerics_def {
   double refine_window;
   int refine_muscles; /* 1: the MTUs (not the reflexes) are sub-stepped with the physics */
   int delays;         /* reflex delay lines: 0 "step", 1 "mid", 2 "mid_all" (nmn_gains.delay_mid) */
+  int contact_frac;   /* contact_timing: 0 "step" (a flag), 1 "fraction" (nmn_gains.contact_frac) */
 } nms_numerics_def;
 
 typedef struct nms_initial_def {

@@ -476,10 +476,11 @@ static void read_numerics(lua_State *L, int sidx, nms_model *m) {
   n->refine_window = 0.005;
   n->refine_muscles = 0;
   n->delays = 0;
+  n->contact_frac = 0;
   if (!push_table(L, sidx, "numerics", "numerics", 0)) return;
   int t = lua_gettop(L);
   static const char *const keys[] = {"muscle_lead", "muscle_substeps", "muscle_solver", "refine",
-                                     "refine_window_s", "refine_muscles", "delays", NULL};
+                                     "refine_window_s", "refine_muscles", "delays", "contact_timing", NULL};
   nms_check_keys(L, t, "numerics", keys);
   n->muscle_lead = nms_field_number(L, t, "muscle_lead", "numerics.muscle_lead", 0, 0, 1, 0);
   n->muscle_substeps =
@@ -500,6 +501,12 @@ static void read_numerics(lua_State *L, int sidx, nms_model *m) {
     else if (!strcmp(dl, "mid")) n->delays = 1;
     else if (!strcmp(dl, "mid_all")) n->delays = 2;
     else nms_scene_error(L, "numerics.delays", "must be \"step\", \"mid\" or \"mid_all\" (got \"%s\")", dl);
+  }
+  const char *ct = nms_field_string(L, t, "contact_timing", "numerics.contact_timing", NULL);
+  if (ct) {
+    if (!strcmp(ct, "step")) n->contact_frac = 0;
+    else if (!strcmp(ct, "fraction")) n->contact_frac = 1;
+    else nms_scene_error(L, "numerics.contact_timing", "must be \"step\" or \"fraction\" (got \"%s\")", ct);
   }
   lua_pop(L, 1);
 }

@@ -163,8 +163,12 @@ void nmn_reflex_init(nmn_reflex *r, const nmn_gains *g, const double F_max[7],
       g->t_s, g->t_s, g->t_s, g->t_s, g->stance_delay,
   };
   for (int leg = 0; leg < 2; leg++)
-    for (int k = 0; k < NMN_LINES_PER_LEG; k++)
-      nmn_delay_init(&r->leg[leg][k], samples(delay[k], dt), 0.0);
+    for (int k = 0; k < NMN_LINES_PER_LEG; k++) {
+      int n = samples(delay[k], dt);
+      /* the fraction of step j decides stance over step j + n - 1 (see contact_frac) */
+      if (k == NMN_LINE_CONTACT && g->contact_frac && n > 0) n--;
+      nmn_delay_init(&r->leg[leg][k], n, 0.0);
+    }
   nmn_delay_init(&r->theta, samples(g->t_s, dt), 0.0);
   nmn_delay_init(&r->dtheta, samples(g->t_s, dt), 0.0);
   for (int m = 0; m < NMN_MUSCLES; m++) {
@@ -196,7 +200,7 @@ static void leg_inputs(const nmn_reflex *r, const nmn_gains *g, const nmn_sensor
   in[NMN_LINE_F_GLU] = F[NMN_GLU] / Fm[NMN_GLU];
   in[NMN_LINE_L_HFL] = pos(lce[NMN_HFL] / lo[NMN_HFL] - g->l_off_HFL);
   in[NMN_LINE_L_HAM] = pos(lce[NMN_HAM] / lo[NMN_HAM] - g->l_off_HAM);
-  in[NMN_LINE_CONTACT] = s->contact[leg] ? 1.0 : 0.0;
+  in[NMN_LINE_CONTACT] = g->contact_frac ? s->contact_frac[leg] : s->contact[leg] ? 1.0 : 0.0;
 }
 
 /* leg load signal k·|F_leg|/W of §7.3 in the chosen normalisation */
@@ -293,6 +297,8 @@ void nmn_reflex_step(nmn_reflex *r, const nmn_gains *g, const nmn_sensors *s,
   /* laws of the active phase, then the final limits */
   for (int leg = 0; leg < 2; leg++) {
     double S[7];
+    double f = d[leg][NMN_LINE_CONTACT];
+    double th_to = r->theta_to[leg]; /* the swing laws' value before this step */
     if (st[leg]) {
       double load_i = load_signal(r, g, d[leg][NMN_LINE_LOAD]);
       double load_c = load_signal(r, g, d[1 - leg][NMN_LINE_LOAD]);
@@ -301,6 +307,19 @@ void nmn_reflex_step(nmn_reflex *r, const nmn_gains *g, const nmn_sensors *s,
       r->theta_to[leg] = dth;
     } else {
       swing_laws(g, d[leg], r->theta_to[leg], S);
+    }
+    if (g->contact_frac && f > 0.0 && f < 1.0) {
+      /* the switch falls inside this step: blend by the share in stance */
+      double O[7];
+      if (st[leg]) {
+        swing_laws(g, d[leg], th_to, O);
+        for (int m = 0; m < NMN_MUSCLES; m++) S[m] = f * S[m] + (1.0 - f) * O[m];
+      } else {
+        double load_i = load_signal(r, g, d[leg][NMN_LINE_LOAD]);
+        double load_c = load_signal(r, g, d[1 - leg][NMN_LINE_LOAD]);
+        stance_laws(g, d[leg], load_i, load_c, r->dsup[leg], dth, dtheta, O);
+        for (int m = 0; m < NMN_MUSCLES; m++) S[m] = f * O[m] + (1.0 - f) * S[m];
+      }
     }
     for (int m = 0; m < NMN_MUSCLES; m++) stim[leg][m] = clip_stim(S[m]);
   }

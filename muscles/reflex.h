@@ -103,6 +103,11 @@ typedef struct nmn_gains {
    * gives its oldest sample; 1 the mean of its two oldest (nmn_delay_push_mid)
    * for every line but the contact flag; 2 for the contact flag too */
   int delay_mid;
+  /* numerics (scene numerics.contact_timing): 1 the contact line carries the
+   * fraction of the last step the leg was in contact (nmn_sensors.contact_frac)
+   * and is one sample shorter, so that a step whose stance switch falls inside
+   * it blends the stance and swing stimulations by that fraction */
+  int contact_frac;
 } nmn_gains;
 
 /* One row of the gain table: a double field of nmn_gains, its Table I value
@@ -138,6 +143,7 @@ int nmn_gains_check(const nmn_gains *g, double dt, char *err, size_t errlen);
 /* Sensor sample of one control step (index [leg], leg 0 left, 1 right). */
 typedef struct nmn_sensors {
   int contact[2];      /* heel OR ball touches the ground, 0/1 */
+  double contact_frac[2]; /* share of the last step in contact, 0..1 (gains.contact_frac) */
   double load[2];      /* vertical GRF of the leg, N (>= 0) */
   double F[2][7];      /* MTU force, N (spring force for a replaced muscle) */
   double lce[2][7];    /* CE length, m */
