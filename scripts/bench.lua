@@ -17,18 +17,57 @@ if what == "passive" then
   print(("passive_rtf: %.1f"):format(r))
   print(("passive_cpu_s_per_10s: %.3f"):format(c))
 elseif what == "nms_ref" then
+  -- NMS-ref 10 s at the scene's step and numerics, outputs off; the engine as
+  -- it was before issue 14 (MTU geometry at the start of the step, bracketing
+  -- solver) alternately in the same process for the before/after ratio; best of 3
+  local W = nms.walker_lua
+  local old = { numerics = { muscle_lead = 0, muscle_solver = "bracket", refine = 1, delays = "step",
+    contact_timing = "step" } }
+  local best, walked, steps, dt, evals = {}, true, 0, 0, 0
+  for _ = 1, 3 do
+    for _, v in ipairs({ { "new", nil }, { "old", old } }) do
+      local sim = W.build({ dt = nms.params.dt, scene_overrides = v[2] and nms.merge({}, v[2]) or nil })
+      local r, c = rtf(sim, 10)
+      if c < (best[v[1]] or math.huge) then best[v[1]] = c end
+      if v[1] == "new" then
+        walked = walked and sim:status() == "running"
+        steps, dt = sim:steps(), sim:dt()
+        evals = sim:stats().law_evals / (14 * steps)
+      end
+    end
+  end
+  print(("nms_ref_rtf: %.1f"):format(10 / best.new))
+  print(("nms_ref_us_per_step: %.2f"):format(1e6 * best.new / steps))
+  print(("nms_ref_dt_s: %g"):format(dt))
+  print(("nms_ref_walked: %s"):format(walked and "true" or "false"))
+  print(("nms_ref_law_evals_per_muscle_step: %.2f"):format(evals))
+  print(("nms_ref_us_per_step_before: %.2f     # same step, numerics as before issue 14"):format(1e6 * best.old / steps))
+  print(("nms_ref_speedup: %.2f"):format(best.old / best.new))
+elseif what == "conv" then
+  -- the largest relative error over the metrics of the sixth step and the
+  -- steady gait (mean of 10 strides from step 14) of a 40 s NMS-ref walk at
+  -- the scene's step, against the same engine at 15.6 us (scripts/nms/conv.lua)
+  local C = require("nms.conv")
+  local ref = C.run({ dt = C.REF_DT })
+  local r = C.run({ dt = nms.params.dt })
+  local e = C.compare(ref, r, "NMS-ref")
+  print(("nms_ref_conv_err_pct: %.2f     # worst: %s"):format(100 * e.max, e.worst))
+  print(("nms_ref_conv_err_step6_pct: %.2f"):format(100 * e.step))
+  print(("nms_ref_conv_err_steady_pct: %.2f"):format(100 * e.steady))
+elseif what == "rss" then
+  -- peak resident memory of a 60 s NMS-ref walk with recording on (W.record:
+  -- every ~1 ms), as nms_ref.lua runs it
   local W = nms.walker_lua
   local sim = W.build({ dt = nms.params.dt })
-  local r, c = rtf(sim, 10)
-  local st = sim:status()
-  print(("nms_ref_rtf: %.1f"):format(r))
-  print(("nms_ref_us_per_step: %.2f"):format(1e6 * c / sim:steps()))
-  print(("nms_ref_dt_s: %g"):format(sim:dt()))
-  print(("nms_ref_walked: %s"):format(st == "running" and "true" or "false"))
-  print(("nms_ref_rss_mb: %.1f"):format(core.maxrss_mb()))
+  W.record(sim)
+  local c0 = core.cpu_time()
+  sim:run(60)
+  local c = core.cpu_time() - c0
+  print(("nms_ref_rss_mb: %.1f     # 60 s walk, recording on"):format(core.maxrss_mb()))
+  print(("nms_ref_recording_us_per_step: %.2f     # the 60 s walk with recording, per step"):format(1e6 * c / sim:steps()))
 elseif what == "nms_ref_coarse" then
-  -- the same run at coarser steps (not converged: README "Step size")
-  for _, dt in ipairs({ 0.00025, 0.0005, 0.001 }) do
+  -- the same run at other steps (README "Step size" says which converge)
+  for _, dt in ipairs({ 0.000125, 0.00025, 0.0005, 0.001 }) do
     local sim = nms.walker_lua.build({ dt = dt })
     local r = rtf(sim, 10)
     print(("nms_ref_rtf_%gms: %.1f"):format(dt * 1e3, r))

@@ -21,13 +21,14 @@ local halving = nms.param("halving", false)
 local ref_over = {}
 local rx = nms.param("ref_over", nil)
 if rx then ref_over = assert(load("return " .. rx, "-D ref_over", "t", {}))() end
-local ref = C.reference(config, ref_over, ref_path, duration)
+local record_s = nms.param("record_s", nil) -- recording interval (default 1 ms)
+local ref = C.reference(config, ref_over, ref_path, duration, record_s)
 print(("reference %s dt %g us: %s at %.2f s"):format(config, C.REF_DT * 1e6, ref.status, ref.time))
 print(("%-10s %9s %9s  %-28s %9s %8s %8s"):format("dt", "step6 %", "steady %", "worst", "us/step", "refined", "evals"))
 local out = { config = config, over = over, runs = {} }
 local prev
 for i, dt in ipairs(dts) do
-  local r = C.run({ dt = dt, config = config, over = over, duration = duration })
+  local r = C.run({ dt = dt, config = config, over = over, duration = duration, record_s = record_s })
   local e = C.compare(ref, r, config)
   local nmus = 14
   print(("%-10g %9.2f %9.2f  %-28s %9.2f %7.1f%% %8.2f"):format(dt * 1e3, 100 * e.step, 100 * e.steady, e.worst,

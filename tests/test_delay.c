@@ -71,3 +71,24 @@ NMT_TEST(delay_init_clamps) {
   CHECK(nmn_delay_init(&d, NMN_DELAY_MAX + 1, 0.0) == -1);
   CHECK(d.n == NMN_DELAY_MAX);
 }
+
+NMT_TEST(delay_mid_is_half_a_step_later) {
+  /* a ramp x_k = k through a line of n samples: the plain read gives k - n,
+   * the mid read k - n + 1/2 (the mean of the two oldest); n = 1 uses x */
+  for (int n = 1; n <= 4; n++) {
+    nmn_delay d, e;
+    nmn_delay_init(&d, n, 0.0);
+    nmn_delay_init(&e, n, 0.0);
+    for (int k = 0; k < 20; k++) {
+      double a = nmn_delay_push(&d, (double)k), b = nmn_delay_push_mid(&e, (double)k);
+      if (k >= n) {
+        CHECK(a == (double)(k - n));
+        CHECK(b == (double)k - n + 0.5);
+      }
+    }
+  }
+  /* zero samples: no delay either way */
+  nmn_delay z;
+  nmn_delay_init(&z, 0, 0.0);
+  CHECK(nmn_delay_push_mid(&z, 3.0) == 3.0);
+}

@@ -397,3 +397,99 @@ NMT_TEST(mtu_lua_read_params_c_api) {
   CHECK(p.l_opt == 0.08 && p.fv_inverse == NMM_FV_GEYER);
   lua_close(L);
 }
+
+/* drives one muscle through a walking-like transient (stimulation bursts,
+ * l_mtu swinging by +-2 cm at 1 Hz) with both solvers; returns the largest
+ * |l_ce| difference and the law evaluations per step of each */
+static void solver_pair(nmm_muscle m, double dt, double *dl_max, double *ev_bracket,
+                        double *ev_newton) {
+  nmm_mtu_params pb, pn;
+  nmm_mtu_default_params(m, &pb);
+  pn = pb;
+  pn.solver = NMM_SOLVE_NEWTON;
+  double l0 = pb.l_opt + pb.l_slack;
+  nmm_mtu_state sb, sn;
+  nmm_mtu_init_state(&pb, l0, 0.01, &sb);
+  sn = sb;
+  long nb = 0, nn = 0;
+  double vb = 0, vn = 0;
+  *dl_max = 0;
+  long n = lround(2.0 / dt);
+  for (long i = 0; i < n; i++) {
+    double t = (double)i * dt;
+    double u = fmod(t, 0.5) < 0.2 ? 1.0 : 0.01;
+    double lm0 = l0 + 0.02 * sin(2 * M_PI * t), lm1 = l0 + 0.02 * sin(2 * M_PI * (t + dt));
+    nmm_mtu_eval eb = nmm_mtu_step_ramp(&pb, &sb, u, lm0, lm1, dt, vb, &nb);
+    nmm_mtu_eval en = nmm_mtu_step_ramp(&pn, &sn, u, lm0, lm1, dt, vn, &nn);
+    vb = eb.vce, vn = en.vce;
+    double d = fabs(sb.lce - sn.lce);
+    if (d > *dl_max) *dl_max = d;
+  }
+  *ev_bracket = (double)nb / (double)n;
+  *ev_newton = (double)nn / (double)n;
+}
+
+NMT_TEST(mtu_newton_matches_bracket) {
+  /* Newton with the analytic derivative solves the same backward-Euler
+   * equation as the bracketing solver, to the same tolerance (1e-10 l_opt),
+   * with fewer law evaluations; every muscle, at 0.125 and 1 ms */
+  double dts[2] = {0.000125, 0.001};
+  for (int m = 0; m < NMM_MUSCLE_COUNT; m++)
+    for (int k = 0; k < 2; k++) {
+      double dl, eb, en;
+      solver_pair((nmm_muscle)m, dts[k], &dl, &eb, &en);
+      nmm_mtu_params p;
+      nmm_mtu_default_params((nmm_muscle)m, &p);
+      CHECK(dl < 1e-8 * p.l_opt);
+      CHECK(en < eb);
+      CHECK(en < 3.5);
+      if (getenv("NMT_VERBOSE") || nmt_current_failed())
+        printf("    %s dt %g: max |dl_ce| %.3g l_opt, evals/step bracket %.2f newton %.2f\n",
+               nmm_muscle_name((nmm_muscle)m), dts[k], dl / p.l_opt, eb, en);
+    }
+}
+
+NMT_TEST(mtu_step_ramp_constant_is_step) {
+  /* with the MTU length held (lmtu0 = lmtu1) the ramp step is nmm_mtu_step,
+   * bit for bit, with and without sub-steps */
+  for (int sub = 1; sub <= 3; sub += 2) {
+    nmm_mtu_params p;
+    nmm_mtu_default_params(NMM_GAS, &p);
+    p.substeps = sub;
+    double lm = p.l_opt + p.l_slack * 1.03;
+    nmm_mtu_state a, b;
+    nmm_mtu_init_state(&p, lm, 0.01, &a);
+    b = a;
+    for (int i = 0; i < 200; i++) {
+      nmm_mtu_eval ea = nmm_mtu_step(&p, &a, 0.8, lm, 0.0005);
+      nmm_mtu_eval eb = nmm_mtu_step_ramp(&p, &b, 0.8, lm, lm, 0.0005, 0.0, NULL);
+      CHECK(a.lce == b.lce && a.act == b.act && ea.F == eb.F && ea.vce == eb.vce);
+    }
+  }
+}
+
+NMT_TEST(mtu_step_ramp_follows_the_length) {
+  /* sub-stepping with the length ramp converges to the fine solution: HFL at
+   * A = 1 stretched at 0.5 v_max l_opt for 50 ms, 1 ms steps with 8 sub-steps
+   * against 1 us steps; holding the step's end length instead (what the
+   * sub-steps did before the ramp) is further off */
+  nmm_mtu_params p;
+  nmm_mtu_default_params(NMM_HFL, &p);
+  p.solver = NMM_SOLVE_NEWTON;
+  double V = p.v_max * p.l_opt, l_start = p.l_opt + p.l_slack * (1.0 + p.eps_ref);
+  double F[3];
+  for (int k = 0; k < 3; k++) {
+    double dt = k == 0 ? 1e-6 : 1e-3;
+    p.substeps = k == 0 ? 1 : 8;
+    nmm_mtu_state s = {1.0, p.l_opt};
+    nmm_mtu_eval e = {0};
+    long n = lround(0.05 / dt);
+    for (long i = 0; i < n; i++) {
+      double l0 = l_start + 0.5 * V * (double)i * dt, l1 = l_start + 0.5 * V * (double)(i + 1) * dt;
+      e = nmm_mtu_step_ramp(&p, &s, 1.0, k == 2 ? l1 : l0, l1, dt, e.vce, NULL);
+    }
+    F[k] = e.F;
+  }
+  CHECK_REL(F[1], F[0], 2e-3);
+  CHECK(fabs(F[1] - F[0]) < fabs(F[2] - F[0]));
+}

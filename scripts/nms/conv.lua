@@ -33,7 +33,7 @@ function C.run(o)
   local over = nms.merge({}, o.over or {})
   local sim = W.build({ gains = o.gains or W.DEFAULT_GAINS, dt = o.dt,
     muscles = W.config_muscles(o.config or "NMS-ref", "config"), scene_overrides = over })
-  W.record(sim)
+  W.record(sim, o.record_s)
   local c0 = nms.core.cpu_time()
   sim:run(o.duration or C.DURATION)
   local cpu = nms.core.cpu_time() - c0
@@ -66,7 +66,7 @@ end
 
 -- the reference walk of `config` under scene overrides `over`, cached in a
 -- JSON file when `path` is given (delete it after the model changes)
-function C.reference(config, over, path, duration)
+function C.reference(config, over, path, duration, record_s)
   if path then
     local f = io.open(path, "r")
     if f then
@@ -76,7 +76,7 @@ function C.reference(config, over, path, duration)
       if ok and type(r) == "table" and r.step then return r end
     end
   end
-  local r = C.run({ dt = C.REF_DT, config = config, over = over, duration = duration })
+  local r = C.run({ dt = C.REF_DT, config = config, over = over, duration = duration, record_s = record_s })
   if path then nms.write_json(path, { step = r.step, steady = r.steady, status = r.status, time = r.time }) end
   return r
 end

@@ -18,9 +18,10 @@ function W.build(opts)
   return sim
 end
 
--- record every ~1 ms of simulated time (every step at dt >= 1 ms)
-function W.record(sim)
-  sim:record({ every = math.max(1, math.floor(0.001 / sim:dt() + 0.5)) })
+-- record every ~1 ms of simulated time (every step at dt >= 1 ms), or every
+-- `interval` s
+function W.record(sim, interval)
+  sim:record({ every = math.max(1, math.floor((interval or 0.001) / sim:dt() + 0.5)) })
 end
 
 -- Metrics of the analysed stride (default: the paper's sixth step).
