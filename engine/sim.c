@@ -36,6 +36,9 @@ struct nms_sim {
   nms_geyer_ground geyer;
   struct nms_actuation *act;
   long refined_steps; /* steps made of sub-steps (a diagnostic, not state) */
+  /* update_kin's scratch: each body's angle 2 atan2(q_z, q_w) and its cos, sin */
+  double raw_angle[NMS_MAX_SEGMENTS], cos_a[NMS_MAX_SEGMENTS], sin_a[NMS_MAX_SEGMENTS];
+  int trig_ok[NMS_MAX_SEGMENTS];
 };
 
 static int ode_ready;
@@ -110,7 +113,10 @@ static void update_kin(nms_sim *s) {
     k->seg_pos[i][1] = p[1];
     k->seg_vel[i][0] = v[0];
     k->seg_vel[i][1] = v[1];
-    k->seg_angle[i] = wrap_pi(2 * atan2(q[3], q[0]));
+    double a = 2 * atan2(q[3], q[0]);
+    s->raw_angle[i] = a;
+    s->trig_ok[i] = 0;
+    k->seg_angle[i] = wrap_pi(a);
     k->seg_omega[i] = w[2];
     double mi = m->seg[i].mass;
     mx += mi * p[0];
@@ -127,10 +133,27 @@ static void update_kin(nms_sim *s) {
     k->joint_angle[j] = wrap_around(jd->offset + k->seg_angle[jd->a] - k->seg_angle[jd->b], m->joint_center[j]);
     k->joint_rate[j] = k->seg_omega[jd->a] - k->seg_omega[jd->b];
   }
+  /* contact points: the segment's cos and sin once for all its points (the
+   * same numbers nms_sim_point computes) */
   for (int c = 0; c < m->ncontact; c++) {
     const nms_contact_def *cd = &m->contact[c];
-    nms_sim_point(s, cd->segment, m->seg[cd->segment].points[cd->point].p, k->contact_pos[c],
-                  k->contact_vel[c]);
+    int i = cd->segment;
+    if (!s->trig_ok[i]) {
+      s->cos_a[i] = cos(s->raw_angle[i]);
+      s->sin_a[i] = sin(s->raw_angle[i]);
+      s->trig_ok[i] = 1;
+    }
+    double r[2];
+    rel_com(&m->seg[i], m->seg[i].points[cd->point].p, r);
+    double rw0 = s->cos_a[i] * r[0] - s->sin_a[i] * r[1];
+    double rw1 = s->sin_a[i] * r[0] + s->cos_a[i] * r[1];
+    const dReal *p = dBodyGetPosition(s->body[i]);
+    const dReal *v = dBodyGetLinearVel(s->body[i]);
+    const dReal *w = dBodyGetAngularVel(s->body[i]);
+    k->contact_pos[c][0] = p[0] + rw0;
+    k->contact_pos[c][1] = p[1] + rw1;
+    k->contact_vel[c][0] = v[0] - w[2] * rw1;
+    k->contact_vel[c][1] = v[1] + w[2] * rw0;
   }
 }
 

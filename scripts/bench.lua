@@ -23,10 +23,13 @@ elseif what == "nms_ref" then
   local W = nms.walker_lua
   local old = { numerics = { muscle_lead = 0, muscle_solver = "bracket", refine = 1, delays = "step",
     contact_timing = "step" } }
+  local old_default = nms.merge({}, old)
+  old_default.dt = 0.000125 -- the default step before issue 14
   local best, walked, steps, dt, evals = {}, true, 0, 0, 0
   for _ = 1, 3 do
-    for _, v in ipairs({ { "new", nil }, { "old", old } }) do
-      local sim = W.build({ dt = nms.params.dt, scene_overrides = v[2] and nms.merge({}, v[2]) or nil })
+    for _, v in ipairs({ { "new", nil }, { "old", old }, { "old_default", old_default } }) do
+      local sim = W.build({ dt = v[1] ~= "old_default" and nms.params.dt or nil,
+        scene_overrides = v[2] and nms.merge({}, v[2]) or nil })
       local r, c = rtf(sim, 10)
       if c < (best[v[1]] or math.huge) then best[v[1]] = c end
       if v[1] == "new" then
@@ -42,7 +45,9 @@ elseif what == "nms_ref" then
   print(("nms_ref_walked: %s"):format(walked and "true" or "false"))
   print(("nms_ref_law_evals_per_muscle_step: %.2f"):format(evals))
   print(("nms_ref_us_per_step_before: %.2f     # same step, numerics as before issue 14"):format(1e6 * best.old / steps))
-  print(("nms_ref_speedup: %.2f"):format(best.old / best.new))
+  print(("nms_ref_speedup: %.2f     # numerics before / after at the same step"):format(best.old / best.new))
+  print(("nms_ref_rtf_before: %.1f     # the engine before issue 14 at its default step (0.125 ms)"):format(
+    10 / best.old_default))
 elseif what == "conv" then
   -- the largest relative error over the metrics of the sixth step and the
   -- steady gait (mean of 10 strides from step 14) of a 40 s NMS-ref walk at

@@ -44,7 +44,7 @@ for i, dt in ipairs(dts) do
     end
   end
   out.runs[i] = { dt = dt, err_step = e.step, err_steady = e.steady, worst = e.worst, us_per_step = 1e6 * r.cpu_s / r.steps,
-    status = r.status, rel = e.rel }
+    status = r.status, rel = e.rel, step = r.step, steady = r.steady }
   if halving and prev then
     local h = C.compare(prev, r, config)
     print(("  halving %g -> %g ms: step6 %.2f %%, steady %.2f %% (%s)"):format(dts[i - 1] * 1e3, dt * 1e3,
