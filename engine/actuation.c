@@ -231,8 +231,9 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
       double u = d->stim_fixed ? d->stim_value : stim[l][mu];
       as->stim[l][mu] = u;
       double l0 = d->p.l_opt + d->p.l_slack;
-      double lm0 = nmm_geometry_length(&d->g, l0, phi);
-      double lm = lead != 0 ? nmm_geometry_length(&d->g, l0, phi1) : lm0;
+      double lm = nmm_geometry_length(&d->g, l0, phi1);
+      /* the start length only matters to CE sub-steps (the ramp) */
+      double lm0 = lead != 0 && d->p.substeps > 1 ? nmm_geometry_length(&d->g, l0, phi) : lm;
       as->lmtu[l][mu] = lm;
       double F = 0;
       if (d->mode == NMS_MTU_SPRING && !as->replaced[l][mu] && as->touchdowns >= d->after_steps)
