@@ -28,8 +28,18 @@ typedef struct lsim {
 
 static const double RAD2DEG = 180 / M_PI;
 
+/* The sim at stack index i. The methods carry the sim metatable as upvalue 1,
+ * so the common case is one metatable comparison, not a registry lookup by
+ * name (a controller calls these every step); anything else goes through
+ * luaL_checkudata and its error message. */
 static lsim *check_lsim(lua_State *L, int i) {
-  lsim *s = luaL_checkudata(L, i, SIM_MT);
+  lsim *s = lua_touserdata(L, i);
+  int fast = 0;
+  if (s && lua_getmetatable(L, i)) { /* [.., mt] */
+    fast = lua_rawequal(L, -1, lua_upvalueindex(1));
+    lua_pop(L, 1);
+  }
+  if (!fast) s = luaL_checkudata(L, i, SIM_MT);
   if (!s->sim) luaL_argerror(L, i, "sim was destroyed");
   return s;
 }
@@ -461,6 +471,42 @@ static int l_joint_states(lua_State *L) {
   return 1;
 }
 
+/* sim:segment_states(t) -> t: every segment's x, y, vx, vy, angle, omega into
+ * the reused table t (t[6i-5] .. t[6i] for segment id i) */
+static int l_segment_states(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  const nms_model *m = nms_sim_model(s->sim);
+  const nms_kin *k = nms_sim_kin(s->sim);
+  for (int i = 0; i < m->nseg; i++) {
+    const double v[6] = {k->seg_pos[i][0], k->seg_pos[i][1], k->seg_vel[i][0],
+                         k->seg_vel[i][1], k->seg_angle[i],   k->seg_omega[i]};
+    for (int f = 0; f < 6; f++) {
+      lua_pushnumber(L, v[f]);
+      lua_rawseti(L, 2, 6 * i + f + 1);
+    }
+  }
+  lua_settop(L, 2);
+  return 1;
+}
+
+/* sim:set_torques(t): t[j] (N m) for every joint id j that has a number;
+ * other joints keep theirs */
+static int l_set_torques(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  const nms_model *m = nms_sim_model(s->sim);
+  for (int j = 0; j < m->njoint; j++) {
+    if (lua_rawgeti(L, 2, j + 1) == LUA_TNUMBER) {
+      double t = lua_tonumber(L, -1);
+      if (!isfinite(t)) return luaL_error(L, "set_torques: torque of joint %d must be finite (N m)", j + 1);
+      nms_sim_set_torque(s->sim, j, t);
+    }
+    lua_pop(L, 1);
+  }
+  return 0;
+}
+
 static int l_joint(lua_State *L) {
   lsim *s = check_lsim(L, 1);
   const nms_model *m = nms_sim_model(s->sim);
@@ -685,13 +731,16 @@ static const luaL_Reg sim_methods[] = {
     {"stats", l_stats},
     {"joint_id", l_joint_id},     {"segment_id", l_segment_id},
     {"joint_state", l_joint_state}, {"segment_state", l_segment_state},
-    {"joint_states", l_joint_states},
+    {"joint_states", l_joint_states}, {"segment_states", l_segment_states},
+    {"set_torques", l_set_torques},
     {NULL, NULL}};
 
 int nms_open_sim(lua_State *L) {
-  luaL_newmetatable(L, SIM_MT);
-  luaL_newlib(L, sim_methods);
-  lua_setfield(L, -2, "__index");
+  luaL_newmetatable(L, SIM_MT);              /* [mt] */
+  luaL_newlibtable(L, sim_methods);          /* [mt, methods] */
+  lua_pushvalue(L, -2);                      /* [mt, methods, mt] */
+  luaL_setfuncs(L, sim_methods, 1);          /* every method: upvalue 1 = mt */
+  lua_setfield(L, -2, "__index");            /* [mt] */
   lua_pushcfunction(L, l_gc);
   lua_setfield(L, -2, "__gc");
   lua_pushcfunction(L, l_tostring);

@@ -104,7 +104,7 @@ elseif what == "lua_pd" then
     sim:on_step(function(s)
       for i = 1, 6 do
         local a, r = s:joint_state(ids[i])
-        if sh[i] then r = select(6, s:segment_state(sh[i])) end
+        if sh[i] then local _; _, _, _, _, _, r = s:segment_state(sh[i]) end
         s:set_torque(ids[i], kp * (tg[i] - a) - dm[i] * r)
       end
     end, 1)

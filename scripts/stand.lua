@@ -49,7 +49,7 @@ end
 sim:on_step(function(s)
   for i = 1, #ids do
     local angle, rate = s:joint_state(ids[i])
-    if shank[i] then rate = select(6, s:segment_state(shank[i])) end
+    if shank[i] then local _; _, _, _, _, _, rate = s:segment_state(shank[i]) end
     s:set_torque(ids[i], kp * (target[i] - angle) - damp[i] * rate)
   end
 end, 1)

@@ -39,6 +39,25 @@ for i, name in ipairs(model.segments) do
   T.check(name .. ": segment_state = segment()", x == g.x and y == g.y and vx == g.vx and vy == g.vy
     and om == g.omega and math.abs(math.deg(ang) - g.angle_deg) < 1e-12)
 end
+local segs = sim:segment_states({})
+for i, name in ipairs(model.segments) do
+  local x, y, vx, vy, ang, om = sim:segment_state(i)
+  T.check(name .. ": segment_states fills t[6i-5..6i]", segs[6 * i - 5] == x and segs[6 * i - 4] == y
+    and segs[6 * i - 3] == vx and segs[6 * i - 2] == vy and segs[6 * i - 1] == ang and segs[6 * i] == om)
+end
+-- set_torques: numbers set, holes keep what was set (a body without
+-- muscles: a joint's torque is the script's plus its soft limit's)
+do
+  local b = nms.load("human")
+  b:set_torque(1, 7)
+  b:set_torques({ false, 3.5, -1 })
+  b:step(1)
+  local want = { 7, 3.5, -1 }
+  for i = 1, 3 do
+    local _, _, tq = b:joint_state(i)
+    T.near(("set_torques: joint %d's script torque"):format(i), tq - b:joint(i).limit_torque, want[i], 1e-12)
+  end
+end
 -- the reused table is the one given, and keeps its identity
 local t = {}
 T.check("joint_states returns the table it was given", sim:joint_states(t) == t and #t == 3 * #model.joints)
@@ -51,14 +70,21 @@ T.check("set_torque with id 0 is an error", not ok and tostring(err):find("joint
 ok, err = pcall(sim.segment_state, sim, "no_such_segment")
 T.check("an unknown segment name is an error", not ok and tostring(err):find("unknown segment", 1, true), err)
 
--- a PD torque on the hips through ids and through names: the same run
+-- a PD torque on the hips through ids, through names and through the bulk
+-- calls: the same run
 local function run(by_id)
   local s = walker()
   local ids = { s:joint_id("hip_l"), s:joint_id("hip_r") }
   local names = { "hip_l", "hip_r" }
   s:on_step(function(x)
     for k = 1, 2 do
-      if by_id then
+      if by_id == "bulk" then
+        local js = x:joint_states({})
+        local tq = {}
+        for i = 1, #model.joints do tq[i] = false end
+        tq[ids[k]] = 5 * (math.pi - js[3 * ids[k] - 2]) - 0.5 * js[3 * ids[k] - 1]
+        x:set_torques(tq)
+      elseif by_id then
         local a, r = x:joint_state(ids[k])
         x:set_torque(ids[k], 5 * (math.pi - a) - 0.5 * r)
       else
@@ -70,5 +96,7 @@ local function run(by_id)
   s:step(800)
   return s:hash()
 end
-T.check("a controller through ids makes the same run as through names", run(true) == run(false))
+local h_names = run(false)
+T.check("a controller through ids makes the same run as through names", run(true) == h_names)
+T.check("... and through joint_states / set_torques", run("bulk") == h_names)
 T.finish()
