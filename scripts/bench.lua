@@ -101,11 +101,13 @@ elseif what == "lua_pd" then
         dm[i], sh[i] = j == "ankle" and kda or kd, j == "ankle" and sim:segment_id("shank_" .. sd) or false
       end
     end
+    -- the methods as locals: no method lookup per call (README "The Lua API")
+    local joint_state, segment_state, set_torque = sim.joint_state, sim.segment_state, sim.set_torque
     sim:on_step(function(s)
       for i = 1, 6 do
-        local a, r = s:joint_state(ids[i])
-        if sh[i] then local _; _, _, _, _, _, r = s:segment_state(sh[i]) end
-        s:set_torque(ids[i], kp * (tg[i] - a) - dm[i] * r)
+        local a, r = joint_state(s, ids[i])
+        if sh[i] then local _; _, _, _, _, _, r = segment_state(s, sh[i]) end
+        set_torque(s, ids[i], kp * (tg[i] - a) - dm[i] * r)
       end
     end, 1)
   end

@@ -46,11 +46,12 @@ for _, side in ipairs({ "l", "r" }) do
     shank[i] = j == "ankle" and sim:segment_id("shank_" .. side) or false
   end
 end
+local joint_state, segment_state, set_torque = sim.joint_state, sim.segment_state, sim.set_torque
 sim:on_step(function(s)
   for i = 1, #ids do
-    local angle, rate = s:joint_state(ids[i])
-    if shank[i] then local _; _, _, _, _, _, rate = s:segment_state(shank[i]) end
-    s:set_torque(ids[i], kp * (target[i] - angle) - damp[i] * rate)
+    local angle, rate = joint_state(s, ids[i])
+    if shank[i] then local _; _, _, _, _, _, rate = segment_state(s, shank[i]) end
+    set_torque(s, ids[i], kp * (target[i] - angle) - damp[i] * rate)
   end
 end, 1)
 
