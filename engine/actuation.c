@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ground.h"
 #include "sim.h"
 
 void nms_actuation_default(nms_actuation *a) {
@@ -40,6 +41,29 @@ static void leg_angles(const nms_actuation *a, const nms_kin *k, int leg, double
   }
 }
 
+/* The share of the last step during which a leg touched the ground, from
+ * the state alone: a point in contact that is still approaching and
+ * arrived less than a step ago (depth / |v_n| < dt) counts for that part, one
+ * that left less than a step ago (height / v_n < dt) for the part before it
+ * left; the leg takes its largest point. */
+static double leg_contact_frac(const nms_model *m, const nms_state *st, const nms_kin *k, int leg) {
+  double f = 0;
+  for (int c = 0; c < m->ncontact; c++) {
+    if (m->contact[c].leg != leg) continue;
+    double depth, n[2], t[2], sc;
+    nms_ground_probe(&m->ground, k->contact_pos[c], &depth, n, t, &sc);
+    const double *v = k->contact_vel[c];
+    double vn = v[0] * n[0] + v[1] * n[1], fc;
+    if (st->contact[c].in_contact) {
+      fc = vn < 0 && depth < -vn * m->dt ? depth / (-vn * m->dt) : 1.0;
+    } else {
+      fc = vn > 0 && -depth < vn * m->dt ? 1.0 + depth / (vn * m->dt) : 0.0;
+    }
+    if (fc > f) f = fc;
+  }
+  return f;
+}
+
 static void leg_contacts(const nms_model *m, const nms_state *st, int leg, int *any, int *heel,
                          int *ball, double *fy) {
   *any = *heel = *ball = 0;
@@ -63,6 +87,7 @@ void nms_actuation_bind(nms_actuation *a, nms_sim *s) {
   const nms_kin *k = nms_sim_kin(s);
   memset(as, 0, sizeof *as);
   a->dt = m->dt;
+  a->law_evals = 0;
   a->hat_segment = m->fall.hat_segment;
   for (int l = 0; l < 2; l++)
     for (int j = 0; j < 3; j++) a->joint_of[l][j] = m->leg_joint[l][j];
@@ -71,6 +96,8 @@ void nms_actuation_bind(nms_actuation *a, nms_sim *s) {
     F_max[mu] = a->mtu[0][mu].p.F_max;
     l_opt[mu] = a->mtu[0][mu].p.l_opt;
   }
+  a->gains.delay_mid = m->numerics.delays;
+  a->gains.contact_frac = m->numerics.contact_frac && m->ground.model == NMS_GROUND_GEYER;
   double hat_mass = a->hat_segment >= 0 ? m->seg[a->hat_segment].mass : m->total_mass;
   nmn_reflex_init(&as->reflex, &a->gains, F_max, l_opt, m->total_mass * m->gravity,
                   hat_mass * m->gravity, m->dt);
@@ -79,6 +106,9 @@ void nms_actuation_bind(nms_actuation *a, nms_sim *s) {
     leg_angles(a, k, l, phi);
     for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
       nms_mtu_def *d = &a->mtu[l][mu];
+      if (m->numerics.muscle_substeps > 0) d->p.substeps = m->numerics.muscle_substeps;
+      if (m->numerics.muscle_solver >= 0) d->p.solver = m->numerics.muscle_solver;
+      nmm_mtu_prepare(&d->p);
       d->mass = nmm_muscle_mass(d->p.F_max, d->p.l_opt, &d->up);
       double lm = nmm_geometry_length(&d->g, d->p.l_opt + d->p.l_slack, phi);
       as->lmtu[l][mu] = lm;
@@ -146,8 +176,10 @@ static int call_predicate(nms_actuation *a, nms_sim *s, int leg, int muscle, int
   return 0;
 }
 
-/* the human: reflexes -> MTUs/springs -> torques */
-static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINTS]) {
+/* the human: reflexes -> MTUs/springs -> torques, over a (sub-)step of h s;
+ * the reflexes run only on a step's first call (first = 1) */
+static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINTS], double h,
+                           int first) {
   const nms_model *m = nms_sim_model(s);
   nms_state *st = nms_sim_state_mut(s);
   nms_act_state *as = &st->act;
@@ -157,7 +189,10 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
   int any[2], heel[2], ball[2];
   double fy[2];
   for (int l = 0; l < 2; l++) leg_contacts(m, st, l, &any[l], &heel[l], &ball[l], &fy[l]);
-  if (a->reflex) {
+  if (!first) {
+    for (int l = 0; l < 2; l++)
+      for (int mu = 0; mu < 7; mu++) stim[l][mu] = as->stim[l][mu];
+  } else if (a->reflex) {
     nmn_sensors sn;
     memset(&sn, 0, sizeof sn);
     for (int l = 0; l < 2; l++) {
@@ -169,6 +204,7 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
       else
         sn.load[l] = fy[l] > 0 ? fy[l] : 0;
       sn.contact[l] = any[l];
+      sn.contact_frac[l] = a->gains.contact_frac ? leg_contact_frac(m, st, k, l) : any[l];
       for (int mu = 0; mu < 7; mu++) {
         sn.F[l][mu] = as->force[l][mu];
         sn.lce[l][mu] = as->mtu[l][mu].lce;
@@ -178,23 +214,32 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
       sn.dphi_knee[l] = kj >= 0 ? k->joint_rate[kj] : 0;
     }
     /* trunk lean theta = 90 deg - alpha_HAT, forward positive (geyer2010.md 1) */
-    int h = a->hat_segment >= 0 ? a->hat_segment : 0;
-    sn.theta = M_PI / 2 - k->seg_angle[h];
-    sn.dtheta = -k->seg_omega[h];
+    int hs = a->hat_segment >= 0 ? a->hat_segment : 0;
+    sn.theta = M_PI / 2 - k->seg_angle[hs];
+    sn.dtheta = -k->seg_omega[hs];
     nmn_reflex_step(&as->reflex, &a->gains, &sn, stim);
   } else {
     for (int l = 0; l < 2; l++)
       for (int mu = 0; mu < 7; mu++) stim[l][mu] = NMN_STIM_MIN;
   }
+  double lead = m->numerics.muscle_lead * h;
   for (int l = 0; l < 2; l++) {
-    double phi[3], tl[3] = {0, 0, 0};
+    double phi[3], phi1[3], tl[3] = {0, 0, 0};
     leg_angles(a, k, l, phi);
+    /* the angles the MTU geometry is taken at: phi + lead h omega (numerics.muscle_lead) */
+    for (int j = 0; j < 3; j++) {
+      int sj = a->joint_of[l][j];
+      phi1[j] = lead != 0 && sj >= 0 ? phi[j] + lead * k->joint_rate[sj] : phi[j];
+    }
     for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
       nms_mtu_def *d = &a->mtu[l][mu];
       if (!d->present) continue;
       double u = d->stim_fixed ? d->stim_value : stim[l][mu];
       as->stim[l][mu] = u;
-      double lm = nmm_geometry_length(&d->g, d->p.l_opt + d->p.l_slack, phi);
+      double l0 = d->p.l_opt + d->p.l_slack;
+      double lm = nmm_geometry_length(&d->g, l0, phi1);
+      /* the start length only matters to CE sub-steps (the ramp) */
+      double lm0 = lead != 0 && d->p.substeps > 1 ? nmm_geometry_length(&d->g, l0, phi) : lm;
       as->lmtu[l][mu] = lm;
       double F = 0;
       if (d->mode == NMS_MTU_SPRING && !as->replaced[l][mu] && as->touchdowns >= d->after_steps)
@@ -212,7 +257,9 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
         F = on ? nmm_linear_spring_force(d->k, d->l0, lm) : 0;
         as->metab[l][mu] = 0; /* a spring costs nothing */
       } else {
-        nmm_mtu_eval ev = nmm_mtu_step(&d->p, &as->mtu[l][mu], u, lm, a->dt);
+        /* the CE follows the MTU from its start length to its (predicted) end length */
+        nmm_mtu_eval ev = nmm_mtu_step_ramp(&d->p, &as->mtu[l][mu], u, lm0, lm, h,
+                                            as->ev[l][mu].vce, &a->law_evals);
         as->ev[l][mu] = ev;
         F = ev.F;
         nmm_energy_rates er = nmm_umberger_rate(&d->up, &d->p, u, as->mtu[l][mu].act,
@@ -220,7 +267,7 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
         as->metab[l][mu] = er.total;
       }
       as->force[l][mu] = F;
-      nmm_geometry_torques(&d->g, phi, F, tl);
+      nmm_geometry_torques(&d->g, phi1, F, tl);
     }
     for (int j = 0; j < 3; j++)
       if (a->joint_of[l][j] >= 0) tau[a->joint_of[l][j]] += tl[j];
@@ -259,8 +306,21 @@ static void robot_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINT
 }
 
 void nms_actuation_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINTS]) {
-  if (a->muscles) muscle_torques(a, s, tau);
+  if (a->muscles) muscle_torques(a, s, tau, a->dt, 1);
   if (a->nservo || a->ncable) robot_torques(a, s, tau);
+}
+
+void nms_actuation_torques_sub(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINTS], double h,
+                               int first) {
+  if (a->muscles) muscle_torques(a, s, tau, h, first);
+  if (a->nservo || a->ncable) {
+    /* the robot's CPG and servos run once per step; later sub-steps hold them */
+    if (first) {
+      memset(a->robot_tau, 0, sizeof a->robot_tau);
+      robot_torques(a, s, a->robot_tau);
+    }
+    for (int j = 0; j < NMS_MAX_JOINTS; j++) tau[j] += a->robot_tau[j];
+  }
 }
 
 void nms_actuation_after_step(nms_actuation *a, nms_sim *s) {

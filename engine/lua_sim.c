@@ -54,8 +54,18 @@ static uint64_t model_id(const nms_model *m) {
 
 static const double RAD2DEG = 180 / M_PI;
 
+/* The sim at stack index i. The methods carry the sim metatable as upvalue 1,
+ * so the common case is one metatable comparison, not a registry lookup by
+ * name (a controller calls these every step); anything else goes through
+ * luaL_checkudata and its error message. */
 static lsim *check_lsim(lua_State *L, int i) {
-  lsim *s = luaL_checkudata(L, i, SIM_MT);
+  lsim *s = lua_touserdata(L, i);
+  int fast = 0;
+  if (s && lua_getmetatable(L, i)) { /* [.., mt] */
+    fast = lua_rawequal(L, -1, lua_upvalueindex(1));
+    lua_pop(L, 1);
+  }
+  if (!fast) s = luaL_checkudata(L, i, SIM_MT);
   if (!s->sim) luaL_argerror(L, i, "sim was destroyed");
   return s;
 }
@@ -625,10 +635,126 @@ static void setnum(lua_State *L, const char *k, double v) {
   lua_setfield(L, -2, k);
 }
 
+/* A joint given by its id (an integer from sim:joint_id, 1-based) or its name:
+ * the id skips the name search, for controllers that run every step. */
+static int joint_arg(lua_State *L, const nms_model *m, int idx) {
+  if (lua_isinteger(L, idx)) {
+    lua_Integer j = lua_tointeger(L, idx);
+    if (j < 1 || j > m->njoint) luaL_argerror(L, idx, "joint id out of range (see sim:joint_id)");
+    return (int)j - 1;
+  }
+  return find_joint(L, m, idx);
+}
+
+static int segment_arg(lua_State *L, const nms_model *m, int idx) {
+  if (lua_isinteger(L, idx)) {
+    lua_Integer i = lua_tointeger(L, idx);
+    if (i < 1 || i > m->nseg) luaL_argerror(L, idx, "segment id out of range (see sim:segment_id)");
+    return (int)i - 1;
+  }
+  return find_segment(L, m, idx);
+}
+
+/* sim:joint_id(name) -> id (integer), for sim:joint_state and sim:set_torque */
+static int l_joint_id(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  lua_pushinteger(L, find_joint(L, nms_sim_model(s->sim), 2) + 1);
+  return 1;
+}
+
+/* sim:segment_id(name) -> id (integer), for sim:segment_state */
+static int l_segment_id(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  lua_pushinteger(L, find_segment(L, nms_sim_model(s->sim), 2) + 1);
+  return 1;
+}
+
+/* sim:joint_state(id or name) -> angle (rad), rate (rad/s), torque (N m): no table */
+static int l_joint_state(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  int j = joint_arg(L, nms_sim_model(s->sim), 2);
+  const nms_kin *k = nms_sim_kin(s->sim);
+  lua_pushnumber(L, k->joint_angle[j]);
+  lua_pushnumber(L, k->joint_rate[j]);
+  lua_pushnumber(L, nms_sim_joint_torque(s->sim, j));
+  return 3;
+}
+
+/* sim:segment_state(id or name) -> x, y (m), vx, vy (m/s), angle (rad), omega (rad/s) */
+static int l_segment_state(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  int i = segment_arg(L, nms_sim_model(s->sim), 2);
+  const nms_kin *k = nms_sim_kin(s->sim);
+  lua_pushnumber(L, k->seg_pos[i][0]);
+  lua_pushnumber(L, k->seg_pos[i][1]);
+  lua_pushnumber(L, k->seg_vel[i][0]);
+  lua_pushnumber(L, k->seg_vel[i][1]);
+  lua_pushnumber(L, k->seg_angle[i]);
+  lua_pushnumber(L, k->seg_omega[i]);
+  return 6;
+}
+
+/* sim:joint_states(t) -> t: every joint's angle, rate, torque into the reused
+ * table t (t[3j-2], t[3j-1], t[3j] for joint id j), no allocation after the first call */
+static int l_joint_states(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  const nms_model *m = nms_sim_model(s->sim);
+  const nms_kin *k = nms_sim_kin(s->sim);
+  for (int j = 0; j < m->njoint; j++) {
+    lua_pushnumber(L, k->joint_angle[j]);
+    lua_rawseti(L, 2, 3 * j + 1);
+    lua_pushnumber(L, k->joint_rate[j]);
+    lua_rawseti(L, 2, 3 * j + 2);
+    lua_pushnumber(L, nms_sim_joint_torque(s->sim, j));
+    lua_rawseti(L, 2, 3 * j + 3);
+  }
+  lua_settop(L, 2);
+  return 1;
+}
+
+/* sim:segment_states(t) -> t: every segment's x, y, vx, vy, angle, omega into
+ * the reused table t (t[6i-5] .. t[6i] for segment id i) */
+static int l_segment_states(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  const nms_model *m = nms_sim_model(s->sim);
+  const nms_kin *k = nms_sim_kin(s->sim);
+  for (int i = 0; i < m->nseg; i++) {
+    const double v[6] = {k->seg_pos[i][0], k->seg_pos[i][1], k->seg_vel[i][0],
+                         k->seg_vel[i][1], k->seg_angle[i],   k->seg_omega[i]};
+    for (int f = 0; f < 6; f++) {
+      lua_pushnumber(L, v[f]);
+      lua_rawseti(L, 2, 6 * i + f + 1);
+    }
+  }
+  lua_settop(L, 2);
+  return 1;
+}
+
+/* sim:set_torques(t): t[j] (N m) for every joint id j that has a number;
+ * other joints keep theirs */
+static int l_set_torques(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  const nms_model *m = nms_sim_model(s->sim);
+  for (int j = 0; j < m->njoint; j++) {
+    if (lua_rawgeti(L, 2, j + 1) == LUA_TNUMBER) {
+      double t = lua_tonumber(L, -1);
+      if (!isfinite(t)) return luaL_error(L, "set_torques: torque of joint %d must be finite (N m)", j + 1);
+      if (m->joint[j].type == NMS_JOINT_SHEET)
+        return luaL_error(L, "set_torques: joint %d (%s) is a sheet: it takes no torque", j + 1, m->joint[j].name);
+      nms_sim_set_torque(s->sim, j, t);
+    }
+    lua_pop(L, 1);
+  }
+  return 0;
+}
+
 static int l_joint(lua_State *L) {
   lsim *s = check_lsim(L, 1);
   const nms_model *m = nms_sim_model(s->sim);
-  int j = find_joint(L, m, 2);
+  int j = joint_arg(L, m, 2);
   const nms_kin *k = nms_sim_kin(s->sim);
   lua_createtable(L, 0, 6);
   setnum(L, "angle_deg", k->joint_angle[j] * RAD2DEG);
@@ -650,7 +776,7 @@ static int l_joint(lua_State *L) {
 
 static int l_segment(lua_State *L) {
   lsim *s = check_lsim(L, 1);
-  int i = find_segment(L, nms_sim_model(s->sim), 2);
+  int i = segment_arg(L, nms_sim_model(s->sim), 2);
   const nms_kin *k = nms_sim_kin(s->sim);
   lua_createtable(L, 0, 6);
   setnum(L, "x", k->seg_pos[i][0]);
@@ -729,7 +855,7 @@ static int l_contacts(lua_State *L) {
 
 static int l_set_torque(lua_State *L) {
   lsim *s = check_lsim(L, 1);
-  int j = find_joint(L, nms_sim_model(s->sim), 2);
+  int j = joint_arg(L, nms_sim_model(s->sim), 2);
   double t = luaL_checknumber(L, 3);
   if (!(fabs(t) <= 1e7))
     return luaL_argerror(L, 3, lua_pushfstring(L, "torque must be in [-1e7, 1e7] N m (got %s)",
@@ -821,6 +947,20 @@ static int l_ground_height(lua_State *L) {
   return 1;
 }
 
+/* sim:stats() -> {refined_steps =, law_evals =}: counters of the numerics
+ * (steps split by touch-down refinement, muscle law evaluations); diagnostics,
+ * not part of the state */
+static int l_stats(lua_State *L) {
+  lsim *s = check_lsim(L, 1);
+  const nms_actuation *a = nms_sim_actuation(s->sim);
+  lua_createtable(L, 0, 2);
+  lua_pushinteger(L, (lua_Integer)nms_sim_refined_steps(s->sim));
+  lua_setfield(L, -2, "refined_steps");
+  lua_pushinteger(L, a ? (lua_Integer)a->law_evals : 0);
+  lua_setfield(L, -2, "law_evals");
+  return 1;
+}
+
 static int l_tostring(lua_State *L) {
   lsim *s = luaL_checkudata(L, 1, SIM_MT);
   if (!s->sim) lua_pushstring(L, "nms.sim (destroyed)");
@@ -867,12 +1007,19 @@ static const luaL_Reg sim_methods[] = {
     {"set_actuation", l_set_actuation},
     {"actuation", l_actuation},
     {"figure", nms_lua_sim_figure},
+    {"stats", l_stats},
+    {"joint_id", l_joint_id},     {"segment_id", l_segment_id},
+    {"joint_state", l_joint_state}, {"segment_state", l_segment_state},
+    {"joint_states", l_joint_states}, {"segment_states", l_segment_states},
+    {"set_torques", l_set_torques},
     {NULL, NULL}};
 
 int nms_open_sim(lua_State *L) {
-  luaL_newmetatable(L, SIM_MT);
-  luaL_newlib(L, sim_methods);
-  lua_setfield(L, -2, "__index");
+  luaL_newmetatable(L, SIM_MT);              /* [mt] */
+  luaL_newlibtable(L, sim_methods);          /* [mt, methods] */
+  lua_pushvalue(L, -2);                      /* [mt, methods, mt] */
+  luaL_setfuncs(L, sim_methods, 1);          /* every method: upvalue 1 = mt */
+  lua_setfield(L, -2, "__index");            /* [mt] */
   lua_pushcfunction(L, l_gc);
   lua_setfield(L, -2, "__gc");
   lua_pushcfunction(L, l_tostring);

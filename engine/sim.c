@@ -41,6 +41,10 @@ struct nms_sim {
   int broken; /* ODE raised an error inside a guard: the world is never stepped again */
   nms_perturb_state pt;           /* pushes, belt and ground changes (perturb.h) */
   nms_ground_def ground0;         /* the scene's ground, put back by restoring an unperturbed state */
+  long refined_steps; /* steps made of sub-steps (a diagnostic, not state) */
+  /* update_kin's scratch: each body's angle 2 atan2(q_z, q_w) and its cos, sin */
+  double raw_angle[NMS_MAX_SEGMENTS], cos_a[NMS_MAX_SEGMENTS], sin_a[NMS_MAX_SEGMENTS];
+  int trig_ok[NMS_MAX_SEGMENTS];
 };
 
 static int ode_ready;
@@ -137,7 +141,10 @@ static void update_kin(nms_sim *s) {
     k->seg_pos[i][1] = p[1];
     k->seg_vel[i][0] = v[0];
     k->seg_vel[i][1] = v[1];
-    k->seg_angle[i] = wrap_pi(2 * atan2(q[3], q[0]));
+    double a = 2 * atan2(q[3], q[0]);
+    s->raw_angle[i] = a;
+    s->trig_ok[i] = 0;
+    k->seg_angle[i] = wrap_pi(a);
     k->seg_omega[i] = w[2];
     double mi = m->seg[i].mass;
     mx += mi * p[0];
@@ -156,10 +163,27 @@ static void update_kin(nms_sim *s) {
   }
   for (int j = 0; j < m->njoint; j++)
     if (m->joint[j].type == NMS_JOINT_SHEET) sheet_kin(s, j);
+  /* contact points: the segment's cos and sin once for all its points (the
+   * same numbers nms_sim_point computes) */
   for (int c = 0; c < m->ncontact; c++) {
     const nms_contact_def *cd = &m->contact[c];
-    nms_sim_point(s, cd->segment, m->seg[cd->segment].points[cd->point].p, k->contact_pos[c],
-                  k->contact_vel[c]);
+    int i = cd->segment;
+    if (!s->trig_ok[i]) {
+      s->cos_a[i] = cos(s->raw_angle[i]);
+      s->sin_a[i] = sin(s->raw_angle[i]);
+      s->trig_ok[i] = 1;
+    }
+    double r[2];
+    rel_com(&m->seg[i], m->seg[i].points[cd->point].p, r);
+    double rw0 = s->cos_a[i] * r[0] - s->sin_a[i] * r[1];
+    double rw1 = s->sin_a[i] * r[0] + s->cos_a[i] * r[1];
+    const dReal *p = dBodyGetPosition(s->body[i]);
+    const dReal *v = dBodyGetLinearVel(s->body[i]);
+    const dReal *w = dBodyGetAngularVel(s->body[i]);
+    k->contact_pos[c][0] = p[0] + rw0;
+    k->contact_pos[c][1] = p[1] + rw1;
+    k->contact_vel[c][0] = v[0] - w[2] * rw1;
+    k->contact_vel[c][1] = v[1] + w[2] * rw0;
   }
 }
 
@@ -432,6 +456,7 @@ void nms_sim_destroy(nms_sim *s) {
 const nms_model *nms_sim_model(const nms_sim *s) { return &s->m; }
 const nms_state *nms_sim_state(const nms_sim *s) { return &s->st; }
 const nms_kin *nms_sim_kin(const nms_sim *s) { return &s->kin; }
+long nms_sim_refined_steps(const nms_sim *s) { return s->refined_steps; }
 nms_state *nms_sim_state_mut(nms_sim *s) { return &s->st; }
 double nms_sim_time(const nms_sim *s) { return (double)s->st.step * s->m.dt; }
 void nms_sim_set_torque(nms_sim *s, int joint, double torque) {
@@ -519,10 +544,9 @@ static void apply_sheet(nms_sim *s, int j) {
   dBodyAddForceAtPos(s->body[jd->a], -f * u[0], -f * u[1], 0, pa[0], pa[1], 0);
 }
 
-static void apply_joint_torques(nms_sim *s) {
+/* tau: the actuation layer's torques of this step; h: the (sub-)step */
+static void apply_joint_torques(nms_sim *s, const double tau[NMS_MAX_JOINTS], double h) {
   const nms_model *m = &s->m;
-  double tau[NMS_MAX_JOINTS] = {0};
-  if (s->act) nms_actuation_torques(s->act, s, tau);
   for (int j = 0; j < m->njoint; j++) {
     const nms_joint_def *jd = &m->joint[j];
     if (jd->type == NMS_JOINT_SHEET) {
@@ -530,7 +554,7 @@ static void apply_joint_torques(nms_sim *s) {
       continue;
     }
     double phi = s->kin.joint_angle[j], dphi = s->kin.joint_rate[j];
-    double cap = m->limits.implicit_clamp ? m->joint_child_inertia[j] * fabs(dphi) / m->dt
+    double cap = m->limits.implicit_clamp ? m->joint_child_inertia[j] * fabs(dphi) / h
                                           : INFINITY;
     s->limit_motor[j] = 0;
     double lim = m->limits.motor ? motor_limit(s, j, phi, dphi)
@@ -569,10 +593,10 @@ static void apply_pushes(nms_sim *s) {
  * the constraint solver evaluate F = k d + c d' at the end of the step;
  * ODE's friction bound mu F_n is the stick limit. Explicit: the same laws
  * as forces from the start-of-step state. */
-static void geyer_contacts(nms_sim *s) {
+static void geyer_contacts(nms_sim *s, double h) {
   const nms_model *m = &s->m;
   const nms_geyer_ground *g = &s->geyer;
-  double h = m->dt, vb = m->ground.belt_speed;
+  double vb = m->ground.belt_speed;
   for (int c = 0; c < m->ncontact; c++) {
     nms_contact_state *cs = &s->st.contact[c];
     s->contact_joint[c] = 0;
@@ -651,10 +675,10 @@ static void geyer_contacts(nms_sim *s) {
   }
 }
 
-static void ode_contacts(nms_sim *s) {
+static void ode_contacts(nms_sim *s, double h) {
   const nms_model *m = &s->m;
   double erp, cfm;
-  nms_soft_erp_cfm(m->ground.stiffness, m->ground.damping, m->dt, &erp, &cfm);
+  nms_soft_erp_cfm(m->ground.stiffness, m->ground.damping, h, &erp, &cfm);
   for (int c = 0; c < m->ncontact; c++) {
     s->contact_joint[c] = 0;
     s->st.contact[c].f[0] = s->st.contact[c].f[1] = 0;
@@ -764,10 +788,13 @@ static void check_fall(nms_sim *s) {
   }
 }
 
-static void update_contacts_after_step(nms_sim *s) {
+/* returns how many contact points arrived (were not in contact before) */
+static int update_contacts_after_step(nms_sim *s, double h) {
   const nms_model *m = &s->m;
+  int arrived = 0;
   for (int c = 0; c < m->ncontact; c++) {
     nms_contact_state *cs = &s->st.contact[c];
+    int was = cs->in_contact;
     double depth, n[2], t[2], sc;
     nms_ground_probe(&m->ground, s->kin.contact_pos[c], &depth, n, t, &sc);
     double fn = 0, ft = 0;
@@ -784,41 +811,90 @@ static void update_contacts_after_step(nms_sim *s) {
     if (m->ground.model == NMS_GROUND_GEYER) {
       const double *v = s->kin.contact_vel[c];
       double vt = v[0] * t[0] + v[1] * t[1] + m->ground.belt_speed;
-      if (cs->in_contact) cs->anchor -= m->ground.belt_speed * m->dt; /* anchor rides the belt */
+      if (cs->in_contact) cs->anchor -= m->ground.belt_speed * h; /* anchor rides the belt */
       if (m->ground.friction == NMS_FRICTION_DRAGGED)
         nms_geyer_drag(&s->geyer, cs, depth >= 0, sc, vt, ft, fn);
       else
         nms_geyer_latch(&s->geyer, cs, depth >= 0, sc, vt, ft, fn);
     }
+    if (cs->in_contact && !was) arrived++;
   }
+  return arrived;
 }
 
-/* the ODE part of a step, under the guard: 0, or -1 once ODE raised an
- * error (message in ode_msg) */
-static int ode_step(nms_sim *s) {
+/* Touch-down refinement (numerics.refine): how many physics sub-steps this
+ * step takes. A step is refined while the window opened by the last arrival
+ * lasts, or when a free contact point could reach the ground within it
+ * (its height below twice the distance it falls in a step, plus 0.1 mm).
+ * Decided from the state alone, so fixed-step runs stay reproducible. */
+static int refine_count(nms_sim *s) {
+  const nms_model *m = &s->m;
+  int n = m->numerics.refine;
+  if (n <= 1) return 1;
+  if (s->st.refine_left > 0) return n;
+  if (m->ground.model != NMS_GROUND_GEYER) return 1;
+  for (int c = 0; c < m->ncontact; c++) {
+    if (s->st.contact[c].in_contact) continue;
+    double depth, nn[2], t[2], sc;
+    const double *v = s->kin.contact_vel[c];
+    nms_ground_probe(&m->ground, s->kin.contact_pos[c], &depth, nn, t, &sc);
+    double vn = v[0] * nn[0] + v[1] * nn[1];
+    if (depth >= -(2 * m->dt * (vn < 0 ? -vn : 0) + 1e-4)) return n;
+  }
+  return 1;
+}
+
+/* the ODE part of a step (every sub-step), under the guard: 1, 0 when ODE
+ * ran out of memory, or -1 once ODE raised an error (message in ode_msg);
+ * n_out: the sub-steps taken, arrived_out: contacts that touched down */
+static int ode_step(nms_sim *s, int *n_out, int *arrived_out) {
   const nms_model *m = &s->m;
   jmp_buf jb;
   ode_jmp = &jb;
   if (setjmp(jb)) return -1;
-  apply_joint_torques(s);
-  if (s->pt.used) apply_pushes(s);
-  if (m->ground.model == NMS_GROUND_GEYER)
-    geyer_contacts(s);
-  else
-    ode_contacts(s);
-  int ok = dWorldStep(s->world, m->dt);
-  if (ok && m->limits.motor) read_limit_motors(s);
-  dJointGroupEmpty(s->contacts);
-  /* ODE normalises the quaternions it is given: a NaN angle asserts there */
-  if (ok) project_planar(s);
+  /* the muscle layer once per step; the physics in n sub-steps under its
+   * torques (n = 1 unless a touch-down is being refined) */
+  int n = refine_count(s);
+  double h = n > 1 ? m->dt / n : m->dt;
+  int sub_muscles = n > 1 && m->numerics.refine_muscles;
+  double tau[NMS_MAX_JOINTS] = {0};
+  if (s->act && !sub_muscles) nms_actuation_torques(s->act, s, tau);
+  int arrived = 0;
+  for (int i = 0; i < n; i++) {
+    if (s->act && sub_muscles) {
+      /* refine_muscles: the MTUs follow the sub-steps too */
+      memset(tau, 0, sizeof tau);
+      nms_actuation_torques_sub(s->act, s, tau, h, i == 0);
+    }
+    apply_joint_torques(s, tau, h);
+    if (s->pt.used) apply_pushes(s);
+    if (m->ground.model == NMS_GROUND_GEYER)
+      geyer_contacts(s, h);
+    else
+      ode_contacts(s, h);
+    if (!dWorldStep(s->world, h)) {
+      dJointGroupEmpty(s->contacts);
+      ode_jmp = NULL;
+      return 0;
+    }
+    if (m->limits.motor) read_limit_motors(s);
+    dJointGroupEmpty(s->contacts);
+    /* ODE normalises the quaternions it is given: a NaN angle asserts there */
+    project_planar(s);
+    update_kin(s);
+    arrived += update_contacts_after_step(s, h);
+  }
   ode_jmp = NULL;
-  return ok ? 1 : 0;
+  *n_out = n;
+  *arrived_out = arrived;
+  return 1;
 }
 
 int nms_sim_step(nms_sim *s) {
   if (s->st.status != NMS_RUNNING) return 1;
   const nms_model *m = &s->m;
-  int r = ode_step(s);
+  int n = 1, arrived = 0;
+  int r = ode_step(s, &n, &arrived);
   if (r < 0) {
     char why[sizeof s->st.fall_reason];
     snprintf(why, sizeof why, "ODE error: %.80s", ode_msg);
@@ -832,8 +908,11 @@ int nms_sim_step(nms_sim *s) {
   }
   s->st.step++;
   s->st.belt_pos += m->ground.belt_speed * m->dt;
-  update_kin(s);
-  update_contacts_after_step(s);
+  if (m->numerics.refine > 1) {
+    if (s->st.refine_left > 0) s->st.refine_left--;
+    if (arrived) s->st.refine_left = (int)ceil(m->numerics.refine_window / m->dt);
+    s->refined_steps += n > 1;
+  }
   if (s->act) nms_actuation_after_step(s->act, s);
   /* the whole state, before the fall checks: a blown-up state is a
    * divergence, not a joint that "left its range" */

@@ -17,22 +17,139 @@ if what == "passive" then
   print(("passive_rtf: %.1f"):format(r))
   print(("passive_cpu_s_per_10s: %.3f"):format(c))
 elseif what == "nms_ref" then
+  -- NMS-ref 10 s at the scene's step and numerics, outputs off; the engine as
+  -- it was before issue 14 (MTU geometry at the start of the step, bracketing
+  -- solver) alternately in the same process for the before/after ratio; best of 3
+  local W = nms.walker_lua
+  local old = { numerics = { muscle_lead = 0, muscle_solver = "bracket", refine = 1, delays = "step",
+    contact_timing = "step" } }
+  local old_default = nms.merge({}, old)
+  old_default.dt = 0.000125 -- the default step before issue 14
+  local best, walked, steps, dt, evals = {}, true, 0, 0, 0
+  for _ = 1, 3 do
+    for _, v in ipairs({ { "new", nil }, { "old", old }, { "old_default", old_default } }) do
+      local sim = W.build({ dt = v[1] ~= "old_default" and nms.params.dt or nil,
+        scene_overrides = v[2] and nms.merge({}, v[2]) or nil })
+      local r, c = rtf(sim, 10)
+      if c < (best[v[1]] or math.huge) then best[v[1]] = c end
+      if v[1] == "new" then
+        walked = walked and sim:status() == "running"
+        steps, dt = sim:steps(), sim:dt()
+        evals = sim:stats().law_evals / (14 * steps)
+      end
+    end
+  end
+  print(("nms_ref_rtf: %.1f"):format(10 / best.new))
+  print(("nms_ref_us_per_step: %.2f"):format(1e6 * best.new / steps))
+  print(("nms_ref_dt_s: %g"):format(dt))
+  print(("nms_ref_walked: %s"):format(walked and "true" or "false"))
+  print(("nms_ref_law_evals_per_muscle_step: %.2f"):format(evals))
+  print(("nms_ref_us_per_step_before: %.2f     # same step, numerics as before issue 14"):format(1e6 * best.old / steps))
+  print(("nms_ref_speedup: %.2f     # numerics before / after at the same step"):format(best.old / best.new))
+  print(("nms_ref_rtf_before: %.1f     # the engine before issue 14 at its default step (0.125 ms)"):format(
+    10 / best.old_default))
+elseif what == "conv" then
+  -- the largest relative error over the metrics of the sixth step and the
+  -- steady gait (mean of 10 strides from step 14) of a 40 s NMS-ref walk at
+  -- the scene's step, against the same engine at 15.6 us (scripts/nms/conv.lua)
+  local C = require("nms.conv")
+  local ref = C.run({ dt = C.REF_DT })
+  local r = C.run({ dt = nms.params.dt })
+  local e = C.compare(ref, r, "NMS-ref")
+  print(("nms_ref_conv_err_pct: %.2f     # worst: %s"):format(100 * e.max, e.worst))
+  print(("nms_ref_conv_err_step6_pct: %.2f"):format(100 * e.step))
+  print(("nms_ref_conv_err_steady_pct: %.2f"):format(100 * e.steady))
+elseif what == "rss" then
+  -- peak resident memory of a 60 s NMS-ref walk with recording on (W.record:
+  -- every ~1 ms), as nms_ref.lua runs it
   local W = nms.walker_lua
   local sim = W.build({ dt = nms.params.dt })
-  local r, c = rtf(sim, 10)
-  local st = sim:status()
-  print(("nms_ref_rtf: %.1f"):format(r))
-  print(("nms_ref_us_per_step: %.2f"):format(1e6 * c / sim:steps()))
-  print(("nms_ref_dt_s: %g"):format(sim:dt()))
-  print(("nms_ref_walked: %s"):format(st == "running" and "true" or "false"))
-  print(("nms_ref_rss_mb: %.1f"):format(core.maxrss_mb()))
+  W.record(sim)
+  local c0 = core.cpu_time()
+  sim:run(60)
+  local c = core.cpu_time() - c0
+  print(("nms_ref_rss_mb: %.1f     # 60 s walk, recording on"):format(core.maxrss_mb()))
+  print(("nms_ref_recording_us_per_step: %.2f     # the 60 s walk with recording, per step"):format(1e6 * c / sim:steps()))
 elseif what == "nms_ref_coarse" then
-  -- the same run at coarser steps (not converged: README "Step size")
-  for _, dt in ipairs({ 0.00025, 0.0005, 0.001 }) do
+  -- the same run at other steps (README "Step size" says which converge)
+  for _, dt in ipairs({ 0.000125, 0.00025, 0.0005, 0.001 }) do
     local sim = nms.walker_lua.build({ dt = dt })
     local r = rtf(sim, 10)
     print(("nms_ref_rtf_%gms: %.1f"):format(dt * 1e3, r))
   end
+elseif what == "lua_pd" then
+  -- the standing scene (scripts/stand.lua) under a PD controller written in
+  -- Lua: 6 joint reads, 2 segment reads, 6 set_torque per step. Its cost per
+  -- step = CPU time with the controller - without (a constant torque set once),
+  -- the best of 3 alternating runs of each; the table-building accessors
+  -- (sim:joint, sim:segment) for comparison
+  local dur = nms.param("seconds", 4)
+  local tdeg = { ankle = 85, knee = 178, hip = 180 }
+  local function stand()
+    local jd = {}
+    for _, sd in ipairs({ "l", "r" }) do for j, v in pairs(tdeg) do jd[j .. "_" .. sd] = v end end
+    return nms.load("human", { initial = { root = "foot_l", point = "ball", pos = { 0, 0 }, angle_deg = 0,
+      vx = 0, vy = 0, joints_deg = jd } })
+  end
+  local kp, kd, kda = 3000, 40, 300
+  local function fast(sim)
+    local ids, tg, dm, sh = {}, {}, {}, {}
+    for _, sd in ipairs({ "l", "r" }) do
+      for _, j in ipairs({ "ankle", "knee", "hip" }) do
+        local i = #ids + 1
+        ids[i], tg[i] = sim:joint_id(j .. "_" .. sd), math.rad(tdeg[j])
+        dm[i], sh[i] = j == "ankle" and kda or kd, j == "ankle" and sim:segment_id("shank_" .. sd) or false
+      end
+    end
+    -- the methods as locals: no method lookup per call (README "The Lua API")
+    local joint_state, segment_state, set_torque = sim.joint_state, sim.segment_state, sim.set_torque
+    sim:on_step(function(s)
+      for i = 1, 6 do
+        local a, r = joint_state(s, ids[i])
+        if sh[i] then local _; _, _, _, _, _, r = segment_state(s, sh[i]) end
+        set_torque(s, ids[i], kp * (tg[i] - a) - dm[i] * r)
+      end
+    end, 1)
+  end
+  local function tables(sim)
+    local names, tg, dm, sh = {}, {}, {}, {}
+    for _, sd in ipairs({ "l", "r" }) do
+      for _, j in ipairs({ "ankle", "knee", "hip" }) do
+        local n = j .. "_" .. sd
+        names[#names + 1], tg[n] = n, math.rad(tdeg[j])
+        dm[n], sh[n] = j == "ankle" and kda or kd, j == "ankle" and ("shank_" .. sd) or nil
+      end
+    end
+    sim:on_step(function(s)
+      for _, n in ipairs(names) do
+        local j = s:joint(n)
+        local r = sh[n] and s:segment(sh[n]).omega or j.rate
+        s:set_torque(n, kp * (tg[n] - j.angle) - dm[n] * r)
+      end
+    end, 1)
+  end
+  local best, steps, hash = {}, nil, {}
+  for _ = 1, 3 do
+    for _, v in ipairs({ { "fast", fast }, { "tables", tables } }) do
+      for times = 1, 2 do
+        local sim = stand()
+        for _ = 1, times do v[2](sim) end
+        local c0 = core.cpu_time()
+        sim:run(dur)
+        local c = core.cpu_time() - c0
+        steps = sim:steps()
+        local key = v[1] .. times
+        if c < (best[key] or math.huge) then best[key] = c end
+        hash[key] = sim:hash()
+      end
+    end
+  end
+  assert(hash.fast1 == hash.fast2 and hash.fast1 == hash.tables1 and hash.tables1 == hash.tables2,
+    "bench lua_pd: the controllers must give the same run")
+  local fast_us = 1e6 * (best.fast2 - best.fast1) / steps
+  print(("lua_pd_us_per_step: %.2f"):format(fast_us))
+  print(("lua_pd_tables_us_per_step: %.2f"):format(1e6 * (best.tables2 - best.tables1) / steps))
+  print(("stand_physics_us_per_step: %.2f"):format(1e6 * best.fast1 / steps - fast_us))
 elseif what == "render" then
   if nms.render and nms.render.bench_fps then
     print(("render_fps: %.1f"):format(nms.render.bench_fps(640, 480, 300)))

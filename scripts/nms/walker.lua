@@ -23,10 +23,11 @@ function W.build(opts)
   return sim
 end
 
--- record every ~1 ms of simulated time (every step at dt >= 1 ms); with
--- file, the CSV streams there as the run goes (closed whole on an error)
-function W.record(sim, file)
-  sim:record({ every = math.max(1, math.floor(0.001 / sim:dt() + 0.5)), file = file })
+-- record every ~1 ms of simulated time (every step at dt >= 1 ms), or every
+-- `interval` s; with file, the CSV streams there as the run goes (closed
+-- whole on an error)
+function W.record(sim, file, interval)
+  sim:record({ every = math.max(1, math.floor((interval or 0.001) / sim:dt() + 0.5)), file = file })
 end
 
 -- Metrics of the analysed stride (default: the paper's sixth step).
