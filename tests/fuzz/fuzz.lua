@@ -19,7 +19,7 @@
 --
 -- -D seed=S -D start=I -D n=N [-D progress=FILE] [-D save=PATH -D only=I]
 -- [-D replay=DIR]: run the inputs saved in DIR (the regression corpus);
--- -D profile=1: CPU seconds per kind of input.
+-- -D profile=1: CPU seconds per kind of input, and how the loaded sims ended.
 local rng_mod = require("nms.rng")
 local ser = require("nms.serialize")
 
@@ -232,6 +232,15 @@ end
 
 local function execute(input, name)
   local env = setmetatable({ OUT = out }, { __index = _G })
+  local sims
+  if PROFILE then -- count how the loaded sims ended (diverged, ODE errors)
+    sims = {}
+    env.nms = setmetatable({ load = function(...)
+      local sim = nms.load(...)
+      sims[#sims + 1] = sim
+      return sim
+    end }, { __index = nms })
+  end
   local text = input
   if type(input) == "table" then env.S, text = input.scene, input.code end
   local chunk, err = load(text, "=" .. name, "t", env)
@@ -243,6 +252,12 @@ local function execute(input, name)
   end, "", 10000)
   local ok, e = pcall(chunk)
   debug.sethook()
+  for _, sim in ipairs(sims or {}) do
+    local st, why = sim:status()
+    local k = st == "diverged" and (tostring(why):find("^ODE") and "ended_ode_error" or "ended_diverged")
+      or ("ended_" .. st)
+    PROFILE[k] = (PROFILE[k] or 0) + 1
+  end
   return ok, e
 end
 
