@@ -213,7 +213,9 @@ function nms.write_outputs(sim, extra, dir)
     s.status, s.walked = "diverged", false
   end
   nms.write_json(dir .. "/summary.json", s)
-  unregister(sim)
+  -- its streamed CSV is now closed (unless it streams to another folder,
+  -- which nms.at_exit then closes)
+  if not sim:timeseries_file() then unregister(sim) end
   if #bad > 0 then
     error(("%s/summary.json: metrics %s are not finite (NaN or Inf): the run is not a result"):format(dir,
       table.concat(bad, ", ")), 2)
