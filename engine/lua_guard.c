@@ -2,9 +2,11 @@
  *
  * SIGINT and SIGTERM do not kill the process: the handler records the
  * signal and sets a Lua hook (async-signal-safe, as lua.c's laction), and
- * the next Lua instruction or sim step raises "interrupted by SIGINT". The
- * error unwinds the script like any other, so nms.at_exit closes the
- * recordings whole and writes summary.json saying "interrupted" and why. A
+ * the next Lua instruction or sim step raises "interrupted by SIGINT" (the
+ * hook once, so the script's own handler can close its outputs; every sim
+ * step after that raises again). The error unwinds the script like any
+ * other, so nms.at_exit closes the recordings whole and writes summary.json
+ * saying "interrupted" and why. A
  * second signal while the first is being handled kills the process the
  * default way (the interactive prompt, nms -i, keeps the default handlers).
  * -D max_wall_s=S bounds the wall-clock time in the same way
@@ -23,6 +25,7 @@ static lua_State *guard_L;
 static double deadline; /* monotonic s; 0: none */
 static double budget_s;
 static int finishing;
+static int held; /* nms_guard_hold depth */
 static char why[160];
 static int nstep_checks;
 
@@ -40,7 +43,7 @@ const char *nms_host_interrupted(void) {
 
 /* the check itself: 1 (and why set) when the run must stop */
 static int over(void) {
-  if (finishing) return 0;
+  if (finishing || held) return 0;
   if (got_signal) {
     nms_host_interrupted();
     return 1;
@@ -60,6 +63,9 @@ static int over(void) {
 static void hook(lua_State *L, lua_Debug *ar) {
   (void)ar;
   if (!over()) return;
+  /* raised once: the script's own error handling (closing its outputs)
+   * runs; every later sim step raises again (nms_host_check_budget) */
+  lua_sethook(L, NULL, 0, 0);
   lua_Debug d;
   if (lua_getstack(L, 0, &d) && lua_getinfo(L, "Sl", &d) && d.currentline > 0)
     luaL_error(L, "%s:%d: %s", d.short_src, d.currentline, why);
@@ -77,17 +83,26 @@ static void on_signal(int sig) {
     return;
   }
   got_signal = sig;
-  if (guard_L) lua_sethook(guard_L, hook, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
+  /* count only: a hook on call/return events could raise as pcall returns,
+   * outside the protection the script set up */
+  if (guard_L) lua_sethook(guard_L, hook, LUA_MASKCOUNT, 1);
+}
+
+/* raised from C (a sim step): the hook is disarmed too, so the script's
+ * error handling is not interrupted again */
+static void raise_here(lua_State *L) {
+  lua_sethook(L, NULL, 0, 0);
+  luaL_error(L, "%s", why);
 }
 
 void nms_host_check_budget(lua_State *L) {
   if (got_signal) {
-    if (over()) luaL_error(L, "%s", why);
+    if (over()) raise_here(L);
     return;
   }
   if (deadline > 0 && ++nstep_checks >= 256) {
     nstep_checks = 0;
-    if (over()) luaL_error(L, "%s", why);
+    if (over()) raise_here(L);
   }
 }
 
@@ -108,6 +123,23 @@ void nms_guard_install(lua_State *L, double max_wall_s, int signals) {
     budget_s = max_wall_s;
     deadline = now_s() + max_wall_s;
     install_hook(L, 100000);
+  }
+}
+
+/* the hook again after a hold: every instruction once interrupted, else the
+ * budget's every 10^5 */
+static void rearm(lua_State *L) {
+  if (finishing || held) return;
+  if (!got_signal && deadline > 0) install_hook(L, 100000);
+}
+
+void nms_guard_hold(lua_State *L, int on) {
+  if (on) {
+    held++;
+    lua_sethook(L, NULL, 0, 0);
+  } else if (held > 0) {
+    held--;
+    rearm(L);
   }
 }
 

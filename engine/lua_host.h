@@ -47,6 +47,9 @@ void nms_host_check_budget(lua_State *L);
  * the exit code a signal asks for (128 + signal), or 0. */
 void nms_guard_install(lua_State *L, double max_wall_s, int signals);
 void nms_guard_finishing(lua_State *L);
+/* on = 1: nothing is raised until the matching on = 0 (outputs being closed
+ * in the middle of a run, e.g. in a forked worker); nestable */
+void nms_guard_hold(lua_State *L, int on);
 int nms_guard_exit_code(void);
 /* "" while not interrupted, else why ("SIGINT", "wall-clock budget ...") */
 const char *nms_host_interrupted(void);

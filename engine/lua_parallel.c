@@ -18,6 +18,7 @@
  * keys sorted: numbers < strings < booleans). */
 #define _GNU_SOURCE /* sched_getaffinity, CPU_COUNT */
 #include "lua_parallel.h"
+#include "lua_host.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -397,6 +398,20 @@ static void slot_close(par_slot *s) {
 
 static int job_cleanup(lua_State *L) {
   par_job *job = luaL_checkudata(L, 1, PAR_JOB_META);
+  /* interrupted (Ctrl-C reaches the children too): give them up to 5 s to
+   * close their outputs whole (engine/lua_guard.c) before SIGKILL */
+  for (int tries = 0; nms_host_interrupted()[0] && tries < 500; tries++) {
+    int alive = 0;
+    for (int k = 0; k < job->nslots && job->slots; k++) {
+      par_slot *s = &job->slots[k];
+      int st;
+      if (s->pid > 0 && wait_pid(s->pid, &st, WNOHANG) == 0) alive = 1;
+      else if (s->pid > 0) s->pid = 0;
+    }
+    if (!alive) break;
+    struct timespec ts = {0, 10000000};
+    nanosleep(&ts, NULL);
+  }
   for (int k = 0; k < job->nslots && job->slots; k++) {
     par_slot *s = &job->slots[k];
     if (s->pid > 0) {

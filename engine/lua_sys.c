@@ -65,9 +65,24 @@ static int l_wall_time(lua_State *L) {
   return 1;
 }
 
+/* nms.core.guard_hold(bool): see nms_guard_hold (lua_host.h) */
+static int l_guard_hold(lua_State *L) {
+  nms_guard_hold(L, lua_toboolean(L, 1));
+  return 0;
+}
+
+/* nms.core.interrupted() -> why, or nil */
+static int l_interrupted(lua_State *L) {
+  const char *w = nms_host_interrupted();
+  if (w[0]) lua_pushstring(L, w);
+  else lua_pushnil(L);
+  return 1;
+}
+
 void nms_lua_sys_functions(lua_State *L) {
   static const luaL_Reg fns[] = {{"write_file", l_write_file}, {"mkdir", l_mkdir},
                                  {"maxrss_mb", l_maxrss},      {"cpu_time", l_cpu_time},
-                                 {"wall_time", l_wall_time},   {NULL, NULL}};
+                                 {"wall_time", l_wall_time},   {"guard_hold", l_guard_hold},
+                                 {"interrupted", l_interrupted}, {NULL, NULL}};
   luaL_setfuncs(L, fns, 0);
 }

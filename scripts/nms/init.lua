@@ -245,9 +245,11 @@ end
 local function close_streams(failed, why, only_sim)
   local streams, keep = nms._streams, {}
   nms._streams = keep
+  core.guard_hold(true) -- an interruption must not interrupt the closing
   for _, st in ipairs(streams) do
     if only_sim and st.sim ~= only_sim then keep[#keep + 1] = st else close_one(st, failed, why) end
   end
+  core.guard_hold(false)
 end
 
 -- Pretty printer for the interactive prompt.

@@ -234,6 +234,25 @@ for _, st in ipairs(stops) do
   T.check(st[1] .. ": no temporary left", not ls(o):find("tmp", 1, true), ls(o))
 end
 
+-- 14b. Ctrl-C reaches forked workers too (paper.lua runs its configurations
+-- in nms.parallel workers): each closes its own recording whole. setsid: the
+-- child is its own process group, which the script signals like a terminal.
+local SCALE = tonumber(os.getenv("NMS_TIMEOUT_SCALE") or "") or (os.getenv("ASAN_OPTIONS") and 10 or 1)
+rc, out, o = run("stop_workers", ([[
+local fh = io.open("/proc/self/stat"); local pid = fh:read("n"); fh:close()
+os.execute("(sleep %g; kill -INT -" .. pid .. ") &")
+nms.parallel.map(function(i) return nms.walker.run({ duration = 60, out = nms.out_dir .. "/w" .. i }) end,
+  { 1, 2 }, { workers = 2 })
+]]):format(1.5 * SCALE), nil, "setsid")
+T.check("SIGINT to workers: exit 130", rc == 130, "exit " .. tostring(rc) .. "\n" .. out)
+for i = 1, 2 do
+  local w = o .. "/w" .. i
+  s = read_json(w .. "/summary.json")
+  T.check("SIGINT to workers: worker " .. i .. " summary interrupted by SIGINT", s and s.status == "interrupted"
+    and s.interrupted == "interrupted by SIGINT" and (s.timeseries_rows or 0) > 100, ls(w))
+  T.check("SIGINT to workers: worker " .. i .. " left no temporary", not ls(w):find("tmp", 1, true), ls(w))
+end
+
 -- 15. an endless loop in on_step: -D max_wall_s stops it with a clear message
 rc, out, o = run("endless", STOP:format("while true do end"), "-D max_wall_s=2")
 T.check("endless on_step: stopped by the wall-clock budget", rc == 1
