@@ -5,12 +5,15 @@
 # progress file) is regenerated into tests/fuzz/crashes/ as a regression
 # input and fuzzing goes on after it. Last line: "fuzz: N inputs ..., C crash(es)".
 #   sh tools/fuzz.sh [BUILD] [N] [SEED] [BATCH]
+# FUZZ_CRASHES=DIR keeps crashes elsewhere; FUZZ_EXTRA="-D crash_at=I"
+# passes options to the fuzzer (a test of this script).
 BUILD=${1:-build}
 N=${2:-1000000}
 SEED=${3:-1}
 BATCH=${4:-20000}
-OUT=out/fuzz
-mkdir -p "$OUT" tests/fuzz/crashes
+OUT=${FUZZ_OUT:-out/fuzz}
+CRASHES=${FUZZ_CRASHES:-tests/fuzz/crashes}
+mkdir -p "$OUT" "$CRASHES"
 i=1
 crashes=0
 t0=$(date +%s)
@@ -19,7 +22,7 @@ while [ "$i" -le "$N" ]; do
   if [ $((i + n - 1)) -gt "$N" ]; then n=$((N - i + 1)); fi
   rm -f "$OUT/progress"
   NMS_FSYNC=0 "$BUILD/nms" run tests/fuzz/fuzz.lua -D seed="$SEED" -D start="$i" -D n="$n" \
-    -D progress="$OUT/progress" -o "$OUT/run" > "$OUT/last.log" 2>&1
+    -D progress="$OUT/progress" $FUZZ_EXTRA -o "$OUT/run" > "$OUT/last.log" 2>&1
   rc=$?
   if [ "$rc" -eq 0 ]; then
     tail -n 1 "$OUT/last.log"
@@ -30,7 +33,7 @@ while [ "$i" -le "$N" ]; do
   case "$at" in
     ''|*[!0-9]*) echo "fuzz: the fuzzer itself failed (exit $rc):"; tail -n 20 "$OUT/last.log"; exit 2 ;;
   esac
-  keep=tests/fuzz/crashes/seed$SEED-input$at.lua
+  keep=$CRASHES/seed$SEED-input$at.lua
   "$BUILD/nms" run tests/fuzz/fuzz.lua -D seed="$SEED" -D only="$at" -D save="$keep" -o "$OUT/run" > /dev/null
   crashes=$((crashes + 1))
   echo "fuzz: input $at (seed $SEED) killed the process (exit $rc); kept as $keep"

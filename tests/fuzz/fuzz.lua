@@ -19,7 +19,8 @@
 --
 -- -D seed=S -D start=I -D n=N [-D progress=FILE] [-D save=PATH -D only=I]
 -- [-D replay=DIR]: run the inputs saved in DIR (the regression corpus);
--- -D profile=1: CPU seconds per kind of input, and how the loaded sims ended.
+-- -D profile=1: CPU seconds per kind of input, and how the loaded sims ended;
+-- -D crash_at=I: die by SIGSEGV at input I (a test of tools/fuzz.sh).
 local rng_mod = require("nms.rng")
 local ser = require("nms.serialize")
 
@@ -285,6 +286,8 @@ if nms.params.replay then
 end
 
 local prog = progress_path and assert(io.open(progress_path, "w"))
+-- -D crash_at=I: die by SIGSEGV at input I (tests the driver's keeping of crashes)
+local crash_at = math.tointeger(nms.params.crash_at or -1)
 local t0 = nms.core.wall_time()
 local errors, generr, tgen = 0, 0, 0
 PROFILE = nms.params.profile and {} or nil
@@ -293,6 +296,13 @@ for i = start, start + n - 1 do
     prog:seek("set")
     prog:write(("%d          \n"):format(i))
     prog:flush()
+  end
+  if i == crash_at then
+    local fh = io.open("/proc/self/stat")
+    local pid = fh:read("n")
+    fh:close()
+    os.execute("kill -SEGV " .. pid)
+    while true do end
   end
   local c0 = os.clock()
   local okg, text = pcall(generate, i)

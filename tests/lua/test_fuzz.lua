@@ -24,4 +24,12 @@ rc, out = T.sh(("NMS_FSYNC=0 %s run tests/fuzz/fuzz.lua -D replay=tests/fuzz/cra
 T.check("fuzz: every kept regression input replays without a crash", rc == 0
   and out:find("regression inputs replayed without a crash", 1, true) ~= nil, out:sub(-2000))
 print("  " .. (out:match("fuzz: %d+ regression inputs[^\n]*") or "?"))
+-- the driver keeps the input that killed the process and goes on after it
+rc, out = T.sh(("FUZZ_OUT=%s/drv FUZZ_CRASHES=%s/crashes FUZZ_EXTRA='-D crash_at=7' sh tools/fuzz.sh %s 20 1 20")
+  :format(dir, dir, bin:gsub("/nms$", "")))
+local kept = io.open(dir .. "/crashes/seed1-input7.lua")
+local text = kept and kept:read("a")
+if kept then kept:close() end
+T.check("fuzz.sh: a crash is reported and its input kept", rc ~= 0 and out:find("input 7 (seed 1) killed the process", 1, true)
+  and out:find("20 inputs (seed 1)", 1, true) and out:find("1 crash(es)", 1, true) and text and text:find("fuzz %w+ input 7"), out)
 T.finish()
