@@ -291,7 +291,9 @@ function nms.write_outputs(sim, extra, dir, opts)
     s.status, s.walked = "diverged", false
   end
   nms.write_json(dir .. "/summary.json", s)
-  unregister(sim)
+  -- its streamed CSV is now closed (unless it streams to another folder,
+  -- which nms.at_exit then closes)
+  if not sim:timeseries_file() then unregister(sim) end
   if not (opts and opts.report == false) and nms.param("report", false) then
     require("nms.report").write_sim(dir, sim, s)
   end
@@ -327,9 +329,11 @@ end
 local function close_streams(failed, why, only_sim)
   local streams, keep = nms._streams, {}
   nms._streams = keep
+  core.guard_hold(true) -- an interruption must not interrupt the closing
   for _, st in ipairs(streams) do
     if only_sim and st.sim ~= only_sim then keep[#keep + 1] = st else close_one(st, failed, why) end
   end
+  core.guard_hold(false)
 end
 
 -- Pretty printer for the interactive prompt.
