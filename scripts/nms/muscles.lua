@@ -38,7 +38,8 @@ function M.gains(g)
   if g == nil then g = M.DEFAULT_GAINS end
   if g == M.TABLE_I then return strip_model_keys(nms.reflex.defaults()), "Table I (Geyer & Herr 2010)" end
   if type(g) == "table" then
-    local known = {}
+    -- the Table I rows and the wiring options (a resolved set carries them)
+    local known = { hip_wiring = true, load_norm = true, delay_prefill = true }
     for _, n in ipairs(gain_names()) do known[n] = true end
     local base_name = g.base or M.DEFAULT_GAINS
     for _, k in ipairs(nms.sorted_keys(g)) do

@@ -59,4 +59,19 @@ sim = W.build({ gains = "seed_ref" })
 sim:set_stim("TA", "r", 0.7)
 sim:step(10)
 T.near("sim:set_stim fixes a stimulation", sim:muscle("TA", "r").stim, 0.7, 0)
+-- a resolved gain set (what the optimiser passes) is a valid gains table,
+-- and a table over a base leaves the model's reflex wiring to the scene
+do
+  local r = nms.reflex.resolve((nms.muscles.gains("seed_ref")))
+  local a = nms.load("human")
+  local ok, err = pcall(nms.muscles.attach, a, { gains = r })
+  T.check("a resolved gain set attaches (wiring options included)", ok, tostring(err))
+  T.check("... with Geyer's Simulink wiring on the human scene",
+    ok and nms.actuation.describe(a:actuation()).gains.hip_wiring == "simulink")
+  local b = nms.load("human_appendix")
+  nms.muscles.attach(b, { gains = { base = "seed_ref", G_SOL = 1.2 } })
+  local g = nms.actuation.describe(b:actuation()).gains
+  T.check("a base table on the appendix model keeps its wiring (paper, body weight)",
+    g.hip_wiring == "paper" and g.load_norm == "bodyweight", tostring(g.hip_wiring) .. " " .. tostring(g.load_norm))
+end
 T.finish()
