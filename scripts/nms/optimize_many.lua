@@ -4,7 +4,7 @@
 -- re-optimises at every point, ten seeds of one problem).
 --
 --   local many = require("nms.optimize_many")
---   local results = many.run({ spec1, spec2, ... }, { workers =, timeout_s =, backend = })
+--   local results = many.run({ spec1, spec2, ... }, { workers =, timeout_s =, backend =, log = true })
 --   -> results[k] = what nms.optimize(spec_k) returns
 --
 -- Each spec is an ordinary nms.optimize spec (its own cost, params, method,
@@ -15,6 +15,9 @@
 -- (same candidates, same order, same values), so results[k] equals
 -- nms.optimize(spec_k) bit for bit, for any backend and number of workers;
 -- a run that stops early (stall, target) just drops out of later rounds.
+-- log (default true; rank 0 only): a line per round on stderr with the
+-- evaluations per second of all runs together (each run's own line shows
+-- only its share).
 local optimize = require("nms.optimize")
 
 local M = {}
@@ -42,7 +45,8 @@ function M.run(specs, opts)
     end
   end
   for k = 1, #specs do step(k) end
-  local rounds = 0
+  local rounds, evals, t0 = 0, 0, P.now()
+  local log = opts.log ~= false and not (P.is_worker and P.is_worker())
   while true do
     local items, fns, xss = {}, {}, {}
     for k = 1, #specs do
@@ -62,8 +66,16 @@ function M.run(specs, opts)
       per_err[k] = per_err[k] or {}
       per_res[k][i], per_err[k][i] = res[j], errs[j]
     end
+    evals = evals + #items
+    local going = 0
     for k = 1, #specs do
       if req[k] then step(k, per_res[k] or {}, per_err[k] or {}) end
+      if req[k] then going = going + 1 end
+    end
+    if log then
+      local dt = P.now() - t0
+      io.stderr:write(("optimize_many: round %d, %d evaluations in %.0f s (%.2f evals/s), %d of %d runs going\n"):format(
+        rounds, evals, dt, evals / math.max(dt, 1e-9), going, #specs))
     end
   end
   return results, rounds
