@@ -368,9 +368,10 @@ static int l_eval(lua_State *L) {
       post_send(beat_dest, beat_tag, beat, beat_n);
       next_beat = t + beat_s;
     }
-    double wait = next_beat - t;
+    /* sleep until output, the next heartbeat or the deadline (at most 1 s) */
+    double wait = beat ? next_beat - t : 1.0;
     if (timeout_s > 0 && t0 + timeout_s - t < wait) wait = t0 + timeout_s - t;
-    if (!beat && timeout_s <= 0) wait = 1.0;
+    if (wait < 0) wait = 0;
     struct pollfd pf = {fds[0], POLLIN, 0};
     poll(&pf, 1, (int)(wait * 1e3) + 1);
     for (;;) {
