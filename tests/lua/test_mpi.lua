@@ -39,6 +39,16 @@ if prm.mode == "map" then
   local r2 = P.map(function(i) return i * i end, items)
   ser.write_file(prm.result, { r = r, e = e, nf = nf, r2 = r2, stats = P.mpi_stats() })
   return
+elseif prm.mode == "eval" then
+  -- nms.mpi.eval without a heartbeat (a singleton, no mpirun)
+  nms.mpi.init({ quiet = false })
+  local t = P.now()
+  local ok1, why1 = nms.mpi.eval(function() while true do end end, 1, 0.3, -1)
+  local dt = P.now() - t
+  local ok2, v2 = nms.mpi.eval(function(a) return "got " .. a end, 7, 0, -1)
+  local ok3, why3 = nms.mpi.eval(function() return 5 end, 1, 0, -1)
+  print(("EVAL %s|%s|%.2f|%s|%s|%s|%s"):format(tostring(ok1), why1, dt, tostring(ok2), v2, tostring(ok3), why3))
+  return
 elseif prm.mode == "diverge" then
   local rank = require("nms.mpi_map").rank()
   P.map(function(i) return i end, { rank == 2 and 5 or 1, 2 })
@@ -80,6 +90,12 @@ end
 local ENV = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_orte_enable_recovery=1 "
 local MPIRUN = ENV .. "mpirun --oversubscribe -n 3 "
 local me = nms.home .. "/tests/lua/test_mpi.lua"
+
+rc, txt = T.sh(("%s run %s -D mode=eval -o %s/eval"):format(bin, me, out))
+local e1, w1, dt1, e2, v2, e3, w3 = txt:match("EVAL ([^|]*)|([^|]*)|([^|]*)|([^|]*)|([^|]*)|([^|]*)|([^\n]*)")
+check("mpi.eval: a hang ends at its deadline without a heartbeat, a value comes back, a non-string is refused",
+  e1 == "false" and w1 == "timeout after 0.3 s" and tonumber(dt1) and tonumber(dt1) < 1.5 and e2 == "true"
+    and v2 == "got 7" and e3 == "false" and w3:find("not a string", 1, true), txt)
 
 -- ---- map: values and error words as the fork backend ------------------------
 
