@@ -91,7 +91,8 @@ end
 local rres, rerr = P.map(function(it)
   local r = E.run(it.key, E.merge(o, { gains = full_gains(results[it.s].best_x), springs_table = springs,
     out = ("%s/seed%d/%s"):format(dir, it.s, it.key), keep_timeseries = false, filmstrip = false, frames = false }))
-  return { walked = r.walked, metrics = r.metrics, fall_time_s = r.fall_time_s, duration_s = r.duration_s,
+  return { walked = r.walked, metrics = r.metrics, fall_time_s = r.fall_time_s, fall_reason = r.fall_reason,
+    sim_time_s = r.sim_time_s, duration_s = r.duration_s,
     error = r.error, config = it.key }
 end, runs, { workers = workers, timeout_s = 60 + 20 * check_duration })
 local per_seed = {}
