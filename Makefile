@@ -129,7 +129,7 @@ check-asan: deps
 	     grep -E '^ +#[0-3] ' "$$f" | grep -q ' in do_system '; then continue; fi; \
 	  n=$$((n + 1)); echo "check-asan: report in $$f:"; head -n 40 "$$f"; \
 	done; \
-	logs=$$(find out/tests -type f \( -name '*.log' -o -name '*.txt' \) -newer out/asan/.start); \
+	logs=$$(find out/tests -path '*chromium-profile*' -prune -o -type f \( -name '*.log' -o -name '*.txt' \) -newer out/asan/.start -print); \
 	u=$$(cat $$logs /dev/null | grep -c ': runtime error: '); \
 	if [ "$$u" -ne 0 ]; then grep -l ': runtime error: ' $$logs; fi; \
 	echo "check-asan: $$n ASan/LSan report(s), $$u UBSan report(s)"; \
