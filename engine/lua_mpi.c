@@ -12,6 +12,7 @@
  * ompi pkg-config) the module still loads, says available = false, and every
  * call raises a message that says how to get MPI. */
 #include "lua_mpi.h"
+#include "lua_parallel.h"
 
 #include <lauxlib.h>
 
@@ -51,12 +52,6 @@ static struct {
   int npend, cappend;
   double idle_s;
 } g_mpi;
-
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static void sleep_s(double s) {
   struct timespec ts;
@@ -107,28 +102,28 @@ static int post_send(int dest, int tag, const char *p, size_t n) {
 
 /* waits up to limit_s for the pending sends; returns 1 when all completed */
 static int pend_drain(double limit_s) {
-  double t0 = now_s();
+  double t0 = nms_now_s();
   for (;;) {
     pend_reap();
     if (g_mpi.npend == 0) return 1;
-    if (now_s() - t0 > limit_s) return 0;
+    if (nms_now_s() - t0 > limit_s) return 0;
     sleep_s(1e-3);
   }
 }
 
 /* probe for a message; 1 with *st filled, 0 after timeout_s (< 0: never) */
 static int probe_wait(int src, int tag, double timeout_s, MPI_Status *st) {
-  double t0 = now_s(), nap = 50e-6;
+  double t0 = nms_now_s(), nap = 50e-6;
   for (;;) {
     int flag = 0;
     MPI_Iprobe(src, tag, MPI_COMM_WORLD, &flag, st);
     if (flag) return 1;
-    double t = now_s();
+    double t = nms_now_s();
     if (timeout_s >= 0 && t - t0 >= timeout_s) return 0;
     double left = timeout_s >= 0 ? timeout_s - (t - t0) : nap;
     double d = nap < left ? nap : left;
     sleep_s(d);
-    g_mpi.idle_s += now_s() - t;
+    g_mpi.idle_s += nms_now_s() - t;
     if (nap < 2e-3) nap *= 2;
   }
 }
@@ -275,29 +270,9 @@ static int l_idle_s(lua_State *L) {
 
 /* ---- one forked evaluation with a heartbeat ---------------------------- */
 
-static int msg_handler(lua_State *L) {
-  const char *msg = lua_tostring(L, 1);
-  if (msg == NULL) msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
-  luaL_traceback(L, L, msg, 1);
-  return 1;
-}
-
-static int write_all(int fd, const char *p, size_t n) {
-  while (n > 0) {
-    ssize_t w = write(fd, p, n);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      return -1;
-    }
-    p += w;
-    n -= (size_t)w;
-  }
-  return 0;
-}
-
 /* child: fn(arg) -> 'R' string | 'E' message on fd; never returns */
 static void child_run(lua_State *L, int fd) {
-  lua_pushcfunction(L, msg_handler); /* [.., h] */
+  lua_pushcfunction(L, nms_lua_msg_handler); /* [.., h] */
   int h = lua_gettop(L);
   lua_pushvalue(L, 1);
   lua_pushvalue(L, 2); /* [.., h, fn, arg] */
@@ -312,7 +287,7 @@ static void child_run(lua_State *L, int fd) {
   }
   p = lua_tolstring(L, -1, &n);
   if (!p) p = "(error object is not a string)", n = strlen(p);
-  if (write_all(fd, &tag, 1) || write_all(fd, p, n)) _exit(124);
+  if (nms_write_all(fd, &tag, 1) || nms_write_all(fd, p, n)) _exit(124);
   _exit(0);
 }
 
@@ -354,11 +329,11 @@ static int l_eval(lua_State *L) {
 
   luaL_Buffer b;
   luaL_buffinit(L, &b);
-  double t0 = now_s(), next_beat = t0 + beat_s;
+  double t0 = nms_now_s(), next_beat = t0 + beat_s;
   int timed_out = 0, eof = 0;
   char tmp[65536];
   while (!eof) {
-    double t = now_s();
+    double t = nms_now_s();
     if (timeout_s > 0 && t - t0 >= timeout_s) {
       kill(pid, SIGKILL);
       timed_out = 1;

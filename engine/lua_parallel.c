@@ -278,13 +278,13 @@ static int dec_value(lua_State *L, par_reader *r, int depth) {
 
 /* ---- small helpers ----------------------------------------------------- */
 
-static double now_s(void) {
+double nms_now_s(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static int write_all(int fd, const char *p, size_t n) {
+int nms_write_all(int fd, const char *p, size_t n) {
   while (n > 0) {
     ssize_t w = write(fd, p, n);
     if (w < 0) {
@@ -317,7 +317,7 @@ static int cpu_count_raw(void) {
 }
 
 /* message handler: the error message with a traceback (like lua.c) */
-static int msg_handler(lua_State *L) {
+int nms_lua_msg_handler(lua_State *L) {
   const char *msg = lua_tostring(L, 1);
   if (msg == NULL) {
     if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) return 1;
@@ -333,7 +333,7 @@ static int msg_handler(lua_State *L) {
 static int eval_body(lua_State *L) {
   par_buf *b = lua_touserdata(L, 4);
   lua_settop(L, 3);
-  lua_pushcfunction(L, msg_handler); /* [fn, items, i, h] */
+  lua_pushcfunction(L, nms_lua_msg_handler); /* [fn, items, i, h] */
   lua_pushvalue(L, 1);
   lua_geti(L, 2, lua_tointeger(L, 3)); /* [fn, items, i, h, fn, item] */
   if (lua_pcall(L, 1, 1, 4) != LUA_OK) return lua_error(L);
@@ -523,7 +523,7 @@ static int slot_start(lua_State *L, par_job *job, par_slot *s, int fn, int items
     signal(SIGPIPE, SIG_DFL);
     par_buf b = {0};
     if (eval_into(L, fn, items, item, &b)) _exit(125);
-    if (write_all(p[1], b.p, b.len)) _exit(124);
+    if (nms_write_all(p[1], b.p, b.len)) _exit(124);
     _exit(0);
   }
   close(p[1]);
@@ -532,7 +532,7 @@ static int slot_start(lua_State *L, par_job *job, par_slot *s, int fn, int items
   s->pid = pid;
   s->fd = p[0];
   s->item = item;
-  s->t0 = now_s();
+  s->t0 = nms_now_s();
   s->timed_out = 0;
   s->buf.len = 0;
   return 0;
@@ -626,7 +626,7 @@ static int par_map(lua_State *L) {
 
     /* wait for output, a deadline, or the reap period */
     int np = 0;
-    double t = now_s(), wait_ms = PAR_REAP_PERIOD_MS;
+    double t = nms_now_s(), wait_ms = PAR_REAP_PERIOD_MS;
     for (int k = 0; k < workers; k++) {
       par_slot *s = &job->slots[k];
       if (s->pid == 0) continue;
@@ -645,7 +645,7 @@ static int par_map(lua_State *L) {
     if (pr < 0 && errno != EINTR) return luaL_error(L, "parallel: poll: %s", strerror(errno));
 
     /* read, kill the late, reap the finished */
-    t = now_s();
+    t = nms_now_s();
     for (int k = 0; k < workers; k++) {
       par_slot *s = &job->slots[k];
       if (s->pid == 0) continue;
@@ -698,7 +698,7 @@ static int par_cpu_count(lua_State *L) {
 }
 
 static int par_now(lua_State *L) {
-  lua_pushnumber(L, now_s());
+  lua_pushnumber(L, nms_now_s());
   return 1;
 }
 
