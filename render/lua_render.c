@@ -132,6 +132,17 @@ static void field_point(lua_State *L, int t, const char *key, double p[2], const
 }
 
 /* pushes list field key of table t; returns its length (capped), 0 if absent */
+/* an arrow's point p and (optional, default 0) force f of list entry e */
+static void field_arrow(lua_State *L, int e, const char *w, double p[2], double fo[2]) {
+  fo[0] = fo[1] = 0;
+  field_point(L, e, "p", p, w);
+  if (lua_getfield(L, e, "f") != LUA_TNIL) {
+    pop_point(L, fo, w, "f", 0);
+  } else {
+    lua_pop(L, 1);
+  }
+}
+
 static int open_list(lua_State *L, int t, const char *key, int cap) {
   int ty = lua_getfield(L, t, key);
   if (ty == LUA_TNIL) return 0;
@@ -221,13 +232,8 @@ int nmv_figure_from_lua(lua_State *L, int idx, nmv_figure *f) {
     snprintf(w, sizeof w, "figure.contacts[%d]", i + 1);
     if (lua_geti(L, -1, i + 1) != LUA_TTABLE) luaL_error(L, "%s: expected a table", w);
     int e = lua_gettop(L);
-    double p[2], fo[2] = {0, 0};
-    field_point(L, e, "p", p, w);
-    if (lua_getfield(L, e, "f") != LUA_TNIL) {
-      pop_point(L, fo, w, "f", 0);
-    } else {
-      lua_pop(L, 1);
-    }
+    double p[2], fo[2];
+    field_arrow(L, e, w, p, fo);
     nmv_figure_add_contact(f, p[0], p[1], fo[0], fo[1]);
     lua_pop(L, 1);
   }
@@ -238,13 +244,8 @@ int nmv_figure_from_lua(lua_State *L, int idx, nmv_figure *f) {
     snprintf(w, sizeof w, "figure.pushes[%d]", i + 1);
     if (lua_geti(L, -1, i + 1) != LUA_TTABLE) luaL_error(L, "%s: expected a table", w);
     int e = lua_gettop(L);
-    double p[2], fo[2] = {0, 0};
-    field_point(L, e, "p", p, w);
-    if (lua_getfield(L, e, "f") != LUA_TNIL) {
-      pop_point(L, fo, w, "f", 0);
-    } else {
-      lua_pop(L, 1);
-    }
+    double p[2], fo[2];
+    field_arrow(L, e, w, p, fo);
     nmv_figure_add_push(f, p[0], p[1], fo[0], fo[1], opt_num(L, e, "torque", 0.0, w));
     lua_pop(L, 1);
   }
