@@ -10,6 +10,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "fields.h"
+
 
 static int file_exists(const char *p) {
   struct stat st;
@@ -198,6 +200,7 @@ lua_State *nms_host_new(const nms_host_opts *o) {
   open_module(L, nms, "parallel", nms_open_parallel);
   open_module(L, nms, "mpi", nms_open_mpi);
   open_module(L, nms, "actuation", nms_open_actuation);
+  open_module(L, nms, "fields", nms_open_fields);
   lua_pushcfunction(L, nms_lua_complete);
   lua_setfield(L, nms, "complete");
 

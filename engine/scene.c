@@ -1,4 +1,7 @@
-/* Scene table parser and validator (see scene.h). */
+/* Scene table parser and validator (see scene.h). The plain fields of each
+ * table are rows of a field table (engine/fields.h): type, default, range,
+ * unit, doc, read and checked by one reader and printed into docs/SCENES.md
+ * by the same rows; lists and references by name are read here. */
 #include "scene.h"
 
 #include <lauxlib.h>
@@ -10,95 +13,9 @@
 
 #include "contact.h"
 
-static const char *SOURCE_KEY = "nms.scene.source";
-
-void nms_scene_set_source(lua_State *L, const char *source) {
-  lua_pushstring(L, source);
-  lua_setfield(L, LUA_REGISTRYINDEX, SOURCE_KEY);
-}
-
-int nms_scene_error(lua_State *L, const char *path, const char *fmt, ...) {
-  char msg[512];
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(msg, sizeof msg, fmt, ap);
-  va_end(ap);
-  lua_getfield(L, LUA_REGISTRYINDEX, SOURCE_KEY);
-  const char *src = lua_isstring(L, -1) ? lua_tostring(L, -1) : "scene";
-  /* no position prefix: the Lua library re-raises at the user's line */
-  lua_pushfstring(L, "%s: %s: %s", src, path, msg);
-  return lua_error(L);
-}
+void nms_scene_set_source(lua_State *L, const char *source) { nms_field_set_source(L, source); }
 
 static int absidx(lua_State *L, int i) { return i > 0 || i <= LUA_REGISTRYINDEX ? i : lua_gettop(L) + i + 1; }
-
-double nms_field_number(lua_State *L, int tidx, const char *key, const char *path, double def,
-                        double lo, double hi, int required) {
-  tidx = absidx(L, tidx);
-  lua_getfield(L, tidx, key);
-  if (lua_isnil(L, -1)) {
-    lua_pop(L, 1);
-    if (required) nms_scene_error(L, path, "missing (a number in [%g, %g])", lo, hi);
-    return def;
-  }
-  if (!lua_isnumber(L, -1))
-    nms_scene_error(L, path, "must be a number (got %s)", luaL_typename(L, -1));
-  double v = lua_tonumber(L, -1);
-  lua_pop(L, 1);
-  if (!isfinite(v)) nms_scene_error(L, path, "must be finite (got %g)", v);
-  if (v < lo || v > hi) nms_scene_error(L, path, "must be in [%g, %g] (got %g)", lo, hi, v);
-  return v;
-}
-
-int nms_field_bool(lua_State *L, int tidx, const char *key, const char *path, int def) {
-  tidx = absidx(L, tidx);
-  lua_getfield(L, tidx, key);
-  int r = def;
-  if (!lua_isnil(L, -1)) {
-    if (!lua_isboolean(L, -1))
-      nms_scene_error(L, path, "must be true or false (got %s)", luaL_typename(L, -1));
-    r = lua_toboolean(L, -1);
-  }
-  lua_pop(L, 1);
-  return r;
-}
-
-const char *nms_field_string(lua_State *L, int tidx, const char *key, const char *path,
-                             const char *def) {
-  tidx = absidx(L, tidx);
-  lua_getfield(L, tidx, key);
-  const char *r = def;
-  if (!lua_isnil(L, -1)) {
-    if (lua_type(L, -1) != LUA_TSTRING)
-      nms_scene_error(L, path, "must be a string (got %s)", luaL_typename(L, -1));
-    r = lua_tostring(L, -1); /* stays valid: the string lives in the scene table */
-  }
-  lua_pop(L, 1);
-  return r;
-}
-
-/* every key of table t must be one of `allowed` (NULL-terminated): a typo
- * in a scene is an error, not a silently ignored field */
-void nms_check_keys(lua_State *L, int t, const char *path, const char *const allowed[]) {
-  t = absidx(L, t);
-  lua_pushnil(L);
-  while (lua_next(L, t)) {
-    lua_pop(L, 1);
-    if (lua_type(L, -1) == LUA_TNUMBER) continue; /* array part */
-    const char *k = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
-    int ok = 0;
-    for (int i = 0; k && allowed[i]; i++)
-      if (!strcmp(k, allowed[i])) ok = 1;
-    if (!ok) {
-      char list[512] = "";
-      for (int i = 0; allowed[i]; i++) {
-        if (i) strncat(list, ", ", sizeof list - strlen(list) - 1);
-        strncat(list, allowed[i], sizeof list - strlen(list) - 1);
-      }
-      nms_scene_error(L, path, "unknown field '%s' (fields: %s)", k ? k : "?", list);
-    }
-  }
-}
 
 /* pushes t[key] and checks it is a table (or nil when optional); returns 1 if a table */
 static int push_table(lua_State *L, int tidx, const char *key, const char *path, int required) {
@@ -126,28 +43,172 @@ static void copy_name(lua_State *L, char *dst, const char *src, const char *path
 #define SEG_EXTENT 100.0
 #define WORLD_EXTENT 1000.0
 
-/* a {x, y} pair, each within [-extent, extent] m */
-static void read_vec2(lua_State *L, int idx, const char *path, double out[2], double extent) {
-  idx = absidx(L, idx);
-  if (!lua_istable(L, idx)) nms_scene_error(L, path, "must be a pair {x, y} in m");
-  for (int k = 0; k < 2; k++) {
-    lua_rawgeti(L, idx, k + 1);
-    if (!lua_isnumber(L, -1)) nms_scene_error(L, path, "must be a pair {x, y} of numbers");
-    out[k] = lua_tonumber(L, -1);
-    if (!isfinite(out[k])) nms_scene_error(L, path, "must be finite");
-    if (fabs(out[k]) > extent)
-      nms_scene_error(L, path, "%s must be in [%g, %g] m (got %g)", k ? "y" : "x", -extent, extent,
-                      out[k]);
-    lua_pop(L, 1);
-  }
-}
+static const double DEG = M_PI / 180;
 
-static int side_of(lua_State *L, const char *s, const char *path) {
-  if (!strcmp(s, "left") || !strcmp(s, "l")) return 0;
-  if (!strcmp(s, "right") || !strcmp(s, "r")) return 1;
-  if (!strcmp(s, "centre") || !strcmp(s, "center") || !strcmp(s, "none")) return 2;
-  return nms_scene_error(L, path, "must be \"left\", \"right\" or \"centre\" (got \"%s\")", s);
-}
+/* ---- the field tables ---- */
+
+/* sides: left/right/centre and their short forms; a joint's or contact's leg
+ * stores centre as -1 (none) */
+static const char *const SIDE_NAMES[] = {"left", "l", "right", "r", "centre", "center", "none", NULL};
+static const int SIDE_VALUES[] = {0, 0, 1, 1, 2, 2, 2};
+static const int LEG_VALUES[] = {0, 0, 1, 1, -1, -1, -1};
+
+static const char *const JOINT_ROWS_NAMES[] = {"hinge", "point", NULL};
+static const int JOINT_ROWS_VALUES[] = {NMS_JOINTS_HINGE, NMS_JOINTS_POINT};
+
+static const nms_field SCENE_FIELDS[] = {
+    {.key = "name", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .doc = "the model's name (in `summary.json` as `model`)", .def_doc = "`\"scene\"`"},
+    NMS_F_SUB("description", "free text"),
+    {.key = "dt", .type = NMS_FT_NUMBER, .offset = offsetof(nms_model, dt), .def = 0.0005, .lo = 1e-6, .hi = 0.01, .unit = "s", .doc = "the fixed step"},
+    {.key = "gravity", .type = NMS_FT_NUMBER, .offset = offsetof(nms_model, gravity), .def = 9.81, .lo = 0, .hi = 100, .unit = "m/s^2", .doc = "gravity, towards -y"},
+    NMS_F_BOOL("planar_joints", nms_model, planar_joints, 1, "a Plane2D joint on every body"),
+    NMS_F_ENUM("joint_rows", nms_model, joint_rows, 0, JOINT_ROWS_NAMES, JOINT_ROWS_VALUES,
+               "`\"point\"`: pins of 3 ODE rows plus an exact projection onto the sagittal plane; `\"hinge\"`: 5-row hinges"),
+    NMS_F_SUB("segments", "the bodies (below)"),
+    NMS_F_SUB("joints", "the joints, a tree (below)"),
+    NMS_F_SUB("contacts", "the points that touch the ground (below)"),
+    NMS_F_SUB("ground", "the ground (below)"),
+    NMS_F_SUB("limits", "Geyer's soft joint stops (below)"),
+    NMS_F_SUB("fall", "when a run ends as \"fell\" (below)"),
+    NMS_F_SUB("initial", "the initial pose and speed (below)"),
+    NMS_F_SUB("actuation", "defaults for `nms.muscles.attach` (below)"),
+    NMS_F_SUB("numerics", "how a step is integrated beyond its size (below)"),
+    NMS_F_SUB("meta", "free-form, for scripts"),
+    NMS_F_SUB("robot", "free-form, for scripts"),
+    NMS_F_END};
+
+static const nms_field SEGMENT_FIELDS[] = {
+    {.key = "name", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .flags = NMS_FF_REQUIRED, .doc = "unique segment name"},
+    {.key = "mass", .type = NMS_FT_NUMBER, .offset = offsetof(nms_segment_def, mass), .lo = 1e-6, .hi = 1e6, .unit = "kg", .flags = NMS_FF_REQUIRED, .doc = "mass"},
+    {.key = "inertia", .type = NMS_FT_NUMBER, .offset = offsetof(nms_segment_def, inertia), .lo = 1e-9, .hi = 1e6, .unit = "kg m^2", .flags = NMS_FF_REQUIRED, .doc = "moment of inertia about the CoM"},
+    {.key = "length", .type = NMS_FT_NUMBER, .offset = offsetof(nms_segment_def, length), .lo = 1e-6, .hi = 100, .unit = "m", .flags = NMS_FF_REQUIRED, .doc = "length (drawing)"},
+    {.key = "com", .type = NMS_FT_VEC2, .offset = offsetof(nms_segment_def, com), .lo = -SEG_EXTENT, .hi = SEG_EXTENT, .unit = "m", .flags = NMS_FF_REQUIRED, .doc = "centre of mass in the segment frame"},
+    NMS_F_ENUM("side", nms_segment_def, side, 4, SIDE_NAMES, SIDE_VALUES, "drawing and legs"),
+    {.key = "points", .type = NMS_FT_TABLE, .offset = NMS_NO_OFFSET, .flags = NMS_FF_REQUIRED,
+     .doc = "named points `{ name = {x, y} }` in the segment frame, each in [-100, 100] m (at most 8)"},
+    NMS_F_END};
+
+static const char *const JOINT_TYPE_NAMES[] = {"pin", "sheet", NULL};
+static const int JOINT_TYPE_VALUES[] = {NMS_JOINT_PIN, NMS_JOINT_SHEET};
+static const char *const JOINT_KIND_NAMES[] = {"ankle", "knee", "hip", "other", NULL}; /* nms_joint_kind_names + other */
+static const int JOINT_KIND_VALUES[] = {0, 1, 2, -1};
+
+static const nms_field JOINT_FIELDS[] = {
+    {.key = "name", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .flags = NMS_FF_REQUIRED, .doc = "unique joint name"},
+    NMS_F_ENUM("type", nms_joint_def, type, 0, JOINT_TYPE_NAMES, JOINT_TYPE_VALUES,
+               "a hinge about z (angle = offset + alpha_a - alpha_b), or Geyer's thigh load sheet"),
+    {.key = "a", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .flags = NMS_FF_REQUIRED, .doc = "segment a (a name)"},
+    {.key = "pa", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .flags = NMS_FF_REQUIRED, .doc = "the point of a where they join"},
+    {.key = "b", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .flags = NMS_FF_REQUIRED, .doc = "segment b (a name)"},
+    {.key = "pb", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .flags = NMS_FF_REQUIRED, .doc = "the point of b where they join"},
+    {.key = "offset_deg", .type = NMS_FT_NUMBER, .offset = offsetof(nms_joint_def, offset), .def = 0, .lo = -360, .hi = 360, .scale = M_PI / 180, .unit = "deg", .doc = "added to the angle (180 for Geyer's knee and hip)"},
+    NMS_F_ENUM("kind", nms_joint_def, kind, 3, JOINT_KIND_NAMES, JOINT_KIND_VALUES, "which leg joint it is (muscles, reflexes, recorded columns)"),
+    NMS_F_ENUM("leg", nms_joint_def, leg, 6, SIDE_NAMES, LEG_VALUES, "whose leg"),
+    {.key = "limits_deg", .type = NMS_FT_TABLE, .offset = NMS_NO_OFFSET, .unit = "deg", .doc = "`{lo, hi}` Geyer's soft stops, each in [-720, 720] (`false` for none)", .def_doc = "none"},
+    {.key = "range_deg", .type = NMS_FT_TABLE, .offset = NMS_NO_OFFSET, .unit = "deg", .doc = "`{lo, hi}`: the run ends (\"fell\") when the angle leaves it", .def_doc = "none"},
+    NMS_F_SUB("sheet", "`type = \"sheet\"` only: `{ k, v_p }` (below)"),
+    NMS_F_END};
+
+static const nms_field SHEET_FIELDS[] = {
+    {.key = "k", .type = NMS_FT_NUMBER, .offset = offsetof(nms_joint_def, sheet_k), .lo = 1.0, .hi = 1e9, .unit = "N/m", .flags = NMS_FF_REQUIRED, .doc = "axial stiffness"},
+    {.key = "v_p", .type = NMS_FT_NUMBER, .offset = offsetof(nms_joint_def, sheet_v), .lo = 1e-6, .hi = 1e6, .unit = "m/s", .flags = NMS_FF_REQUIRED, .doc = "v_p of the damping factor 1 + sgn(x) x'/v_p"},
+    NMS_F_END};
+
+static const nms_field CONTACT_FIELDS[] = {
+    {.key = "segment", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .flags = NMS_FF_REQUIRED, .doc = "the segment (a name)"},
+    {.key = "point", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .flags = NMS_FF_REQUIRED, .doc = "its point that touches the ground"},
+    NMS_F_ENUM("leg", nms_contact_def, leg, 6, SIDE_NAMES, LEG_VALUES, "whose ground sensor it is"),
+    NMS_F_BOOL("heel", nms_contact_def, heel, 0, "the heel (the paper's spring engagement needs heel and ball down)"),
+    NMS_F_END};
+
+static const char *const GROUND_MODEL_NAMES[] = {"geyer", "ode", NULL};
+static const int GROUND_MODEL_VALUES[] = {NMS_GROUND_GEYER, NMS_GROUND_ODE};
+static const char *const INTEGRATION_NAMES[] = {"implicit", "explicit", NULL};
+static const int INTEGRATION_VALUES[] = {NMS_INTEGRATE_IMPLICIT, NMS_INTEGRATE_EXPLICIT};
+static const char *const FRICTION_NAMES[] = {"dragged", "latch", NULL};
+static const int FRICTION_VALUES[] = {NMS_FRICTION_DRAGGED, NMS_FRICTION_LATCH};
+
+#define GROUND_NUM(k, d, l, h, u, dc, dd, fl) \
+  {.key = #k, .type = NMS_FT_NUMBER, .offset = offsetof(nms_ground_def, k), .def = d, .lo = l, .hi = h, .unit = u, .doc = dc, .def_doc = dd, .flags = fl}
+static const nms_field GROUND_FIELDS[] = {
+    NMS_F_ENUM("model", nms_ground_def, model, 0, GROUND_MODEL_NAMES, GROUND_MODEL_VALUES, "Geyer's spring-damper law or ODE collision"),
+    NMS_F_ENUM("integration", nms_ground_def, integration, 0, INTEGRATION_NAMES, INTEGRATION_VALUES, "geyer: as ODE rows (implicit) or as forces (explicit)"),
+    NMS_F_ENUM("friction", nms_ground_def, friction, 0, FRICTION_NAMES, FRICTION_VALUES,
+               "geyer: a sticking spring bounded by mu_slide F_n (dragged) or Geyer's stick/slide flip-flop (latch)"),
+    GROUND_NUM(k_y, 0, 1, 1e9, "N/m", "geyer: vertical stiffness (geyer2010.md 4)", "M g / 1 cm", NMS_FF_NO_DEFAULT),
+    GROUND_NUM(v_y_max, 0, 1e-6, 100, "m/s", "geyer: vertical damping speed", "0.03", NMS_FF_NO_DEFAULT),
+    GROUND_NUM(k_x, 0, 1, 1e9, "N/m", "geyer: horizontal (stiction) stiffness", "M g / 10 cm", NMS_FF_NO_DEFAULT),
+    GROUND_NUM(v_x_max, 0, 1e-6, 100, "m/s", "geyer: horizontal damping speed", "0.03", NMS_FF_NO_DEFAULT),
+    GROUND_NUM(mu_slide, 0, 0, 10, "", "geyer: sliding friction coefficient", "0.8", NMS_FF_NO_DEFAULT),
+    GROUND_NUM(mu_stick, 0, 0, 10, "", "geyer: sticking friction coefficient", "0.9", NMS_FF_NO_DEFAULT),
+    GROUND_NUM(v_lim, 0, 0, 10, "m/s", "geyer: slide-to-stick speed", "0.01", NMS_FF_NO_DEFAULT),
+    GROUND_NUM(stiffness, 0, 1, 1e9, "N/m", "ode: contact stiffness", "M g / 1 cm", NMS_FF_NO_DEFAULT),
+    GROUND_NUM(damping, 2000, 0, 1e9, "N s/m", "ode: contact damping", NULL, 0),
+    GROUND_NUM(mu, 0.9, 0, 10, "", "ode: friction coefficient", NULL, 0),
+    GROUND_NUM(radius, 0.005, 1e-5, 1, "m", "ode: contact sphere radius", NULL, 0),
+    GROUND_NUM(belt_speed, 0, -20, 20, "m/s", "the surface moves towards -x (a treadmill)", NULL, 0),
+    {.key = "profile", .type = NMS_FT_TABLE, .offset = NMS_NO_OFFSET, .unit = "m",
+     .doc = "a polyline `{ {x, y}, ... }` of 2 to 64 vertices in [-1000, 1000] m, x not decreasing (equal x = a step)", .def_doc = "flat at y = 0"},
+    NMS_F_END};
+
+static const char *const LIMIT_DAMPING_NAMES[] = {"clamp", "law", "motor", NULL};
+static const nms_field LIMITS_FIELDS[] = {
+    {.key = "k", .type = NMS_FT_NUMBER, .offset = offsetof(nms_limits_def, k), .def = 0.3 * 180 / M_PI, .lo = 0, .hi = 1e7, .unit = "N m/rad", .doc = "stop stiffness (0.3 N m/deg, [MI])"},
+    {.key = "w_max", .type = NMS_FT_NUMBER, .offset = offsetof(nms_limits_def, w_max), .def = M_PI / 180, .lo = 1e-9, .hi = 1e3, .unit = "rad/s", .doc = "stop damping speed (1 deg/s)"},
+    NMS_F_BOOL("clamp", nms_limits_def, implicit_clamp, 1, "cap the damping so it cannot reverse the joint rate in a step"),
+    {.key = "damping", .type = NMS_FT_ENUM, .offset = NMS_NO_OFFSET, .names = LIMIT_DAMPING_NAMES, .def_doc = "from `clamp`",
+     .doc = "`\"clamp\"` (explicit, capped), `\"law\"` (explicit, bare) or `\"motor\"` (implicit, an ODE motor row); overrides `clamp`"},
+    NMS_F_END};
+
+static const nms_field FALL_FIELDS[] = {
+    NMS_F_BOOL("joint_ranges", nms_fall_def, joint_ranges, 1, "stop when a joint leaves its `range_deg`"),
+    {.key = "com_min_y", .type = NMS_FT_NUMBER, .offset = offsetof(nms_fall_def, com_min_y), .def = NAN, .lo = -100, .hi = 100, .unit = "m", .doc = "stop when the CoM falls below"},
+    {.key = "com_min_height", .type = NMS_FT_NUMBER, .offset = offsetof(nms_fall_def, com_min_height), .def = NAN, .lo = -100, .hi = 100, .unit = "m", .doc = "stop when the CoM is less than this above the ground under it"},
+    {.key = "trunk_pitch_max_deg", .type = NMS_FT_NUMBER, .offset = offsetof(nms_fall_def, trunk_pitch_max), .def = NAN, .lo = 0, .hi = 180, .unit = "deg", .doc = "stop when the trunk leans more than this from upright"},
+    {.key = "hat_vx_min", .type = NMS_FT_NUMBER, .offset = offsetof(nms_fall_def, hat_vx_min), .def = NAN, .lo = -100, .hi = 100, .unit = "m/s", .doc = "stop when the trunk's forward speed falls below"},
+    {.key = "trunk", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .def_doc = "`\"hat\"` if there is one", .doc = "which segment is the trunk"},
+    NMS_F_END};
+
+static const nms_field INITIAL_FIELDS[] = {
+    {.key = "root", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .flags = NMS_FF_REQUIRED, .doc = "the segment placed first"},
+    {.key = "point", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .flags = NMS_FF_REQUIRED, .doc = "its point put at `pos`"},
+    {.key = "pos", .type = NMS_FT_VEC2, .offset = offsetof(nms_initial_def, root_pos), .lo = -WORLD_EXTENT, .hi = WORLD_EXTENT, .unit = "m", .def_doc = "{0, 0}", .doc = "the point's world position"},
+    {.key = "angle_deg", .type = NMS_FT_NUMBER, .offset = offsetof(nms_initial_def, root_angle), .def = 0, .lo = -360, .hi = 360, .scale = M_PI / 180, .unit = "deg", .doc = "the root segment's world angle"},
+    {.key = "vx", .type = NMS_FT_NUMBER, .offset = offsetof(nms_initial_def, vx), .def = 0, .lo = -50, .hi = 50, .unit = "m/s", .doc = "the whole body's initial velocity, x"},
+    {.key = "vy", .type = NMS_FT_NUMBER, .offset = offsetof(nms_initial_def, vy), .def = 0, .lo = -50, .hi = 50, .unit = "m/s", .doc = "the whole body's initial velocity, y"},
+    {.key = "joints_deg", .type = NMS_FT_TABLE, .offset = NMS_NO_OFFSET, .flags = NMS_FF_REQUIRED, .unit = "deg",
+     .doc = "`{ name = deg }`: every pin joint's angle, in [0, 360] (a sheet's is fixed: leave it out)"},
+    NMS_F_END};
+
+static const char *const SOLVER_NAMES[] = {"bracket", "newton", NULL};
+static const char *const DELAYS_NAMES[] = {"step", "mid", "mid_all", NULL};
+static const char *const CONTACT_TIMING_NAMES[] = {"step", "fraction", NULL};
+static const nms_field NUMERICS_FIELDS[] = {
+    {.key = "muscle_lead", .type = NMS_FT_NUMBER, .offset = offsetof(nms_numerics_def, muscle_lead), .def = 0, .lo = 0, .hi = 1, .unit = "",
+     .doc = "MTU lengths at phi + lead h omega: 0 the angles at the step's start, 1 a prediction of its end"},
+    NMS_F_INT("muscle_substeps", nms_numerics_def, muscle_substeps, 0, 0, 1000, "", "CE sub-steps per step (0: each muscle's own `substeps`)"),
+    {.key = "muscle_solver", .type = NMS_FT_ENUM, .offset = offsetof(nms_numerics_def, muscle_solver), .names = SOLVER_NAMES, .flags = NMS_FF_NO_DEFAULT,
+     .def_doc = "each muscle's own", .doc = "the CE velocity solver of every muscle"},
+    NMS_F_INT("refine", nms_numerics_def, refine, 1, 1, 64, "", "physics sub-steps of a step in which a contact may arrive (1: off)"),
+    {.key = "refine_window_s", .type = NMS_FT_NUMBER, .offset = offsetof(nms_numerics_def, refine_window), .def = 0.005, .lo = 0, .hi = 1, .unit = "s",
+     .doc = "how long after a touch-down steps stay refined"},
+    NMS_F_BOOL("refine_muscles", nms_numerics_def, refine_muscles, 0, "sub-step the MTUs (not the reflexes) with the physics"),
+    NMS_F_ENUM("delays", nms_numerics_def, delays, 0, DELAYS_NAMES, NULL, "when the reflex delay lines are sampled"),
+    NMS_F_ENUM("contact_timing", nms_numerics_def, contact_frac, 0, CONTACT_TIMING_NAMES, NULL, "a contact flag per step, or the fraction of the step in contact"),
+    NMS_F_END};
+
+const nms_field *nms_scene_fields(void) { return SCENE_FIELDS; }
+const nms_field *nms_segment_fields(void) { return SEGMENT_FIELDS; }
+const nms_field *nms_joint_fields(void) { return JOINT_FIELDS; }
+const nms_field *nms_sheet_fields(void) { return SHEET_FIELDS; }
+const nms_field *nms_contact_fields(void) { return CONTACT_FIELDS; }
+const nms_field *nms_ground_fields(void) { return GROUND_FIELDS; }
+const nms_field *nms_limits_fields(void) { return LIMITS_FIELDS; }
+const nms_field *nms_fall_fields(void) { return FALL_FIELDS; }
+const nms_field *nms_initial_fields(void) { return INITIAL_FIELDS; }
+const nms_field *nms_numerics_fields(void) { return NUMERICS_FIELDS; }
+
+/* ---- lists and references ---- */
 
 static int cmp_str(const void *a, const void *b) {
   return strcmp(*(const char *const *)a, *(const char *const *)b);
@@ -170,12 +231,14 @@ static void read_points(lua_State *L, int tidx, const char *path, nms_segment_de
   }
   qsort(names, (size_t)n, sizeof names[0], cmp_str);
   sd->npoints = n;
+  static const nms_field pt = {.key = "", .type = NMS_FT_VEC2, .offset = 0, .lo = -SEG_EXTENT, .hi = SEG_EXTENT,
+                               .unit = "m", .flags = NMS_FF_REQUIRED};
   for (int i = 0; i < n; i++) {
     char pp[200];
     snprintf(pp, sizeof pp, "%s.%s", p, names[i]);
     copy_name(L, sd->points[i].name, names[i], pp);
     lua_getfield(L, t, names[i]);
-    read_vec2(L, -1, pp, sd->points[i].p, SEG_EXTENT);
+    nms_field_read_value(L, -1, pp, &pt, sd->points[i].p);
     lua_pop(L, 1);
   }
   lua_pop(L, 1);
@@ -192,41 +255,28 @@ static void read_segments(lua_State *L, int sidx, nms_model *m) {
     char p[64], f[96];
     snprintf(p, sizeof p, "segments[%d]", i + 1);
     lua_rawgeti(L, t, i + 1);
-    if (!lua_istable(L, -1)) nms_scene_error(L, p, "must be a table");
     nms_segment_def *sd = &m->seg[i];
-    static const char *const seg_keys[] = {"name", "mass", "inertia", "length", "com", "side", "points", NULL};
-    nms_check_keys(L, -1, p, seg_keys);
-    snprintf(f, sizeof f, "%s.name", p);
-    const char *name = nms_field_string(L, -1, "name", f, NULL);
-    if (!name) nms_scene_error(L, f, "missing");
+    nms_fields_default(SEGMENT_FIELDS, sd);
+    nms_fields_read(L, -1, p, SEGMENT_FIELDS, sd);
+    const char *name = nms_field_string(L, -1, "name", nms_field_path(f, sizeof f, p, "name"), NULL);
     copy_name(L, sd->name, name, f);
     for (int k = 0; k < i; k++)
       if (!strcmp(m->seg[k].name, sd->name)) nms_scene_error(L, f, "duplicate segment '%s'", name);
-    snprintf(f, sizeof f, "%s.mass", p);
-    sd->mass = nms_field_number(L, -1, "mass", f, 0, 1e-6, 1e6, 1);
-    snprintf(f, sizeof f, "%s.inertia", p);
-    sd->inertia = nms_field_number(L, -1, "inertia", f, 0, 1e-9, 1e6, 1);
-    snprintf(f, sizeof f, "%s.length", p);
-    sd->length = nms_field_number(L, -1, "length", f, 0, 1e-6, 100, 1);
-    snprintf(f, sizeof f, "%s.com", p);
-    lua_getfield(L, -1, "com");
-    read_vec2(L, -1, f, sd->com, SEG_EXTENT);
-    lua_pop(L, 1);
-    snprintf(f, sizeof f, "%s.side", p);
-    sd->side = side_of(L, nms_field_string(L, -1, "side", f, "centre"), f);
     read_points(L, lua_gettop(L), p, sd);
     lua_pop(L, 1);
   }
   lua_pop(L, 1);
 }
 
-/* "a, b, c": the segment names (kind 0) or the point names of segment seg (kind 1) */
+/* "a, b, c": the segment names (kind 0), the point names of segment seg (kind 1)
+ * or the joint names (kind 2) */
 static const char *name_list(const nms_model *m, int kind, int seg, char *buf, size_t n) {
   size_t len = 0;
   buf[0] = 0;
-  int cnt = kind ? m->seg[seg].npoints : m->nseg;
+  int cnt = kind == 1 ? m->seg[seg].npoints : kind == 2 ? m->njoint : m->nseg;
   for (int i = 0; i < cnt && len + 2 < n; i++) {
-    int w = snprintf(buf + len, n - len, "%s%s", i ? ", " : "", kind ? m->seg[seg].points[i].name : m->seg[i].name);
+    const char *s = kind == 1 ? m->seg[seg].points[i].name : kind == 2 ? m->joint[i].name : m->seg[i].name;
+    int w = snprintf(buf + len, n - len, "%s%s", i ? ", " : "", s);
     if (w < 0) break;
     len += (size_t)w;
   }
@@ -254,7 +304,18 @@ static int point_ref(lua_State *L, const nms_model *m, int seg, int tidx, const 
   return p;
 }
 
-static const double DEG = M_PI / 180;
+int nms_scene_joint_index(lua_State *L, const nms_model *m, const char *name, const char *path) {
+  int j = nms_model_find_joint(m, name);
+  char names[512];
+  if (j < 0) nms_scene_error(L, path, "unknown joint '%s' (joints: %s)", name, name_list(m, 2, 0, names, sizeof names));
+  return j;
+}
+
+int nms_scene_joint_ref(lua_State *L, const nms_model *m, int tidx, const char *key, const char *path) {
+  const char *name = nms_field_string(L, tidx, key, path, NULL);
+  if (!name) nms_scene_error(L, path, "missing (a joint name)");
+  return nms_scene_joint_index(L, m, name, path);
+}
 
 /* optional {lo, hi} pair in degrees, either element may be false/nil for none */
 static void read_deg_pair(lua_State *L, int tidx, const char *key, const char *path, double *lo,
@@ -265,7 +326,8 @@ static void read_deg_pair(lua_State *L, int tidx, const char *key, const char *p
     lua_rawgeti(L, -1, k + 1);
     if (lua_isnumber(L, -1)) {
       double v = lua_tonumber(L, -1);
-      if (!isfinite(v) || v < -720 || v > 720) nms_scene_error(L, path, "angles must be finite degrees");
+      if (!isfinite(v) || v < -720 || v > 720)
+        nms_scene_error(L, path, "%s must be a finite number in [-720, 720] deg (got %g)", k ? "hi" : "lo", v);
       if (k) *hi = v * DEG;
       else *lo = v * DEG;
     } else if (!lua_isnil(L, -1) && !(lua_isboolean(L, -1) && !lua_toboolean(L, -1))) {
@@ -281,10 +343,6 @@ static void read_deg_pair(lua_State *L, int tidx, const char *key, const char *p
  * (Geyer's thigh load sheet, model.h) */
 static void read_sheet(lua_State *L, int ti, const char *p, nms_joint_def *jd) {
   char f[96];
-  snprintf(f, sizeof f, "%s.type", p);
-  const char *type = nms_field_string(L, ti, "type", f, "pin");
-  jd->type = !strcmp(type, "pin") ? NMS_JOINT_PIN : !strcmp(type, "sheet") ? NMS_JOINT_SHEET
-             : nms_scene_error(L, f, "must be \"pin\" or \"sheet\" (got \"%s\")", type);
   snprintf(f, sizeof f, "%s.sheet", p);
   int has = push_table(L, ti, "sheet", f, jd->type == NMS_JOINT_SHEET);
   if (!has) return;
@@ -292,14 +350,7 @@ static void read_sheet(lua_State *L, int ti, const char *p, nms_joint_def *jd) {
   if (jd->kind >= 0 || !isnan(jd->lim_lo) || !isnan(jd->lim_hi) || !isnan(jd->range_lo) ||
       !isnan(jd->range_hi))
     nms_scene_error(L, p, "a sheet has no kind, limits_deg or range_deg");
-  int st = lua_gettop(L);
-  static const char *const sheet_keys[] = {"k", "v_p", NULL};
-  nms_check_keys(L, st, f, sheet_keys);
-  char g[128];
-  snprintf(g, sizeof g, "%s.k", f);
-  jd->sheet_k = nms_field_number(L, st, "k", g, 0, 1.0, 1e9, 1);
-  snprintf(g, sizeof g, "%s.v_p", f);
-  jd->sheet_v = nms_field_number(L, st, "v_p", g, 0, 1e-6, 1e6, 1);
+  nms_fields_read(L, -1, f, SHEET_FIELDS, jd);
   lua_pop(L, 1);
 }
 
@@ -315,39 +366,19 @@ static void read_joints(lua_State *L, int sidx, nms_model *m) {
     char p[64], f[96];
     snprintf(p, sizeof p, "joints[%d]", j + 1);
     lua_rawgeti(L, t, j + 1);
-    if (!lua_istable(L, -1)) nms_scene_error(L, p, "must be a table");
     int ti = lua_gettop(L);
     nms_joint_def *jd = &m->joint[j];
-    static const char *const joint_keys[] = {"name", "type", "a", "pa", "b", "pb", "offset_deg", "kind", "leg",
-                                             "limits_deg", "range_deg", "sheet", NULL};
-    nms_check_keys(L, ti, p, joint_keys);
-    snprintf(f, sizeof f, "%s.name", p);
-    const char *name = nms_field_string(L, ti, "name", f, NULL);
-    if (!name) nms_scene_error(L, f, "missing");
+    nms_fields_default(JOINT_FIELDS, jd);
+    nms_fields_read(L, ti, p, JOINT_FIELDS, jd);
+    const char *name = nms_field_string(L, ti, "name", nms_field_path(f, sizeof f, p, "name"), NULL);
     copy_name(L, jd->name, name, f);
-    snprintf(f, sizeof f, "%s.a", p);
-    jd->a = seg_ref(L, m, ti, "a", f);
-    snprintf(f, sizeof f, "%s.pa", p);
-    jd->pa = point_ref(L, m, jd->a, ti, "pa", f);
-    snprintf(f, sizeof f, "%s.b", p);
-    jd->b = seg_ref(L, m, ti, "b", f);
-    snprintf(f, sizeof f, "%s.pb", p);
-    jd->pb = point_ref(L, m, jd->b, ti, "pb", f);
+    jd->a = seg_ref(L, m, ti, "a", nms_field_path(f, sizeof f, p, "a"));
+    jd->pa = point_ref(L, m, jd->a, ti, "pa", nms_field_path(f, sizeof f, p, "pa"));
+    jd->b = seg_ref(L, m, ti, "b", nms_field_path(f, sizeof f, p, "b"));
+    jd->pb = point_ref(L, m, jd->b, ti, "pb", nms_field_path(f, sizeof f, p, "pb"));
     if (jd->a == jd->b) nms_scene_error(L, p, "a and b are the same segment");
-    snprintf(f, sizeof f, "%s.offset_deg", p);
-    jd->offset = nms_field_number(L, ti, "offset_deg", f, 0, -360, 360, 0) * DEG;
-    snprintf(f, sizeof f, "%s.kind", p);
-    const char *kind = nms_field_string(L, ti, "kind", f, "other");
-    jd->kind = !strcmp(kind, "ankle") ? 0 : !strcmp(kind, "knee") ? 1 : !strcmp(kind, "hip") ? 2
-               : !strcmp(kind, "other") ? -1
-               : nms_scene_error(L, f, "must be \"ankle\", \"knee\", \"hip\" or \"other\"");
-    snprintf(f, sizeof f, "%s.leg", p);
-    int side = side_of(L, nms_field_string(L, ti, "leg", f, "none"), f);
-    jd->leg = side == 2 ? -1 : side;
-    snprintf(f, sizeof f, "%s.limits_deg", p);
-    read_deg_pair(L, ti, "limits_deg", f, &jd->lim_lo, &jd->lim_hi);
-    snprintf(f, sizeof f, "%s.range_deg", p);
-    read_deg_pair(L, ti, "range_deg", f, &jd->range_lo, &jd->range_hi);
+    read_deg_pair(L, ti, "limits_deg", nms_field_path(f, sizeof f, p, "limits_deg"), &jd->lim_lo, &jd->lim_hi);
+    read_deg_pair(L, ti, "range_deg", nms_field_path(f, sizeof f, p, "range_deg"), &jd->range_lo, &jd->range_hi);
     read_sheet(L, ti, p, jd);
     lua_pop(L, 1);
   }
@@ -364,20 +395,12 @@ static void read_contacts(lua_State *L, int sidx, nms_model *m) {
     char p[64], f[96];
     snprintf(p, sizeof p, "contacts[%d]", c + 1);
     lua_rawgeti(L, t, c + 1);
-    if (!lua_istable(L, -1)) nms_scene_error(L, p, "must be a table");
     int ti = lua_gettop(L);
     nms_contact_def *cd = &m->contact[c];
-    static const char *const contact_keys[] = {"segment", "point", "leg", "heel", NULL};
-    nms_check_keys(L, ti, p, contact_keys);
-    snprintf(f, sizeof f, "%s.segment", p);
-    cd->segment = seg_ref(L, m, ti, "segment", f);
-    snprintf(f, sizeof f, "%s.point", p);
-    cd->point = point_ref(L, m, cd->segment, ti, "point", f);
-    snprintf(f, sizeof f, "%s.leg", p);
-    int side = side_of(L, nms_field_string(L, ti, "leg", f, "none"), f);
-    cd->leg = side == 2 ? -1 : side;
-    snprintf(f, sizeof f, "%s.heel", p);
-    cd->heel = nms_field_bool(L, ti, "heel", f, 0);
+    nms_fields_default(CONTACT_FIELDS, cd);
+    nms_fields_read(L, ti, p, CONTACT_FIELDS, cd);
+    cd->segment = seg_ref(L, m, ti, "segment", nms_field_path(f, sizeof f, p, "segment"));
+    cd->point = point_ref(L, m, cd->segment, ti, "point", nms_field_path(f, sizeof f, p, "point"));
     lua_pop(L, 1);
   }
   lua_pop(L, 1);
@@ -404,59 +427,31 @@ static void read_ground(lua_State *L, int sidx, nms_model *m) {
   nms_ground_def *g = &m->ground;
   nms_geyer_ground gg;
   nms_geyer_ground_default(m->total_mass, m->gravity, &gg);
-  g->model = NMS_GROUND_GEYER;
-  g->integration = NMS_INTEGRATE_IMPLICIT;
-  g->friction = NMS_FRICTION_DRAGGED;
+  nms_fields_default(GROUND_FIELDS, g);
   g->nvert = 2;
   g->vert[0][0] = -1000, g->vert[0][1] = 0, g->vert[1][0] = 1000, g->vert[1][1] = 0;
   g->k_y = gg.k_y, g->v_y_max = gg.v_y_max, g->k_x = gg.k_x, g->v_x_max = gg.v_x_max;
   g->mu_slide = gg.mu_slide, g->mu_stick = gg.mu_stick, g->v_lim = gg.v_lim;
-  g->stiffness = gg.k_y, g->damping = 2000, g->mu = 0.9, g->radius = 0.005;
-  g->belt_speed = 0;
+  g->stiffness = gg.k_y;
   if (!push_table(L, sidx, "ground", "ground", 0)) {
     weight_scaled(L, m);
     return;
   }
   int t = lua_gettop(L);
-  static const char *const ground_keys[] = {"model", "integration", "friction", "k_y", "v_y_max", "k_x", "v_x_max",
-                                            "mu_slide", "mu_stick", "v_lim", "stiffness", "damping",
-                                            "mu", "radius", "belt_speed", "profile", NULL};
-  nms_check_keys(L, t, "ground", ground_keys);
-  const char *model = nms_field_string(L, t, "model", "ground.model", "geyer");
-  if (!strcmp(model, "geyer")) g->model = NMS_GROUND_GEYER;
-  else if (!strcmp(model, "ode")) g->model = NMS_GROUND_ODE;
-  else nms_scene_error(L, "ground.model", "must be \"geyer\" or \"ode\" (got \"%s\")", model);
-  const char *integ = nms_field_string(L, t, "integration", "ground.integration", "implicit");
-  if (!strcmp(integ, "implicit")) g->integration = NMS_INTEGRATE_IMPLICIT;
-  else if (!strcmp(integ, "explicit")) g->integration = NMS_INTEGRATE_EXPLICIT;
-  else nms_scene_error(L, "ground.integration", "must be \"implicit\" or \"explicit\" (got \"%s\")", integ);
-  const char *fr = nms_field_string(L, t, "friction", "ground.friction", "dragged");
-  if (!strcmp(fr, "dragged")) g->friction = NMS_FRICTION_DRAGGED;
-  else if (!strcmp(fr, "latch")) g->friction = NMS_FRICTION_LATCH;
-  else nms_scene_error(L, "ground.friction", "must be \"dragged\" or \"latch\" (got \"%s\")", fr);
-  g->k_y = nms_field_number(L, t, "k_y", "ground.k_y", g->k_y, 1, 1e9, 0);
-  g->v_y_max = nms_field_number(L, t, "v_y_max", "ground.v_y_max", g->v_y_max, 1e-6, 100, 0);
-  g->k_x = nms_field_number(L, t, "k_x", "ground.k_x", g->k_x, 1, 1e9, 0);
-  g->v_x_max = nms_field_number(L, t, "v_x_max", "ground.v_x_max", g->v_x_max, 1e-6, 100, 0);
-  g->mu_slide = nms_field_number(L, t, "mu_slide", "ground.mu_slide", g->mu_slide, 0, 10, 0);
-  g->mu_stick = nms_field_number(L, t, "mu_stick", "ground.mu_stick", g->mu_stick, 0, 10, 0);
-  g->v_lim = nms_field_number(L, t, "v_lim", "ground.v_lim", g->v_lim, 0, 10, 0);
-  g->stiffness = nms_field_number(L, t, "stiffness", "ground.stiffness", g->stiffness, 1, 1e9, 0);
-  g->damping = nms_field_number(L, t, "damping", "ground.damping", g->damping, 0, 1e9, 0);
-  g->mu = nms_field_number(L, t, "mu", "ground.mu", g->mu, 0, 10, 0);
-  g->radius = nms_field_number(L, t, "radius", "ground.radius", g->radius, 1e-5, 1, 0);
-  g->belt_speed = nms_field_number(L, t, "belt_speed", "ground.belt_speed", 0, -20, 20, 0);
+  nms_fields_read(L, t, "ground", GROUND_FIELDS, g);
   if (push_table(L, t, "profile", "ground.profile", 0)) {
     int pt = lua_gettop(L);
     int n = (int)lua_rawlen(L, pt);
     if (n < 2 || n > NMS_MAX_GROUND)
       nms_scene_error(L, "ground.profile", "needs 2 to %d vertices {x, y} (got %d)", NMS_MAX_GROUND, n);
     g->nvert = n;
+    static const nms_field vert = {.key = "", .type = NMS_FT_VEC2, .offset = 0, .lo = -WORLD_EXTENT,
+                                   .hi = WORLD_EXTENT, .unit = "m", .flags = NMS_FF_REQUIRED};
     for (int i = 0; i < n; i++) {
       char f[64];
       snprintf(f, sizeof f, "ground.profile[%d]", i + 1);
       lua_rawgeti(L, pt, i + 1);
-      read_vec2(L, -1, f, g->vert[i], WORLD_EXTENT);
+      nms_field_read_value(L, -1, f, &vert, g->vert[i]);
       lua_pop(L, 1);
       if (i > 0 && g->vert[i][0] < g->vert[i - 1][0])
         nms_scene_error(L, f, "x must not decrease along the profile");
@@ -470,20 +465,18 @@ static void read_ground(lua_State *L, int sidx, nms_model *m) {
 static void read_initial(lua_State *L, int sidx, nms_model *m) {
   push_table(L, sidx, "initial", "initial", 1);
   int t = lua_gettop(L);
-  static const char *const init_keys[] = {"root", "point", "pos", "angle_deg", "vx", "vy", "joints_deg", NULL};
-  nms_check_keys(L, t, "initial", init_keys);
   nms_initial_def *in = &m->init;
+  nms_fields_default(INITIAL_FIELDS, in);
+  nms_fields_read(L, t, "initial", INITIAL_FIELDS, in);
   in->root_segment = seg_ref(L, m, t, "root", "initial.root");
   in->root_point = point_ref(L, m, in->root_segment, t, "point", "initial.point");
-  lua_getfield(L, t, "pos");
-  if (lua_isnil(L, -1)) in->root_pos[0] = in->root_pos[1] = 0;
-  else read_vec2(L, -1, "initial.pos", in->root_pos, WORLD_EXTENT);
-  lua_pop(L, 1);
-  in->root_angle = nms_field_number(L, t, "angle_deg", "initial.angle_deg", 0, -360, 360, 0) * DEG;
-  in->vx = nms_field_number(L, t, "vx", "initial.vx", 0, -50, 50, 0);
-  in->vy = nms_field_number(L, t, "vy", "initial.vy", 0, -50, 50, 0);
   push_table(L, t, "joints_deg", "initial.joints_deg", 1);
   int jt = lua_gettop(L);
+  /* every key a joint of the model (unknown ones named, sorted) */
+  const char *names[NMS_MAX_JOINTS + 1];
+  for (int j = 0; j < m->njoint; j++) names[j] = m->joint[j].name;
+  names[m->njoint] = NULL;
+  nms_check_keys(L, jt, "initial.joints_deg", names);
   for (int j = 0; j < m->njoint; j++) {
     char f[96];
     snprintf(f, sizeof f, "initial.joints_deg.%s", m->joint[j].name);
@@ -497,53 +490,26 @@ static void read_initial(lua_State *L, int sidx, nms_model *m) {
     }
     in->joint_angle[j] = nms_field_number(L, jt, m->joint[j].name, f, 0, 0, 360, 1) * DEG;
   }
-  lua_pushnil(L);
-  while (lua_next(L, jt)) {
-    if (lua_type(L, -2) != LUA_TSTRING || nms_model_find_joint(m, lua_tostring(L, -2)) < 0)
-      nms_scene_error(L, "initial.joints_deg", "unknown joint '%s'",
-                      lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?");
-    lua_pop(L, 1);
-  }
   lua_pop(L, 2);
 }
 
 static void read_limits_fall(lua_State *L, int sidx, nms_model *m) {
-  m->limits.k = 0.3 * 180 / M_PI; /* 0.3 N m/deg, [MI] */
-  m->limits.w_max = DEG;           /* 1 deg/s */
-  m->limits.implicit_clamp = 1;
+  nms_fields_default(LIMITS_FIELDS, &m->limits);
   if (push_table(L, sidx, "limits", "limits", 0)) {
     int t = lua_gettop(L);
-    static const char *const lim_keys[] = {"k", "w_max", "clamp", "damping", NULL};
-    nms_check_keys(L, t, "limits", lim_keys);
-    m->limits.k = nms_field_number(L, t, "k", "limits.k", m->limits.k, 0, 1e7, 0);
-    m->limits.w_max = nms_field_number(L, t, "w_max", "limits.w_max", m->limits.w_max, 1e-9, 1e3, 0);
-    m->limits.implicit_clamp = nms_field_bool(L, t, "clamp", "limits.clamp", 1);
+    nms_fields_read(L, t, "limits", LIMITS_FIELDS, &m->limits);
     /* damping = "clamp" (explicit, capped), "law" (explicit, bare), "motor" (implicit) */
-    const char *d = nms_field_string(L, t, "damping", "limits.damping", NULL);
-    if (d) {
-      if (!strcmp(d, "clamp")) m->limits.implicit_clamp = 1, m->limits.motor = 0;
-      else if (!strcmp(d, "law")) m->limits.implicit_clamp = 0, m->limits.motor = 0;
-      else if (!strcmp(d, "motor")) m->limits.implicit_clamp = 0, m->limits.motor = 1;
-      else nms_scene_error(L, "limits.damping", "must be \"clamp\", \"law\" or \"motor\" (got \"%s\")", d);
-    }
+    int d = nms_field_enum(L, t, "damping", "limits.damping", LIMIT_DAMPING_NAMES, -1);
+    if (d == 0) m->limits.implicit_clamp = 1, m->limits.motor = 0;
+    else if (d == 1) m->limits.implicit_clamp = 0, m->limits.motor = 0;
+    else if (d == 2) m->limits.implicit_clamp = 0, m->limits.motor = 1;
     lua_pop(L, 1);
   }
-  m->fall.joint_ranges = 1;
-  m->fall.com_min_y = NAN;
-  m->fall.com_min_height = NAN;
-  m->fall.trunk_pitch_max = NAN;
-  m->fall.hat_vx_min = NAN;
+  nms_fields_default(FALL_FIELDS, &m->fall);
   m->fall.hat_segment = -1;
   if (push_table(L, sidx, "fall", "fall", 0)) {
     int t = lua_gettop(L);
-    static const char *const fall_keys[] = {"joint_ranges", "com_min_y", "com_min_height", "trunk_pitch_max_deg",
-                                            "hat_vx_min", "trunk", NULL};
-    nms_check_keys(L, t, "fall", fall_keys);
-    m->fall.joint_ranges = nms_field_bool(L, t, "joint_ranges", "fall.joint_ranges", 1);
-    m->fall.com_min_y = nms_field_number(L, t, "com_min_y", "fall.com_min_y", NAN, -100, 100, 0);
-    m->fall.hat_vx_min = nms_field_number(L, t, "hat_vx_min", "fall.hat_vx_min", NAN, -100, 100, 0);
-    m->fall.com_min_height = nms_field_number(L, t, "com_min_height", "fall.com_min_height", NAN, -100, 100, 0);
-    m->fall.trunk_pitch_max = nms_field_number(L, t, "trunk_pitch_max_deg", "fall.trunk_pitch_max_deg", NAN, 0, 180, 0) * M_PI / 180;
+    nms_fields_read(L, t, "fall", FALL_FIELDS, &m->fall);
     const char *hat = nms_field_string(L, t, "trunk", "fall.trunk", NULL);
     if (hat) {
       m->fall.hat_segment = nms_model_find_segment(m, hat);
@@ -553,6 +519,7 @@ static void read_limits_fall(lua_State *L, int sidx, nms_model *m) {
     }
     lua_pop(L, 1);
   }
+  m->fall.trunk_pitch_max = m->fall.trunk_pitch_max * M_PI / 180; /* read in degrees */
   if (m->fall.hat_segment < 0) m->fall.hat_segment = nms_model_find_segment(m, "hat");
 }
 
@@ -560,45 +527,10 @@ static void read_limits_fall(lua_State *L, int sidx, nms_model *m) {
  *             refine = n, refine_window_s = s} (engine/model.h nms_numerics_def) */
 static void read_numerics(lua_State *L, int sidx, nms_model *m) {
   nms_numerics_def *n = &m->numerics;
-  n->muscle_lead = 0;
-  n->muscle_substeps = 0;
+  nms_fields_default(NUMERICS_FIELDS, n);
   n->muscle_solver = -1;
-  n->refine = 1;
-  n->refine_window = 0.005;
-  n->refine_muscles = 0;
-  n->delays = 0;
-  n->contact_frac = 0;
   if (!push_table(L, sidx, "numerics", "numerics", 0)) return;
-  int t = lua_gettop(L);
-  static const char *const keys[] = {"muscle_lead", "muscle_substeps", "muscle_solver", "refine",
-                                     "refine_window_s", "refine_muscles", "delays", "contact_timing", NULL};
-  nms_check_keys(L, t, "numerics", keys);
-  n->muscle_lead = nms_field_number(L, t, "muscle_lead", "numerics.muscle_lead", 0, 0, 1, 0);
-  n->muscle_substeps =
-      (int)nms_field_number(L, t, "muscle_substeps", "numerics.muscle_substeps", 0, 0, 1000, 0);
-  const char *sv = nms_field_string(L, t, "muscle_solver", "numerics.muscle_solver", NULL);
-  if (sv) {
-    if (!strcmp(sv, "bracket")) n->muscle_solver = 0;
-    else if (!strcmp(sv, "newton")) n->muscle_solver = 1;
-    else nms_scene_error(L, "numerics.muscle_solver", "must be \"bracket\" or \"newton\" (got \"%s\")", sv);
-  }
-  n->refine = (int)nms_field_number(L, t, "refine", "numerics.refine", 1, 1, 64, 0);
-  n->refine_window =
-      nms_field_number(L, t, "refine_window_s", "numerics.refine_window_s", 0.005, 0, 1, 0);
-  n->refine_muscles = nms_field_bool(L, t, "refine_muscles", "numerics.refine_muscles", 0);
-  const char *dl = nms_field_string(L, t, "delays", "numerics.delays", NULL);
-  if (dl) {
-    if (!strcmp(dl, "step")) n->delays = 0;
-    else if (!strcmp(dl, "mid")) n->delays = 1;
-    else if (!strcmp(dl, "mid_all")) n->delays = 2;
-    else nms_scene_error(L, "numerics.delays", "must be \"step\", \"mid\" or \"mid_all\" (got \"%s\")", dl);
-  }
-  const char *ct = nms_field_string(L, t, "contact_timing", "numerics.contact_timing", NULL);
-  if (ct) {
-    if (!strcmp(ct, "step")) n->contact_frac = 0;
-    else if (!strcmp(ct, "fraction")) n->contact_frac = 1;
-    else nms_scene_error(L, "numerics.contact_timing", "must be \"step\" or \"fraction\" (got \"%s\")", ct);
-  }
+  nms_fields_read(L, -1, "numerics", NUMERICS_FIELDS, n);
   lua_pop(L, 1);
 }
 
@@ -608,19 +540,9 @@ void nms_scene_read(lua_State *L, int idx, const char *source, nms_model *m) {
   nms_scene_set_source(L, source);
   snprintf(m->source, sizeof m->source, "%s", source);
   if (!lua_istable(L, idx)) nms_scene_error(L, "scene", "must be a table (got %s)", luaL_typename(L, idx));
-  static const char *const top_keys[] = {"name", "description", "dt", "gravity", "planar_joints",
-                                         "joint_rows", "segments", "joints", "contacts", "ground",
-                                         "limits", "fall", "initial", "actuation",
-                                         "numerics", "meta", "robot", NULL}; /* meta, robot: free-form, for scripts */
-  nms_check_keys(L, idx, "scene", top_keys);
+  nms_fields_default(SCENE_FIELDS, m);
+  nms_fields_read(L, idx, "", SCENE_FIELDS, m);
   snprintf(m->name, sizeof m->name, "%s", nms_field_string(L, idx, "name", "name", "scene"));
-  m->dt = nms_field_number(L, idx, "dt", "dt", 0.0005, 1e-6, 0.01, 0);
-  m->gravity = nms_field_number(L, idx, "gravity", "gravity", 9.81, 0, 100, 0);
-  m->planar_joints = nms_field_bool(L, idx, "planar_joints", "planar_joints", 1);
-  const char *jr = nms_field_string(L, idx, "joint_rows", "joint_rows", "hinge");
-  if (!strcmp(jr, "hinge")) m->joint_rows = NMS_JOINTS_HINGE;
-  else if (!strcmp(jr, "point")) m->joint_rows = NMS_JOINTS_POINT;
-  else nms_scene_error(L, "joint_rows", "must be \"hinge\" or \"point\" (got \"%s\")", jr);
   read_segments(L, idx, m);
   read_joints(L, idx, m);
   read_contacts(L, idx, m);

@@ -1,30 +1,40 @@
 /* Scene tables (Lua) -> nms_model. Every field is checked for type, range
- * and unit; an error names the scene file and the field, e.g.
- * "scenes/human.lua: segments[2].mass: must be a number > 0 (got -1)". */
+ * and unit by the field reader (fields.h); an error names the scene file and
+ * the field, e.g.
+ * "scenes/human.lua: segments[2].mass: must be a number in [1e-06, 1e+06] kg (got -1)". */
 #ifndef NMS_SCENE_H
 #define NMS_SCENE_H
 
 #include <lua.h>
 
+#include "fields.h"
 #include "model.h"
 
 /* Reads the scene table at stack index idx into m. `source` names the file
  * for messages. Raises a Lua error on bad input (call under lua_pcall). */
 void nms_scene_read(lua_State *L, int idx, const char *source, nms_model *m);
 
-/* Checked field readers shared by the other table parsers (actuation,
- * gains). `path` is the field's full name for messages. */
-double nms_field_number(lua_State *L, int tidx, const char *key, const char *path, double def,
-                        double lo, double hi, int required);
-int nms_field_bool(lua_State *L, int tidx, const char *key, const char *path, int def);
-const char *nms_field_string(lua_State *L, int tidx, const char *key, const char *path,
-                             const char *def);
-/* Every string key of table t must be in `allowed` (NULL-terminated): a typo
- * is an error naming the field and the valid ones. */
-void nms_check_keys(lua_State *L, int t, const char *path, const char *const allowed[]);
-/* Raises "<source>: <path>: <message>". */
-int nms_scene_error(lua_State *L, const char *path, const char *fmt, ...);
-/* The scene file being read, for messages (set by nms_scene_read). */
+/* A joint of m by name, the one resolver for every table that names a joint
+ * (initial.joints_deg, actuation servos): the index, or an error at `path`
+ * listing the joints. _ref reads the name from field key of the table at tidx. */
+int nms_scene_joint_index(lua_State *L, const nms_model *m, const char *name, const char *path);
+int nms_scene_joint_ref(lua_State *L, const nms_model *m, int tidx, const char *key, const char *path);
+
+/* The scene's field tables (docs and nms.fields). */
+const nms_field *nms_scene_fields(void);
+const nms_field *nms_segment_fields(void);
+const nms_field *nms_joint_fields(void);
+const nms_field *nms_sheet_fields(void);
+const nms_field *nms_contact_fields(void);
+const nms_field *nms_ground_fields(void);
+const nms_field *nms_limits_fields(void);
+const nms_field *nms_fall_fields(void);
+const nms_field *nms_initial_fields(void);
+const nms_field *nms_numerics_fields(void);
+
+/* Raises "<source>: <path>: <message>" (nms_field_error). */
+#define nms_scene_error nms_field_error
+/* The file being read, for messages (set by nms_scene_read). */
 void nms_scene_set_source(lua_State *L, const char *source);
 
 #endif
