@@ -2,6 +2,9 @@
  * lists of docs/SCENES.md come from here (tests/lua/test_fields_doc.lua keeps
  * the docs equal to the tables). */
 #include "fields.h"
+#include "lua_actuation.h"
+#include "lua_mtu.h"
+#include "lua_reflex.h"
 #include "scene.h"
 
 const nms_field_group nms_field_groups[] = {
@@ -15,5 +18,16 @@ const nms_field_group nms_field_groups[] = {
     {"fall", nms_fall_fields},
     {"initial", nms_initial_fields},
     {"numerics", nms_numerics_fields},
+    {"actuation", nms_actuation_fields},
+    {"actuation.muscles.NAME", nms_muscle_cfg_fields},
+    {"actuation.muscles.NAME.scale", nms_muscle_scale_fields},
+    {"actuation.gains", nms_gain_fields},
+    {"mtu", nms_mtu_fields},
+    {"energy", nms_umberger_fields},
+    {"actuation.servos[i]", nms_servo_fields},
+    {"actuation.cables[i]", nms_cable_fields},
+    {"actuation.cables[i].joints[j]", nms_cable_joint_fields},
+    {"actuation.cpg", nms_cpg_fields},
+    {"actuation.cpg.outputs[i]", nms_cpg_output_fields},
     {NULL, NULL},
 };

@@ -93,16 +93,19 @@ static void *member(void *base, const nms_field *f) { return (char *)base + f->o
 
 /* the number at the top of the stack, checked against the row (pops nothing) */
 static double check_number(lua_State *L, const nms_field *f, const char *p) {
-  char r[96];
-  range_text(f, r, sizeof r);
+  char r[96] = "";
+  if (!(f->flags & NMS_FF_DOC_RANGE)) {
+    r[0] = ' ';
+    range_text(f, r + 1, sizeof r - 1);
+  }
   const char *what = f->type == NMS_FT_INT ? "an integer" : "a number";
   if (lua_type(L, -1) != LUA_TNUMBER)
-    nms_field_error(L, p, "must be %s %s (got %s)", what, r, luaL_typename(L, -1));
+    nms_field_error(L, p, "must be %s%s (got %s)", what, r, luaL_typename(L, -1));
   double v = lua_tonumber(L, -1);
-  if (!isfinite(v)) nms_field_error(L, p, "must be a finite number %s (got %g)", r, v);
+  if (!isfinite(v)) nms_field_error(L, p, "must be a finite number%s (got %s)", r, isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
   if (f->type == NMS_FT_INT && (f->flags & NMS_FF_WHOLE) && v != floor(v))
-    nms_field_error(L, p, "must be %s %s (got %g)", what, r, v);
-  if (!in_range(f, v)) nms_field_error(L, p, "must be %s %s (got %g)", what, r, v);
+    nms_field_error(L, p, "must be %s%s (got %g)", what, r, v);
+  if (!in_range(f, v)) nms_field_error(L, p, "must be %s%s (got %g)", what, r, v);
   return v;
 }
 
@@ -225,8 +228,9 @@ static int cmp_str(const void *a, const void *b) {
   return strcmp(*(const char *const *)a, *(const char *const *)b);
 }
 
-static int allowed_key(const nms_field *tab, const char *const *extra, const char *k) {
+static int allowed_key(const nms_field *tab, const nms_field *tab2, const char *const *extra, const char *k) {
   if (tab && nms_field_find(tab, k)) return 1;
+  if (tab2 && nms_field_find(tab2, k)) return 1;
   for (int i = 0; extra && extra[i]; i++)
     if (!strcmp(extra[i], k)) return 1;
   return 0;
@@ -234,8 +238,8 @@ static int allowed_key(const nms_field *tab, const char *const *extra, const cha
 
 static void add(char *buf, size_t n, const char *s) { strncat(buf, s, n - strlen(buf) - 1); }
 
-void nms_fields_check_keys(lua_State *L, int t, const char *path, const nms_field *tab,
-                           const char *const *extra) {
+static void check_keys(lua_State *L, int t, const char *path, const nms_field *tab,
+                       const nms_field *tab2, const char *const *extra) {
   t = absidx(L, t);
   enum { MAXBAD = 16 };
   const char *bad[MAXBAD];
@@ -250,7 +254,7 @@ void nms_fields_check_keys(lua_State *L, int t, const char *path, const nms_fiel
       continue;
     }
     const char *k = lua_tostring(L, -1); /* stays valid: a key of the table */
-    if (allowed_key(tab, extra, k)) continue;
+    if (allowed_key(tab, tab2, extra, k)) continue;
     if (nbad < MAXBAD) bad[nbad++] = k;
     else more++;
   }
@@ -280,6 +284,10 @@ void nms_fields_check_keys(lua_State *L, int t, const char *path, const nms_fiel
     int d = distance(bad[0], tab[i].key);
     if (d < bd) bd = d, best = tab[i].key;
   }
+  for (int i = 0; nbad && strlen(bad[0]) > 2 && tab2 && tab2[i].key; i++) {
+    int d = distance(bad[0], tab2[i].key);
+    if (d < bd) bd = d, best = tab2[i].key;
+  }
   for (int i = 0; nbad && strlen(bad[0]) > 2 && extra && extra[i]; i++) {
     int d = distance(bad[0], extra[i]);
     if (d < bd) bd = d, best = extra[i];
@@ -296,6 +304,11 @@ void nms_fields_check_keys(lua_State *L, int t, const char *path, const nms_fiel
     add(msg, sizeof msg, tab[i].key);
     first = 0;
   }
+  for (int i = 0; tab2 && tab2[i].key; i++) {
+    if (!first) add(msg, sizeof msg, ", ");
+    add(msg, sizeof msg, tab2[i].key);
+    first = 0;
+  }
   for (int i = 0; extra && extra[i]; i++) {
     if (!first) add(msg, sizeof msg, ", ");
     add(msg, sizeof msg, extra[i]);
@@ -305,8 +318,18 @@ void nms_fields_check_keys(lua_State *L, int t, const char *path, const nms_fiel
   nms_field_error(L, path && *path ? path : NULL, "%s", msg);
 }
 
+void nms_fields_check_keys(lua_State *L, int t, const char *path, const nms_field *tab,
+                           const char *const *extra) {
+  check_keys(L, t, path, tab, NULL, extra);
+}
+
+void nms_fields_check_keys2(lua_State *L, int t, const char *path, const nms_field *tab,
+                            const nms_field *tab2) {
+  check_keys(L, t, path, tab, tab2, NULL);
+}
+
 void nms_check_keys(lua_State *L, int t, const char *path, const char *const allowed[]) {
-  nms_fields_check_keys(L, t, path, NULL, allowed);
+  check_keys(L, t, path, NULL, NULL, allowed);
 }
 
 void nms_fields_read(lua_State *L, int tidx, const char *path, const nms_field *tab, void *base) {

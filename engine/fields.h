@@ -96,6 +96,9 @@ void nms_fields_read(lua_State *L, int tidx, const char *path, const nms_field *
  * may be NULL) also allowed */
 void nms_fields_check_keys(lua_State *L, int tidx, const char *path, const nms_field *tab,
                            const char *const *extra);
+/* the same against the union of two tables */
+void nms_fields_check_keys2(lua_State *L, int tidx, const char *path, const nms_field *tab,
+                            const nms_field *tab2);
 /* reads one row's value from the table at tidx (no key check) */
 void nms_field_read_one(lua_State *L, int tidx, const char *path, const nms_field *f, void *base);
 /* checks and stores the value at stack index vidx as row f (its key unused);

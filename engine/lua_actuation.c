@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "actuation.h"
+#include "lua_actuation.h"
 #include "lua_host.h"
 #include "lua_mtu.h"
 #include "lua_reflex.h"
@@ -37,63 +38,124 @@ static int l_gc(lua_State *L) {
   return 0;
 }
 
-/* run nms_lua_read_mtu_params under pcall, so errors get the field's path */
-static int read_params_protected(lua_State *L) {
-  nmm_mtu_params *p = lua_touserdata(L, 2);
-  nms_lua_read_mtu_params(L, 1, p);
-  return 0;
-}
-
-static void read_mtu_params(lua_State *L, int t, const char *path, nmm_mtu_params *p) {
-  lua_pushcfunction(L, read_params_protected);
-  lua_pushvalue(L, t);
-  lua_pushlightuserdata(L, p);
-  if (lua_pcall(L, 2, 0, 0) != LUA_OK) {
-    char msg[300];
-    snprintf(msg, sizeof msg, "%s", lua_tostring(L, -1));
-    lua_pop(L, 1);
-    nms_scene_error(L, path, "%s", msg);
-  }
-}
-
 static const char *SIDES[2] = {"l", "r"};
 
+/* ---- the config's field tables ---- */
+
+static const char *const MODE_NAMES[] = {"hill", "spring", "removed", NULL};
+static const int MODE_VALUES[] = {NMS_MTU_HILL, NMS_MTU_SPRING, NMS_MTU_REMOVED};
+static const char *const MUSCLE_SIDES_NAMES[] = {"both", "l", "r", NULL};
+
 /* muscles.<NAME> = { mode = "hill"|"spring"|"removed", k = N/m, l0 = m,
- *   engage = "paper"|"always"|"predicate", after_steps = n, sides = "both"|"l"|"r",
- *   scale = {F_max = x, ...}, <Hill parameters>, pct_ft = %, stim = fixed value } */
+ *   engage = "paper"|"always"|function, after_steps = n, sides = "both"|"l"|"r",
+ *   scale = {F_max = x, ...}, <MTU parameters of nms_mtu_fields()>, pct_ft = %,
+ *   stim = fixed value } */
+static const nms_field MUSCLE_FIELDS[] = {
+    {.key = "sides", .type = NMS_FT_ENUM, .offset = NMS_NO_OFFSET, .names = MUSCLE_SIDES_NAMES, .doc = "the legs this entry sets"},
+    {.key = "mode", .type = NMS_FT_ENUM, .offset = offsetof(nms_mtu_def, mode), .names = MODE_NAMES, .values = MODE_VALUES,
+     .flags = NMS_FF_NO_DEFAULT, .doc = "a Hill MTU, a spring after `after_steps` heel strikes, or none"},
+    {.key = "k", .type = NMS_FT_NUMBER, .offset = offsetof(nms_mtu_def, k), .lo = 0, .hi = 1e9, .unit = "N/m",
+     .flags = NMS_FF_NO_DEFAULT, .def_doc = "0", .doc = "the replacing spring's stiffness"},
+    {.key = "l0", .type = NMS_FT_NUMBER, .offset = offsetof(nms_mtu_def, l0), .lo = 1e-4, .hi = 10, .unit = "m",
+     .flags = NMS_FF_NO_DEFAULT, .def_doc = "l_opt + l_slack", .doc = "the replacing spring's rest length"},
+    {.key = "after_steps", .type = NMS_FT_INT, .offset = offsetof(nms_mtu_def, after_steps), .lo = 0, .hi = 1e6,
+     .flags = NMS_FF_NO_DEFAULT, .def_doc = "3", .doc = "heel strikes before the spring takes over"},
+    {.key = "engage", .type = NMS_FT_TABLE, .offset = NMS_NO_OFFSET, .def_doc = "`\"paper\"`",
+     .doc = "when the spring engages: `\"paper\"` (heel and ball down), `\"always\"` or a function(side, muscle)"},
+    {.key = "pct_ft", .type = NMS_FT_NUMBER, .offset = offsetof(nms_mtu_def, up.pct_ft), .lo = 0, .hi = 100, .unit = "%",
+     .flags = NMS_FF_NO_DEFAULT, .def_doc = "per muscle", .doc = "fast-twitch fibre percentage (energy)"},
+    {.key = "stim", .type = NMS_FT_NUMBER, .offset = NMS_NO_OFFSET, .lo = 0, .hi = 1, .def = NAN, .doc = "a fixed stimulation instead of the reflexes'"},
+    NMS_F_SUB("scale", "factors applied after the overrides: `{ F_max, l_opt, v_max, l_slack, k }` (below)"),
+    NMS_F_END};
+
+/* scale = {F_max = 1.2, ...}: multiply after the overrides. A Hill parameter
+ * scaled to 0 only gives 0/0 (NaN activation and energy): the factors of
+ * F_max, l_opt, v_max, l_slack are >= 1e-3; a spring's k may be scaled to 0 */
+typedef struct scale_cfg {
+  double F_max, l_opt, v_max, l_slack, k;
+} scale_cfg;
+static const nms_field SCALE_FIELDS[] = {
+    NMS_F_NUM("F_max", scale_cfg, F_max, 1, 1e-3, 1e3, "", "factor of F_max"),
+    NMS_F_NUM("l_opt", scale_cfg, l_opt, 1, 1e-3, 1e3, "", "factor of l_opt"),
+    NMS_F_NUM("v_max", scale_cfg, v_max, 1, 1e-3, 1e3, "", "factor of v_max"),
+    NMS_F_NUM("l_slack", scale_cfg, l_slack, 1, 1e-3, 1e3, "", "factor of l_slack"),
+    NMS_F_NUM("k", scale_cfg, k, 1, 0, 1e3, "", "factor of the spring's k"),
+    NMS_F_END};
+
+static const double DEG = M_PI / 180;
+
+/* servos = {{joint = "hip_l", kp = 1/s, kv = N m s/rad, tau_max = N m,
+ *            omega_max = rad/s, cpg = output index (1-based) | target_deg = x}, ...} */
+static const nms_field SERVO_FIELDS[] = {
+    {.key = "joint", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .flags = NMS_FF_REQUIRED, .doc = "the scene joint (a name)"},
+    {.key = "kp", .type = NMS_FT_NUMBER, .offset = offsetof(nms_servo_def, kp), .lo = 0, .hi = 1e6, .unit = "1/s", .flags = NMS_FF_REQUIRED,
+     .doc = "position loop: commanded rate = kp (target - angle)"},
+    {.key = "kv", .type = NMS_FT_NUMBER, .offset = offsetof(nms_servo_def, kv), .lo = 0, .hi = 1e6, .unit = "N m s/rad", .flags = NMS_FF_REQUIRED, .doc = "rate loop gain"},
+    {.key = "tau_max", .type = NMS_FT_NUMBER, .offset = offsetof(nms_servo_def, tau_max), .lo = 0, .hi = 1e6, .unit = "N m", .flags = NMS_FF_REQUIRED, .doc = "torque limit"},
+    {.key = "omega_max", .type = NMS_FT_NUMBER, .offset = offsetof(nms_servo_def, omega_max), .lo = 0, .hi = 1e6, .unit = "rad/s", .flags = NMS_FF_REQUIRED, .doc = "rate limit"},
+    {.key = "cpg", .type = NMS_FT_INT, .offset = offsetof(nms_servo_def, cpg_output), .def = 0, .lo = 0, .hi = NMN_CPG_MAX, .def_doc = "0 (none)",
+     .doc = "the CPG output (1-based) driving the target"},
+    {.key = "target_deg", .type = NMS_FT_NUMBER, .offset = offsetof(nms_servo_def, target), .def = 180, .lo = 0, .hi = 360, .scale = M_PI / 180, .unit = "deg",
+     .doc = "the fixed target, when no CPG output drives it"},
+    NMS_F_END};
+
+/* cpg = {freq = Hz, knee_lag_deg = x, coupling = 1/s, conv = 1/s,
+ *        outputs = {{amp =, offset_deg =, a = {...}, b = {...}}, ...}} (angles in deg) */
+typedef struct cpg_cfg {
+  double freq, knee_lag_deg, conv, coupling;
+} cpg_cfg;
+static const nms_field CPG_FIELDS[] = {
+    NMS_F_NUM("freq", cpg_cfg, freq, 1.0, 0, 100, "Hz", "the oscillators' frequency"),
+    NMS_F_NUM("knee_lag_deg", cpg_cfg, knee_lag_deg, 0, -360, 360, "deg", "the knees' phase lag behind the hips"),
+    {.key = "conv", .type = NMS_FT_NUMBER, .offset = offsetof(cpg_cfg, conv), .lo = 0, .hi = 1e3, .unit = "1/s", .flags = NMS_FF_NO_DEFAULT,
+     .def_doc = "nmn_cpg_biped's", .doc = "amplitude and offset convergence rate"},
+    NMS_F_NUM("coupling", cpg_cfg, coupling, NAN, 0, 1e3, "1/s", "every non-zero coupling weight"),
+    {.key = "outputs", .type = NMS_FT_TABLE, .offset = NMS_NO_OFFSET, .flags = NMS_FF_REQUIRED, .doc = "4 patterns (hip_l, knee_l, hip_r, knee_r), below"},
+    NMS_F_END};
+typedef struct cpg_out_cfg {
+  double amp, offset;
+} cpg_out_cfg;
+static const nms_field CPG_OUTPUT_FIELDS[] = {
+    NMS_F_NUM("amp", cpg_out_cfg, amp, 1, 0, 1e3, "", "target amplitude"),
+    {.key = "offset_deg", .type = NMS_FT_NUMBER, .offset = offsetof(cpg_out_cfg, offset), .def = 180, .lo = -360, .hi = 360, .scale = M_PI / 180,
+     .unit = "deg", .doc = "target offset"},
+    {.key = "a", .type = NMS_FT_TABLE, .offset = NMS_NO_OFFSET, .unit = "deg", .doc = "Fourier cosine coefficients (at most 8)"},
+    {.key = "b", .type = NMS_FT_TABLE, .offset = NMS_NO_OFFSET, .unit = "deg", .doc = "Fourier sine coefficients"},
+    NMS_F_END};
+
+static const char *const LOAD_SENSOR_NAMES[] = {"grf", "sheet", NULL};
+static const nms_field ACTUATION_FIELDS[] = {
+    {.key = "muscles", .type = NMS_FT_TABLE, .offset = NMS_NO_OFFSET, .def_doc = "true",
+     .doc = "`true`/`false` (the muscle layer on/off) or `{ NAME = {...} }` per muscle (below)"},
+    NMS_F_SUB("gains", "the reflex gains (below)"),
+    {.key = "gains_source", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .doc = "the file the gains came from, for messages"},
+    {.key = "reflex", .type = NMS_FT_BOOL, .offset = NMS_NO_OFFSET, .def_doc = "= muscles", .doc = "stimulation from the reflexes (else fixed)"},
+    NMS_F_SUB("servos", "the robot's servos, a list (below)"),
+    NMS_F_SUB("cables", "cable springs, a list (below)"),
+    NMS_F_SUB("cpg", "the robot's CPG (below)"),
+    {.key = "load_sensor", .type = NMS_FT_ENUM, .offset = NMS_NO_OFFSET, .names = LOAD_SENSOR_NAMES,
+     .def_doc = "`\"sheet\"` when both thighs have one", .doc = "what the reflexes' leg load measures: the ground force or the thigh sheet"},
+    NMS_F_END};
+
+const nms_field *nms_actuation_fields(void) { return ACTUATION_FIELDS; }
+const nms_field *nms_muscle_cfg_fields(void) { return MUSCLE_FIELDS; }
+const nms_field *nms_muscle_scale_fields(void) { return SCALE_FIELDS; }
+const nms_field *nms_servo_fields(void) { return SERVO_FIELDS; }
+const nms_field *nms_cpg_fields(void) { return CPG_FIELDS; }
+const nms_field *nms_cpg_output_fields(void) { return CPG_OUTPUT_FIELDS; }
+
 static void read_muscle(lua_State *L, int t, nms_actuation *a, int mu, const char *name) {
   char path[96], f[128];
   snprintf(path, sizeof path, "muscles.%s", name);
-  static const char *const mus_keys[] = {"sides", "mode", "k", "l0", "after_steps", "engage", "pct_ft",
-                                         "stim", "scale", "F_max", "l_opt", "v_max", "l_slack", "tau",
-                                         "w", "c", "N", "K", "eps_ref", "eps_pe", "eps_be", "v_clamp",
-                                         "substeps", "fv_inverse", "pe_mode", "solver", NULL};
-  nms_check_keys(L, t, path, mus_keys);
-  snprintf(f, sizeof f, "%s.sides", path);
-  const char *sides = nms_field_string(L, t, "sides", f, "both");
-  int on[2] = {1, 1};
-  if (!strcmp(sides, "l")) on[1] = 0;
-  else if (!strcmp(sides, "r")) on[0] = 0;
-  else if (strcmp(sides, "both")) nms_scene_error(L, f, "must be \"both\", \"l\" or \"r\"");
+  nms_fields_check_keys2(L, t, path, MUSCLE_FIELDS, nms_mtu_fields());
+  int sides = nms_field_enum(L, t, "sides", nms_field_path(f, sizeof f, path, "sides"), MUSCLE_SIDES_NAMES, 0);
+  int on[2] = {sides != 2, sides != 1};
   for (int l = 0; l < 2; l++) {
     if (!on[l]) continue;
     nms_mtu_def *d = &a->mtu[l][mu];
-    read_mtu_params(L, t, path, &d->p);
-    snprintf(f, sizeof f, "%s.mode", path);
-    const char *mode = nms_field_string(L, t, "mode", f, NULL);
-    if (mode) {
-      if (!strcmp(mode, "hill")) d->mode = NMS_MTU_HILL;
-      else if (!strcmp(mode, "spring")) d->mode = NMS_MTU_SPRING;
-      else if (!strcmp(mode, "removed")) d->mode = NMS_MTU_REMOVED;
-      else nms_scene_error(L, f, "must be \"hill\", \"spring\" or \"removed\" (got \"%s\")", mode);
-    }
-    snprintf(f, sizeof f, "%s.k", path);
-    d->k = nms_field_number(L, t, "k", f, d->k, 0, 1e9, 0);
-    snprintf(f, sizeof f, "%s.l0", path);
-    d->l0 = nms_field_number(L, t, "l0", f, d->l0, 1e-4, 10, 0);
-    snprintf(f, sizeof f, "%s.after_steps", path);
-    d->after_steps = (int)nms_field_number(L, t, "after_steps", f, d->after_steps, 0, 1e6, 0);
-    snprintf(f, sizeof f, "%s.engage", path);
+    nms_lua_read_mtu_params_at(L, t, path, &d->p);
+    for (const nms_field *r = MUSCLE_FIELDS; r->key; r++) nms_field_read_one(L, t, path, r, d);
+    nms_field_path(f, sizeof f, path, "engage");
     lua_getfield(L, t, "engage");
     if (lua_isfunction(L, -1)) {
       d->engage = NMS_ENGAGE_PREDICATE;
@@ -102,39 +164,34 @@ static void read_muscle(lua_State *L, int t, nms_actuation *a, int mu, const cha
         a->predicate_ref = luaL_ref(L, LUA_REGISTRYINDEX);
         a->lua = L;
       }
-    } else if (lua_isstring(L, -1)) {
+    } else if (lua_type(L, -1) == LUA_TSTRING) {
       const char *e = lua_tostring(L, -1);
       if (!strcmp(e, "paper")) d->engage = NMS_ENGAGE_PAPER;
       else if (!strcmp(e, "always")) d->engage = NMS_ENGAGE_ALWAYS;
-      else nms_scene_error(L, f, "must be \"paper\", \"always\" or a function(side, muscle)");
+      else nms_field_error(L, f, "must be \"paper\", \"always\" or a function(side, muscle) (got \"%s\")", e);
     } else if (!lua_isnil(L, -1)) {
-      nms_scene_error(L, f, "must be \"paper\", \"always\" or a function(side, muscle)");
+      nms_field_error(L, f, "must be \"paper\", \"always\" or a function(side, muscle) (got %s)", luaL_typename(L, -1));
     }
     lua_pop(L, 1);
-    snprintf(f, sizeof f, "%s.pct_ft", path);
-    d->up.pct_ft = nms_field_number(L, t, "pct_ft", f, d->up.pct_ft, 0, 100, 0);
-    snprintf(f, sizeof f, "%s.stim", path);
-    double st = nms_field_number(L, t, "stim", f, NAN, 0, 1, 0);
+    double st = nms_field_number(L, t, "stim", nms_field_path(f, sizeof f, path, "stim"), NAN, 0, 1, 0);
     if (!isnan(st)) d->stim_fixed = 1, d->stim_value = st;
-    /* scale = {F_max = 1.2, ...}: multiply after the overrides */
     lua_getfield(L, t, "scale");
-    if (lua_istable(L, -1)) {
-      int s = lua_gettop(L);
-      /* a Hill parameter scaled to 0 only gives 0/0 (NaN activation and
-       * energy): the factors of F_max, l_opt, v_max, l_slack are >= 1e-3;
-       * a spring's k may be scaled to 0 (no spring) */
-      struct { const char *n; double *v; double lo; } sc[] = {
-          {"F_max", &d->p.F_max, 1e-3}, {"l_opt", &d->p.l_opt, 1e-3}, {"v_max", &d->p.v_max, 1e-3},
-          {"l_slack", &d->p.l_slack, 1e-3}, {"k", &d->k, 0}};
-      for (size_t i = 0; i < sizeof sc / sizeof sc[0]; i++) {
-        snprintf(f, sizeof f, "%s.scale.%s", path, sc[i].n);
-        *sc[i].v *= nms_field_number(L, s, sc[i].n, f, 1, sc[i].lo, 1e3, 0);
-      }
-    } else if (!lua_isnil(L, -1)) {
-      nms_scene_error(L, path, "scale must be a table");
+    if (!lua_isnil(L, -1)) {
+      scale_cfg sc;
+      nms_fields_default(SCALE_FIELDS, &sc);
+      nms_fields_read(L, -1, nms_field_path(f, sizeof f, path, "scale"), SCALE_FIELDS, &sc);
+      d->p.F_max *= sc.F_max;
+      d->p.l_opt *= sc.l_opt;
+      d->p.v_max *= sc.v_max;
+      d->p.l_slack *= sc.l_slack;
+      d->k *= sc.k;
     }
     lua_pop(L, 1);
   }
+}
+
+static int cmp_str(const void *x, const void *y) {
+  return strcmp(*(const char *const *)x, *(const char *const *)y);
 }
 
 static void read_muscles(lua_State *L, int cfg, nms_actuation *a) {
@@ -143,169 +200,128 @@ static void read_muscles(lua_State *L, int cfg, nms_actuation *a) {
     a->muscles = lua_toboolean(L, -1);
   } else if (lua_istable(L, -1)) {
     int t = lua_gettop(L);
-    lua_getglobal(L, "nms");
-    lua_getfield(L, -1, "sorted_keys");
-    lua_pushvalue(L, t);
-    lua_call(L, 1, 1);
-    int keys = lua_gettop(L);
-    int n = (int)lua_rawlen(L, keys);
-    for (int i = 1; i <= n; i++) {
-      lua_rawgeti(L, keys, i);
-      const char *name = lua_tostring(L, -1);
-      int mu = name ? nmm_muscle_from_name(name) : -1;
-      if (mu < 0)
-        nms_scene_error(L, "muscles", "unknown muscle '%s' (muscles: SOL, TA, GAS, VAS, HAM, GLU, HFL)",
-                        name ? name : "?");
-      lua_gettable(L, t);
-      if (!lua_istable(L, -1)) nms_scene_error(L, "muscles", "muscles.%s must be a table", name);
-      read_muscle(L, lua_gettop(L), a, mu, name);
+    const char *names[NMM_MUSCLE_COUNT + 1];
+    for (int i = 0; i < NMM_MUSCLE_COUNT; i++) names[i] = nmm_muscle_name((nmm_muscle)i);
+    names[NMM_MUSCLE_COUNT] = NULL;
+    nms_check_keys(L, t, "muscles", names); /* unknown muscles named, sorted */
+    /* in sorted name order, so the predicate registered first (and the first
+     * error) does not depend on pairs() */
+    const char *sorted[NMM_MUSCLE_COUNT];
+    memcpy(sorted, names, sizeof sorted);
+    qsort(sorted, NMM_MUSCLE_COUNT, sizeof sorted[0], cmp_str);
+    for (int i = 0; i < NMM_MUSCLE_COUNT; i++) {
+      char p[64];
+      snprintf(p, sizeof p, "muscles.%s", sorted[i]);
+      int ty = lua_getfield(L, t, sorted[i]);
+      if (ty != LUA_TNIL) {
+        if (ty != LUA_TTABLE) nms_field_error(L, p, "must be a table (got %s)", luaL_typename(L, -1));
+        read_muscle(L, lua_gettop(L), a, nmm_muscle_from_name(sorted[i]), sorted[i]);
+      }
       lua_pop(L, 1);
     }
-    lua_settop(L, t);
   } else if (!lua_isnil(L, -1)) {
-    nms_scene_error(L, "muscles", "must be a table or a boolean");
+    nms_field_error(L, "muscles", "must be a table or a boolean (got %s)", luaL_typename(L, -1));
   }
   lua_pop(L, 1);
 }
 
-static int joint_ref(lua_State *L, const nms_model *m, int t, const char *key, const char *path) {
-  const char *name = nms_field_string(L, t, key, path, NULL);
-  if (!name) nms_scene_error(L, path, "missing (a joint name)");
-  int j = nms_model_find_joint(m, name);
-  if (j < 0) nms_scene_error(L, path, "unknown joint '%s'", name);
-  return j;
-}
-
-static const double DEG = M_PI / 180;
-
-/* servos = {{joint = "hip_l", kp = 1/s, kv = N m s/rad, tau_max = N m,
- *            omega_max = rad/s, cpg = output index (1-based) | target_deg = x}, ...} */
 static void read_servos(lua_State *L, int cfg, const nms_model *m, nms_actuation *a) {
   lua_getfield(L, cfg, "servos");
   if (lua_istable(L, -1)) {
     int t = lua_gettop(L);
     int n = (int)lua_rawlen(L, t);
-    if (n > 8) nms_scene_error(L, "servos", "at most 8 servos");
+    if (n > 8) nms_field_error(L, "servos", "at most 8 servos (got %d)", n);
     for (int i = 0; i < n; i++) {
       char p[64], f[96];
       snprintf(p, sizeof p, "servos[%d]", i + 1);
       lua_rawgeti(L, t, i + 1);
       int s = lua_gettop(L);
-      if (!lua_istable(L, s)) nms_scene_error(L, p, "must be a table");
       nms_servo_def *sv = &a->servo[i];
-      snprintf(f, sizeof f, "%s.joint", p);
-      sv->joint = joint_ref(L, m, s, "joint", f);
-      snprintf(f, sizeof f, "%s.kp", p);
-      sv->kp = nms_field_number(L, s, "kp", f, 0, 0, 1e6, 1);
-      snprintf(f, sizeof f, "%s.kv", p);
-      sv->kv = nms_field_number(L, s, "kv", f, 0, 0, 1e6, 1);
-      snprintf(f, sizeof f, "%s.tau_max", p);
-      sv->tau_max = nms_field_number(L, s, "tau_max", f, 0, 0, 1e6, 1);
-      snprintf(f, sizeof f, "%s.omega_max", p);
-      sv->omega_max = nms_field_number(L, s, "omega_max", f, 0, 0, 1e6, 1);
-      snprintf(f, sizeof f, "%s.cpg", p);
-      sv->cpg_output = (int)nms_field_number(L, s, "cpg", f, 0, 0, NMN_CPG_MAX, 0) - 1;
-      snprintf(f, sizeof f, "%s.target_deg", p);
-      sv->target = nms_field_number(L, s, "target_deg", f, 180, 0, 360, 0) * DEG;
+      nms_fields_default(SERVO_FIELDS, sv);
+      nms_fields_read(L, s, p, SERVO_FIELDS, sv);
+      sv->cpg_output -= 1; /* 1-based in the table, -1: none */
+      sv->joint = nms_scene_joint_ref(L, m, s, "joint", nms_field_path(f, sizeof f, p, "joint"));
       lua_pop(L, 1);
     }
     a->nservo = n;
+  } else if (!lua_isnil(L, -1)) {
+    nms_field_error(L, "servos", "must be a list (got %s)", luaL_typename(L, -1));
   }
   lua_pop(L, 1);
 }
 
 /* cables = {{name = "SOL", leg = "l", k = N/m, joints = {{joint = "ankle", r = m,
- *            theta0_deg = x}, ...}}, ...} */
+ *            theta0_deg = x}, ...}}, ...}: nms_lua_read_cable (muscles/lua_mtu.c) */
 static void read_cables(lua_State *L, int cfg, nms_actuation *a) {
   lua_getfield(L, cfg, "cables");
   if (lua_istable(L, -1)) {
     int t = lua_gettop(L);
     int n = (int)lua_rawlen(L, t);
-    if (n > 8) nms_scene_error(L, "cables", "at most 8 cable springs");
+    if (n > 8) nms_field_error(L, "cables", "at most 8 cable springs (got %d)", n);
     for (int i = 0; i < n; i++) {
-      char p[64], f[128];
+      char p[64], f[96];
       snprintf(p, sizeof p, "cables[%d]", i + 1);
       lua_rawgeti(L, t, i + 1);
-      int s = lua_gettop(L);
-      if (!lua_istable(L, s)) nms_scene_error(L, p, "must be a table");
+      nms_lua_cable lc;
+      nms_lua_read_cable(L, -1, p, &lc);
+      if (lc.leg < 0) nms_field_error(L, nms_field_path(f, sizeof f, p, "leg"), "missing (\"l\" or \"r\")");
       nms_cable_def *cd = &a->cable[i];
-      snprintf(f, sizeof f, "%s.name", p);
-      snprintf(cd->name, sizeof cd->name, "%s", nms_field_string(L, s, "name", f, "cable"));
-      snprintf(f, sizeof f, "%s.leg", p);
-      const char *leg = nms_field_string(L, s, "leg", f, NULL);
-      if (!leg || (strcmp(leg, "l") && strcmp(leg, "r"))) nms_scene_error(L, f, "must be \"l\" or \"r\"");
-      cd->leg = !strcmp(leg, "r");
-      snprintf(f, sizeof f, "%s.k", p);
-      cd->c.k = nms_field_number(L, s, "k", f, 0, 0, 1e9, 1);
-      snprintf(f, sizeof f, "%s.joints", p);
-      lua_getfield(L, s, "joints");
-      if (!lua_istable(L, -1)) nms_scene_error(L, f, "must be a list of {joint=, r=, theta0_deg=}");
-      int jt = lua_gettop(L);
-      int nj = (int)lua_rawlen(L, jt);
-      if (nj < 1 || nj > 2) nms_scene_error(L, f, "a cable spans 1 or 2 joints (got %d)", nj);
-      cd->c.n = nj;
-      for (int j = 0; j < nj; j++) {
-        char g[160];
-        lua_rawgeti(L, jt, j + 1);
-        int e = lua_gettop(L);
-        snprintf(g, sizeof g, "%s[%d].joint", f, j + 1);
-        const char *jn = nms_field_string(L, e, "joint", g, NULL);
-        int k = !jn ? -1 : !strcmp(jn, "ankle") ? 0 : !strcmp(jn, "knee") ? 1 : !strcmp(jn, "hip") ? 2 : -1;
-        if (k < 0) nms_scene_error(L, g, "must be \"ankle\", \"knee\" or \"hip\"");
-        cd->c.joint[j] = k;
-        snprintf(g, sizeof g, "%s[%d].r", f, j + 1);
-        cd->c.r[j] = nms_field_number(L, e, "r", g, 0, -1, 1, 1);
-        snprintf(g, sizeof g, "%s[%d].theta0_deg", f, j + 1);
-        cd->c.theta0[j] = nms_field_number(L, e, "theta0_deg", g, 0, -360, 360, 1) * DEG;
-        lua_pop(L, 1);
-      }
-      lua_pop(L, 2);
+      snprintf(cd->name, sizeof cd->name, "%s", lc.name);
+      cd->leg = lc.leg;
+      cd->c = lc.c;
+      lua_pop(L, 1);
     }
     a->ncable = n;
+  } else if (!lua_isnil(L, -1)) {
+    nms_field_error(L, "cables", "must be a list (got %s)", luaL_typename(L, -1));
   }
   lua_pop(L, 1);
 }
 
-/* cpg = {freq = Hz, knee_lag_deg = x, coupling = 1/s, conv = 1/s,
- *        outputs = {{amp =, offset_deg =, a = {...}, b = {...}}, ...}} (angles in deg) */
 static void read_cpg(lua_State *L, int cfg, nms_actuation *a) {
   lua_getfield(L, cfg, "cpg");
   if (lua_istable(L, -1)) {
     int t = lua_gettop(L);
-    double f = nms_field_number(L, t, "freq", "cpg.freq", 1.0, 0, 100, 0);
-    double lag = nms_field_number(L, t, "knee_lag_deg", "cpg.knee_lag_deg", 0, -360, 360, 0);
-    nmn_cpg_biped(&a->cpg_params, f, lag * DEG);
-    a->cpg_params.conv = nms_field_number(L, t, "conv", "cpg.conv", a->cpg_params.conv, 0, 1e3, 0);
-    double w = nms_field_number(L, t, "coupling", "cpg.coupling", NAN, 0, 1e3, 0);
-    if (!isnan(w))
+    cpg_cfg c;
+    nms_fields_default(CPG_FIELDS, &c);
+    nms_fields_check_keys(L, t, "cpg", CPG_FIELDS, NULL);
+    nms_field_read_one(L, t, "cpg", &CPG_FIELDS[0], &c);
+    nms_field_read_one(L, t, "cpg", &CPG_FIELDS[1], &c);
+    nmn_cpg_biped(&a->cpg_params, c.freq, c.knee_lag_deg * DEG);
+    c.conv = a->cpg_params.conv;
+    nms_fields_read(L, t, "cpg", CPG_FIELDS, &c);
+    a->cpg_params.conv = c.conv;
+    if (!isnan(c.coupling))
       for (int i = 0; i < a->cpg_params.n; i++)
         for (int j = 0; j < a->cpg_params.n; j++)
-          if (a->cpg_params.w[i][j] != 0) a->cpg_params.w[i][j] = w;
+          if (a->cpg_params.w[i][j] != 0) a->cpg_params.w[i][j] = c.coupling;
     lua_getfield(L, t, "outputs");
-    if (!lua_istable(L, -1)) nms_scene_error(L, "cpg.outputs", "must be a list of 4 patterns (hip_l, knee_l, hip_r, knee_r)");
+    if (!lua_istable(L, -1)) nms_field_error(L, "cpg.outputs", "must be a list of 4 patterns (hip_l, knee_l, hip_r, knee_r)");
     int o = lua_gettop(L);
     int n = (int)lua_rawlen(L, o);
-    if (n != a->cpg_params.n) nms_scene_error(L, "cpg.outputs", "needs %d patterns (got %d)", a->cpg_params.n, n);
+    if (n != a->cpg_params.n) nms_field_error(L, "cpg.outputs", "needs %d patterns (got %d)", a->cpg_params.n, n);
     int harm = 1;
     for (int i = 0; i < n; i++) {
       char p[64], g[96];
       snprintf(p, sizeof p, "cpg.outputs[%d]", i + 1);
       lua_rawgeti(L, o, i + 1);
       int e = lua_gettop(L);
-      snprintf(g, sizeof g, "%s.amp", p);
-      a->cpg_params.amp[i] = nms_field_number(L, e, "amp", g, 1, 0, 1e3, 0);
-      snprintf(g, sizeof g, "%s.offset_deg", p);
-      a->cpg_params.offset[i] = nms_field_number(L, e, "offset_deg", g, 180, -360, 360, 0) * DEG;
+      cpg_out_cfg oc;
+      nms_fields_default(CPG_OUTPUT_FIELDS, &oc);
+      nms_fields_read(L, e, p, CPG_OUTPUT_FIELDS, &oc);
+      a->cpg_params.amp[i] = oc.amp;
+      a->cpg_params.offset[i] = oc.offset;
       for (int ab = 0; ab < 2; ab++) {
         lua_getfield(L, e, ab ? "b" : "a");
         if (lua_istable(L, -1)) {
           int nk = (int)lua_rawlen(L, -1);
-          if (nk > NMN_CPG_HARMONICS) nms_scene_error(L, p, "at most %d harmonics", NMN_CPG_HARMONICS);
+          nms_field_path(g, sizeof g, p, ab ? "b" : "a");
+          if (nk > NMN_CPG_HARMONICS) nms_field_error(L, g, "at most %d harmonics (got %d)", NMN_CPG_HARMONICS, nk);
           if (nk > harm) harm = nk;
           for (int k = 0; k < nk; k++) {
             lua_rawgeti(L, -1, k + 1);
             double v = lua_tonumber(L, -1);
-            if (!isfinite(v)) nms_scene_error(L, p, "Fourier coefficients must be finite numbers (deg)");
+            if (!isfinite(v)) nms_field_error(L, g, "Fourier coefficients must be finite numbers (deg)");
             (ab ? a->cpg_params.b : a->cpg_params.a)[i][k] = v * DEG;
             lua_pop(L, 1);
           }
@@ -317,7 +333,7 @@ static void read_cpg(lua_State *L, int cfg, nms_actuation *a) {
     a->cpg_params.harmonics = harm;
     lua_pop(L, 1);
     char err[200];
-    if (nmn_cpg_check(&a->cpg_params, err, sizeof err)) nms_scene_error(L, "cpg", "%s", err);
+    if (nmn_cpg_check(&a->cpg_params, err, sizeof err)) nms_field_error(L, "cpg", "%s", err);
     a->cpg = 1;
   }
   lua_pop(L, 1);
@@ -328,7 +344,9 @@ static int l_new(lua_State *L) {
   nms_sim *sim = nms_lua_checksim(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
   const nms_model *m = nms_sim_model(sim);
-  nms_scene_set_source(L, luaL_optstring(L, 3, m->source));
+  char source[256];
+  snprintf(source, sizeof source, "%s", luaL_optstring(L, 3, m->source));
+  nms_field_set_source(L, source);
   lact *u = lua_newuserdatauv(L, sizeof *u, 0);
   u->a = NULL;
   luaL_setmetatable(L, ACT_MT);
@@ -336,9 +354,7 @@ static int l_new(lua_State *L) {
   if (!a) return luaL_error(L, "out of memory");
   u->a = a;
   nms_actuation_default(a);
-  static const char *const cfg_keys[] = {"muscles", "gains", "gains_source", "reflex", "servos",
-                                         "cables", "cpg", "load_sensor", NULL};
-  nms_check_keys(L, 2, "actuation", cfg_keys);
+  nms_fields_check_keys(L, 2, "", ACTUATION_FIELDS, NULL);
   read_muscles(L, 2, a);
   lua_getfield(L, 2, "gains");
   if (lua_istable(L, -1)) {
@@ -348,20 +364,19 @@ static int l_new(lua_State *L) {
     lua_pop(L, 1);
     nmn_gains_seed_ref(&a->gains);
     nms_lua_read_gains(L, lua_gettop(L), &a->gains, where);
+    nms_field_set_source(L, source); /* the gains named their own file */
   }
   lua_pop(L, 1);
   a->reflex = nms_field_bool(L, 2, "reflex", "reflex", a->muscles);
   /* the leg-load sensor: the thigh sheets where the model has them ([SL]) */
   int sheets = m->leg_sheet[0] >= 0 && m->leg_sheet[1] >= 0;
-  const char *ls = nms_field_string(L, 2, "load_sensor", "load_sensor", sheets ? "sheet" : "grf");
-  if (!strcmp(ls, "grf")) a->load_sensor = NMS_LOAD_GRF;
-  else if (!strcmp(ls, "sheet")) a->load_sensor = NMS_LOAD_SHEET;
-  else nms_scene_error(L, "load_sensor", "must be \"grf\" or \"sheet\" (got \"%s\")", ls);
+  int ls = nms_field_enum(L, 2, "load_sensor", "load_sensor", LOAD_SENSOR_NAMES, sheets ? 1 : 0);
+  a->load_sensor = ls == 1 ? NMS_LOAD_SHEET : NMS_LOAD_GRF;
   if (a->load_sensor == NMS_LOAD_SHEET && !sheets)
-    nms_scene_error(L, "load_sensor", "\"sheet\" needs a sheet joint in each thigh (scene %s has none)",
+    nms_field_error(L, "load_sensor", "\"sheet\" needs a sheet joint in each thigh (scene %s has none)",
                     m->name);
   char err[200];
-  if (nmn_gains_check(&a->gains, m->dt, err, sizeof err)) nms_scene_error(L, "gains", "%s", err);
+  if (nmn_gains_check(&a->gains, m->dt, err, sizeof err)) nms_field_error(L, "gains", "%s", err);
   read_servos(L, 2, m, a);
   read_cables(L, 2, a);
   read_cpg(L, 2, a);

@@ -13,7 +13,10 @@
 
 #include <lauxlib.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
+
+#include "fields.h"
 
 #include "geometry.h"
 #include "spring.h"
@@ -21,7 +24,8 @@
 
 #define DEG (3.14159265358979323846 / 180.0)
 
-static const char *const joint_names[] = {"ankle", "knee", "hip", NULL};
+/* the leg joints by name: fields.h's nms_joint_kind_names */
+#define joint_names nms_joint_kind_names
 
 int nms_lua_check_muscle(lua_State *L, int idx) {
   const char *name = luaL_checkstring(L, idx);
@@ -46,88 +50,131 @@ int nms_lua_check_muscle(lua_State *L, int idx) {
 /* reads number field `name` of the table at absolute index t into *out;
  * returns 0 if absent (nil), 1 if read; errors on a non-number or NaN/Inf */
 static int opt_number(lua_State *L, int t, const char *name, double *out) {
-  int type = lua_getfield(L, t, name); /* [..., v] */
-  if (type == LUA_TNIL) {
-    lua_pop(L, 1); /* [...] */
+  if (lua_getfield(L, t, name) == LUA_TNIL) {
+    lua_pop(L, 1);
     return 0;
   }
-  if (type != LUA_TNUMBER) {
-    const char *tn = luaL_typename(L, -1);
-    return luaL_error(L, "field '%s': expected a number, got %s", name, tn);
-  }
-  double v = lua_tonumber(L, -1);
-  lua_pop(L, 1); /* [...] */
-  if (!isfinite(v)) return luaL_error(L, "field '%s': expected a finite number, got %f", name, v);
-  *out = v;
+  lua_pop(L, 1);
+  *out = nms_field_number(L, t, name, name, 0.0, -INFINITY, INFINITY, 0);
   return 1;
 }
 
 /* as opt_number, but the field is required */
 static double req_number(lua_State *L, int t, const char *name) {
-  double v = 0.0;
-  if (!opt_number(L, t, name, &v)) luaL_error(L, "field '%s': required number missing", name);
-  return v;
+  return nms_field_number(L, t, name, name, 0.0, -INFINITY, INFINITY, 1);
 }
 
-/* reads option-string field `name` (one of opts) into *out; 0 if absent */
-static int opt_option(lua_State *L, int t, const char *name, const char *const opts[], int *out) {
-  int type = lua_getfield(L, t, name); /* [..., v] */
-  if (type == LUA_TNIL) {
-    lua_pop(L, 1);
-    return 0;
-  }
-  const char *s = type == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
-  for (int i = 0; s && opts[i]; i++) {
-    if (strcmp(s, opts[i]) == 0) {
-      lua_pop(L, 1); /* [...] */
-      *out = i;
-      return 1;
-    }
-  }
-  return luaL_error(L, "field '%s': expected \"%s\" or \"%s\"", name, opts[0], opts[1]);
+/* ---- the MTU parameter table (nmm_mtu_params), read by nms.mtu and by the
+ * engine's muscles.<NAME> entries ---- */
+
+static const char *const FV_NAMES[] = {"geyer", "song", NULL};
+static const char *const PE_NAMES[] = {"scaled", "subtracted", NULL};
+static const char *const SOLVER_NAMES[] = {"bracket", "newton", NULL};
+
+#define POS(k, u, dc) \
+  {.key = #k, .type = NMS_FT_NUMBER, .offset = offsetof(nmm_mtu_params, k), .lo = 0, .hi = INFINITY, \
+   .unit = u, .doc = dc, .flags = NMS_FF_LO_OPEN | NMS_FF_NO_DEFAULT, .def_doc = "per muscle"}
+static const nms_field MTU_FIELDS[] = {
+    POS(F_max, "N", "maximum isometric force"),
+    POS(l_opt, "m", "optimal CE length"),
+    POS(v_max, "l_opt/s", "maximum shortening velocity"),
+    POS(l_slack, "m", "tendon slack length"),
+    POS(tau, "s", "excitation-contraction time constant"),
+    POS(w, "l_opt", "width of f_l"),
+    {.key = "c", .type = NMS_FT_NUMBER, .offset = offsetof(nmm_mtu_params, c), .lo = 0, .hi = 1, .unit = "",
+     .flags = NMS_FF_LO_OPEN | NMS_FF_HI_OPEN | NMS_FF_NO_DEFAULT, .def_doc = "0.05", .doc = "f_l at lambda = 1 +- w"},
+    {.key = "N", .type = NMS_FT_NUMBER, .offset = offsetof(nmm_mtu_params, N), .lo = 1, .hi = INFINITY, .unit = "F_max",
+     .flags = NMS_FF_LO_OPEN | NMS_FF_NO_DEFAULT, .def_doc = "1.5", .doc = "eccentric force enhancement"},
+    POS(K, "", "curvature of f_v"),
+    POS(eps_ref, "", "tendon strain at which F_se = F_max"),
+    POS(eps_pe, "l_opt", "PE reference strain"),
+    POS(eps_be, "l_opt", "BE reference strain"),
+    {.key = "v_clamp", .type = NMS_FT_NUMBER, .offset = offsetof(nmm_mtu_params, v_clamp), .lo = 1, .hi = INFINITY,
+     .unit = "v_max l_opt", .flags = NMS_FF_NO_DEFAULT, .def_doc = "1.5", .doc = "|v| limit of the inverse f_v"},
+    {.key = "substeps", .type = NMS_FT_INT, .offset = offsetof(nmm_mtu_params, substeps), .lo = 1, .hi = 1000,
+     .flags = NMS_FF_WHOLE | NMS_FF_NO_DEFAULT, .def_doc = "1", .doc = "implicit CE sub-steps per step"},
+    NMS_F_ENUM("fv_inverse", nmm_mtu_params, fv_inverse, 0, FV_NAMES, NULL, "the inverse force-velocity law"),
+    NMS_F_ENUM("pe_mode", nmm_mtu_params, pe_mode, 0, PE_NAMES, NULL, "how the parallel element enters"),
+    NMS_F_ENUM("solver", nmm_mtu_params, solver, 0, SOLVER_NAMES, NULL, "the backward-Euler solver of l_ce"),
+    NMS_F_END};
+#undef POS
+
+const nms_field *nms_mtu_fields(void) { return MTU_FIELDS; }
+
+void nms_lua_read_mtu_params_at(lua_State *L, int table_idx, const char *path, nmm_mtu_params *p) {
+  int t = lua_absindex(L, table_idx);
+  luaL_checktype(L, t, LUA_TTABLE);
+  for (const nms_field *f = MTU_FIELDS; f->key; f++) nms_field_read_one(L, t, path, f, p);
+  nmm_mtu_prepare(p); /* c may have changed */
 }
 
-static void check_positive(lua_State *L, const char *name, double v) {
-  if (!(v > 0.0)) luaL_error(L, "field '%s': must be > 0, got %f", name, v);
+/* the calling script's position "file:line", the source of nms.mtu's messages */
+static void source_here(lua_State *L) {
+  luaL_where(L, 1);
+  size_t n;
+  const char *w = lua_tolstring(L, -1, &n);
+  while (n > 0 && (w[n - 1] == ' ' || w[n - 1] == ':')) n--;
+  lua_pushlstring(L, w, n);
+  nms_field_set_source(L, n ? lua_tostring(L, -1) : "nms.mtu");
+  lua_pop(L, 2);
 }
 
 void nms_lua_read_mtu_params(lua_State *L, int table_idx, nmm_mtu_params *p) {
-  static const char *const fv_opts[] = {"geyer", "song", NULL};
-  static const char *const pe_opts[] = {"scaled", "subtracted", NULL};
-  static const char *const solver_opts[] = {"bracket", "newton", NULL};
-  int t = lua_absindex(L, table_idx);
-  luaL_checktype(L, t, LUA_TTABLE);
+  nms_lua_read_mtu_params_at(L, table_idx, "", p);
+}
 
-  /* positive reals */
-  struct {
-    const char *name;
-    double *field;
-  } pos[] = {
-      {"F_max", &p->F_max},   {"l_opt", &p->l_opt},  {"v_max", &p->v_max}, {"l_slack", &p->l_slack},
-      {"tau", &p->tau},       {"w", &p->w},          {"K", &p->K},         {"eps_ref", &p->eps_ref},
-      {"eps_pe", &p->eps_pe}, {"eps_be", &p->eps_be}};
-  for (size_t i = 0; i < sizeof pos / sizeof pos[0]; i++)
-    if (opt_number(L, t, pos[i].name, pos[i].field)) check_positive(L, pos[i].name, *pos[i].field);
+/* ---- the cable table: one reader for nms.mtu.cable_force and the engine's
+ * actuation.cables ---- */
 
-  /* bounded reals */
-  if (opt_number(L, t, "c", &p->c) && !(p->c > 0.0 && p->c < 1.0))
-    luaL_error(L, "field 'c': must be in (0, 1), got %f", p->c);
-  if (opt_number(L, t, "N", &p->N) && !(p->N > 1.0))
-    luaL_error(L, "field 'N': must be > 1, got %f", p->N);
-  if (opt_number(L, t, "v_clamp", &p->v_clamp) && !(p->v_clamp >= 1.0))
-    luaL_error(L, "field 'v_clamp': must be >= 1 (v_max*l_opt units), got %f", p->v_clamp);
+typedef struct cable_joint {
+  int joint;
+  double r, theta0;
+} cable_joint;
 
-  /* integer and options */
-  double sub;
-  if (opt_number(L, t, "substeps", &sub)) {
-    if (!(sub >= 1.0 && sub <= 1000.0 && sub == floor(sub)))
-      luaL_error(L, "field 'substeps': must be an integer in 1..1000, got %f", sub);
-    p->substeps = (int)sub;
+static const char *const LEG_NAMES[] = {"l", "r", NULL};
+static const nms_field CABLE_FIELDS[] = {
+    {.key = "name", .type = NMS_FT_STRING, .offset = offsetof(nms_lua_cable, name), .def_doc = "`\"cable\"`", .doc = "its name (recorded columns)"},
+    {.key = "leg", .type = NMS_FT_ENUM, .offset = offsetof(nms_lua_cable, leg), .names = LEG_NAMES, .flags = NMS_FF_NO_DEFAULT,
+     .def_doc = "required (actuation)", .doc = "whose joints the angles are"},
+    {.key = "k", .type = NMS_FT_NUMBER, .offset = offsetof(nms_lua_cable, c.k), .lo = 0, .hi = 1e9, .unit = "N/m", .flags = NMS_FF_REQUIRED, .doc = "stiffness"},
+    {.key = "joints", .type = NMS_FT_TABLE, .offset = NMS_NO_OFFSET, .flags = NMS_FF_REQUIRED, .doc = "the 1 or 2 joints it spans, `{ {joint, r, theta0_deg}, ... }` (below)"},
+    NMS_F_END};
+static const nms_field CABLE_JOINT_FIELDS[] = {
+    {.key = "joint", .type = NMS_FT_ENUM, .offset = offsetof(cable_joint, joint), .names = nms_joint_kind_names, .flags = NMS_FF_REQUIRED, .doc = "the leg joint"},
+    {.key = "r", .type = NMS_FT_NUMBER, .offset = offsetof(cable_joint, r), .lo = -1, .hi = 1, .unit = "m", .flags = NMS_FF_REQUIRED, .doc = "the signed lever arm"},
+    {.key = "theta0_deg", .type = NMS_FT_NUMBER, .offset = offsetof(cable_joint, theta0), .lo = -360, .hi = 360, .scale = DEG, .unit = "deg",
+     .flags = NMS_FF_REQUIRED, .doc = "the joint angle at which the cable is slack"},
+    NMS_F_END};
+
+const nms_field *nms_cable_fields(void) { return CABLE_FIELDS; }
+const nms_field *nms_cable_joint_fields(void) { return CABLE_JOINT_FIELDS; }
+
+void nms_lua_read_cable(lua_State *L, int idx, const char *path, nms_lua_cable *out) {
+  int t = lua_absindex(L, idx);
+  memset(out, 0, sizeof *out);
+  out->name = "cable";
+  out->leg = -1;
+  nms_fields_read(L, t, path, CABLE_FIELDS, out);
+  char f[192];
+  nms_field_path(f, sizeof f, path, "joints");
+  lua_getfield(L, t, "joints");
+  if (!lua_istable(L, -1)) nms_field_error(L, f, "must be a list of {joint=, r=, theta0_deg=}");
+  int jt = lua_gettop(L);
+  int nj = (int)lua_rawlen(L, jt);
+  if (nj < 1 || nj > 2) nms_field_error(L, f, "a cable spans 1 or 2 joints (got %d)", nj);
+  out->c.n = nj;
+  for (int j = 0; j < nj; j++) {
+    char g[224];
+    snprintf(g, sizeof g, "%s[%d]", f, j + 1);
+    lua_rawgeti(L, jt, j + 1);
+    cable_joint cj = {0, 0, 0};
+    nms_fields_read(L, -1, g, CABLE_JOINT_FIELDS, &cj);
+    out->c.joint[j] = cj.joint;
+    out->c.r[j] = cj.r;
+    out->c.theta0[j] = cj.theta0;
+    lua_pop(L, 1);
   }
-  opt_option(L, t, "fv_inverse", fv_opts, &p->fv_inverse);
-  opt_option(L, t, "pe_mode", pe_opts, &p->pe_mode);
-  opt_option(L, t, "solver", solver_opts, &p->solver);
-  nmm_mtu_prepare(p); /* c may have changed */
+  lua_pop(L, 1);
 }
 
 /* reads joint angles in degrees from the table at t; absent ones become NaN */
@@ -202,6 +249,7 @@ static int l_params(lua_State *L) {
 
 /* eval(name, {act=, lce=, lmtu=, overrides}) */
 static int l_eval(lua_State *L) {
+  source_here(L);
   nmm_muscle m = (nmm_muscle)nms_lua_check_muscle(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
   nmm_mtu_params p;
@@ -226,6 +274,7 @@ static int l_eval(lua_State *L) {
 
 /* length(name, {ankle=, knee=, hip=}) in degrees */
 static int l_length(lua_State *L) {
+  source_here(L);
   nmm_muscle m = (nmm_muscle)nms_lua_check_muscle(L, 1);
   nmm_mtu_params p;
   nmm_geometry g;
@@ -235,8 +284,8 @@ static int l_length(lua_State *L) {
   read_angles(L, 2, phi);
   for (int i = 0; i < g.n; i++)
     if (isnan(phi[g.a[i].joint]))
-      return luaL_error(L, "field '%s' (deg): required for %s", joint_names[g.a[i].joint],
-                        nmm_muscle_name(m));
+      return nms_field_error(L, joint_names[g.a[i].joint], "missing (deg): required for %s",
+                             nmm_muscle_name(m));
   lua_pushnumber(L, nmm_geometry_length(&g, p.l_opt + p.l_slack, phi)); /* [name, ang, l] */
   return 1;
 }
@@ -260,8 +309,30 @@ static int l_lever(lua_State *L) {
   return 2;
 }
 
+/* the energy model's parameters (nmm_umberger_params) */
+#define UPOS(k, u, dc) \
+  {.key = #k, .type = NMS_FT_NUMBER, .offset = offsetof(nmm_umberger_params, k), .lo = 0, .hi = INFINITY, \
+   .unit = u, .doc = dc, .flags = NMS_FF_LO_OPEN | NMS_FF_NO_DEFAULT, .def_doc = "per muscle"}
+static const nms_field UMBERGER_FIELDS[] = {
+    {.key = "pct_ft", .type = NMS_FT_NUMBER, .offset = offsetof(nmm_umberger_params, pct_ft), .lo = 0, .hi = 100, .unit = "%",
+     .flags = NMS_FF_NO_DEFAULT, .def_doc = "per muscle", .doc = "fast-twitch fibre percentage"},
+    UPOS(sigma, "Pa", "specific tension"),
+    UPOS(rho, "kg/m^3", "muscle density"),
+    UPOS(s_aerobic, "", "aerobic scale S (1.5; 1 anaerobic)"),
+    UPOS(vmax_ft, "l_opt/s", "fast-twitch maximum shortening velocity"),
+    UPOS(vmax_st_ratio, "", "v_max,ST = vmax_ft / vmax_st_ratio"),
+    {.key = "basal_floor", .type = NMS_FT_NUMBER, .offset = offsetof(nmm_umberger_params, basal_floor), .lo = 0, .hi = INFINITY,
+     .unit = "W/kg", .flags = NMS_FF_NO_DEFAULT, .def_doc = "1", .doc = "lower bound on the heat rate (0: none)"},
+    {.key = "negative_work", .type = NMS_FT_BOOL, .offset = offsetof(nmm_umberger_params, negative_work), .flags = NMS_FF_NO_DEFAULT,
+     .def_doc = "per model", .doc = "Umberger 2003 (negative CE work counted) or 2010"},
+    NMS_F_END};
+#undef UPOS
+
+const nms_field *nms_umberger_fields(void) { return UMBERGER_FIELDS; }
+
 /* energy(name, {u=, a=, lce=, vce=, Fce=, fl=, overrides}) */
 static int l_energy(lua_State *L) {
+  source_here(L);
   nmm_muscle m = (nmm_muscle)nms_lua_check_muscle(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
   nmm_mtu_params p;
@@ -271,22 +342,7 @@ static int l_energy(lua_State *L) {
   nms_lua_read_mtu_params(L, 2, &p);
 
   /* energy-model overrides */
-  if (opt_number(L, 2, "pct_ft", &up.pct_ft) && !(up.pct_ft >= 0.0 && up.pct_ft <= 100.0))
-    return luaL_error(L, "field 'pct_ft': must be in 0..100, got %f", up.pct_ft);
-  if (opt_number(L, 2, "sigma", &up.sigma)) check_positive(L, "sigma", up.sigma);
-  if (opt_number(L, 2, "rho", &up.rho)) check_positive(L, "rho", up.rho);
-  if (opt_number(L, 2, "s_aerobic", &up.s_aerobic)) check_positive(L, "s_aerobic", up.s_aerobic);
-  if (opt_number(L, 2, "vmax_ft", &up.vmax_ft)) check_positive(L, "vmax_ft", up.vmax_ft);
-  if (opt_number(L, 2, "vmax_st_ratio", &up.vmax_st_ratio))
-    check_positive(L, "vmax_st_ratio", up.vmax_st_ratio);
-  if (opt_number(L, 2, "basal_floor", &up.basal_floor) && !(up.basal_floor >= 0.0))
-    return luaL_error(L, "field 'basal_floor': must be >= 0, got %f", up.basal_floor);
-  int type = lua_getfield(L, 2, "negative_work"); /* [name, args, nw] */
-  if (type == LUA_TBOOLEAN)
-    up.negative_work = lua_toboolean(L, -1);
-  else if (type != LUA_TNIL)
-    return luaL_error(L, "field 'negative_work': expected a boolean, got %s", luaL_typename(L, -1));
-  lua_pop(L, 1); /* [name, args] */
+  for (const nms_field *f = UMBERGER_FIELDS; f->key; f++) nms_field_read_one(L, 2, "", f, &up);
 
   double u = req_number(L, 2, "u"), a = req_number(L, 2, "a");
   double lce = req_number(L, 2, "lce"), vce = req_number(L, 2, "vce");
@@ -310,39 +366,16 @@ static int l_spring_force(lua_State *L) {
 
 /* cable_force({k=, joints={{joint=, r=, theta0_deg=}, ...}}, angles) -> F, tau */
 static int l_cable_force(lua_State *L) {
-  nmm_cable c;
+  source_here(L);
+  nms_lua_cable cab;
   double theta[3], tau[3] = {0.0, 0.0, 0.0};
-  memset(&c, 0, sizeof c);
   luaL_checktype(L, 1, LUA_TTABLE);
-  c.k = req_number(L, 1, "k");
-  if (!(c.k >= 0.0)) return luaL_error(L, "field 'k': must be >= 0 (N/m), got %f", c.k);
-  if (lua_getfield(L, 1, "joints") != LUA_TTABLE) /* [cable, ang, joints] */
-    return luaL_error(L, "field 'joints': expected a table of 1 or 2 {joint=, r=, theta0_deg=}");
-  c.n = (int)luaL_len(L, -1);
-  if (c.n < 1 || c.n > 2)
-    return luaL_error(L, "field 'joints': expected 1 or 2 entries, got %d", c.n);
-  for (int j = 0; j < c.n; j++) {
-    if (lua_rawgeti(L, -1, j + 1) != LUA_TTABLE) /* [cable, ang, joints, jt] */
-      return luaL_error(L, "field 'joints[%d]': expected a table", j + 1);
-    int jt = lua_gettop(L);
-    lua_getfield(L, jt, "joint"); /* [.., jt, name] */
-    const char *jn = lua_tostring(L, -1);
-    c.joint[j] = -1;
-    for (int i = 0; jn && joint_names[i]; i++)
-      if (strcmp(jn, joint_names[i]) == 0) c.joint[j] = i;
-    if (c.joint[j] < 0)
-      return luaL_error(L, "field 'joints[%d].joint': expected \"ankle\", \"knee\" or \"hip\"",
-                        j + 1);
-    lua_pop(L, 1); /* [.., jt] */
-    c.r[j] = req_number(L, jt, "r");
-    c.theta0[j] = req_number(L, jt, "theta0_deg") * DEG;
-    lua_pop(L, 1); /* [cable, ang, joints] */
-  }
-  lua_pop(L, 1); /* [cable, ang] */
+  nms_lua_read_cable(L, 1, "cable", &cab);
+  nmm_cable c = cab.c;
   read_angles(L, 2, theta);
   for (int j = 0; j < c.n; j++)
     if (isnan(theta[c.joint[j]]))
-      return luaL_error(L, "field '%s' (deg): required by the cable", joint_names[c.joint[j]]);
+      return nms_field_error(L, nms_joint_kind_names[c.joint[j]], "missing (deg): required by the cable");
   for (int j = 0; j < 3; j++)
     if (isnan(theta[j])) theta[j] = 0.0; /* unused by this cable */
 
@@ -350,7 +383,7 @@ static int l_cable_force(lua_State *L) {
   nmm_cable_torques(&c, theta, F, tau);
   lua_pushnumber(L, F);     /* [cable, ang, F] */
   lua_createtable(L, 0, 3); /* [cable, ang, F, tau] */
-  for (int j = 0; j < 3; j++) set_num(L, joint_names[j], tau[j]);
+  for (int j = 0; j < 3; j++) set_num(L, nms_joint_kind_names[j], tau[j]);
   return 2;
 }
 

@@ -7,7 +7,9 @@
 
 #include <lua.h>
 
+#include "fields.h"
 #include "mtu.h"
+#include "spring.h"
 
 /* Pushes a new table of functions (like a luaopen_ function); returns 1.
  *   params(name)            -> {F_max, l_opt, v_max, l_slack, tau, w, c, N, K,
@@ -47,5 +49,25 @@ int nms_lua_check_muscle(lua_State *L, int idx);
  * w, K, eps_ref, eps_pe, eps_be > 0; 0 < c < 1; N > 1; v_clamp >= 1. Leaves
  * the stack as it found it. */
 void nms_lua_read_mtu_params(lua_State *L, int table_idx, nmm_mtu_params *p);
+/* the same, errors naming the fields under `path` ("muscles.SOL"): the rows of
+ * nms_mtu_fields(), read by the field reader (engine/fields.h); no key check */
+void nms_lua_read_mtu_params_at(lua_State *L, int table_idx, const char *path, nmm_mtu_params *p);
+
+/* A cable spring table {name, leg = "l"|"r", k = N/m, joints = {{joint =
+ * "ankle"|"knee"|"hip", r = m, theta0_deg = deg}, ...}}: the one reader for
+ * nms.mtu.cable_force and actuation.cables (name defaults to "cable", leg to
+ * -1 when absent; name points into the Lua table). */
+typedef struct nms_lua_cable {
+  const char *name;
+  int leg;
+  nmm_cable c;
+} nms_lua_cable;
+void nms_lua_read_cable(lua_State *L, int idx, const char *path, nms_lua_cable *out);
+
+/* the field tables (docs, nms.fields) */
+const nms_field *nms_mtu_fields(void);
+const nms_field *nms_umberger_fields(void);
+const nms_field *nms_cable_fields(void);
+const nms_field *nms_cable_joint_fields(void);
 
 #endif

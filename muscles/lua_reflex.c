@@ -5,103 +5,54 @@
 #include <math.h>
 #include <string.h>
 
+#include "fields.h"
+
 static const char *const wiring_names[] = {"paper", "simulink", NULL};
+static const int wiring_values[] = {NMN_WIRING_PAPER, NMN_WIRING_SIMULINK};
 static const char *const load_names[] = {"bodyweight", "hat", NULL};
-static const char *const option_keys[] = {"hip_wiring", "load_norm", "delay_prefill", NULL};
+static const int load_values[] = {NMN_LOAD_BODYWEIGHT, NMN_LOAD_HAT};
 
-static int known_key(const char *k) {
-  if (nmn_gain_find(k) >= 0) return 1;
-  for (int i = 0; option_keys[i]; i++)
-    if (strcmp(option_keys[i], k) == 0) return 1;
-  return 0;
-}
+/* The gains' field table: reflex.c's ROW table (Table I values and ranges)
+ * as field rows, then the three options. Table I's ranges are documented, not
+ * enforced here: scripts/nms warns outside them (strict = true errors). */
+enum { MAX_GAIN_ROWS = 64 };
+static nms_field gain_rows[MAX_GAIN_ROWS];
 
-/* pushes "G_SOL, G_TA, ..., delay_prefill" */
-static void push_valid_list(lua_State *L) {
-  luaL_Buffer b;
-  luaL_buffinit(L, &b);
-  for (int i = 0; i < nmn_gain_count; i++) {
-    if (i) luaL_addstring(&b, ", ");
-    luaL_addstring(&b, nmn_gain_table[i].name);
+const nms_field *nms_gain_fields(void) {
+  if (gain_rows[0].key) return gain_rows;
+  int n = 0;
+  for (int i = 0; i < nmn_gain_count && n < MAX_GAIN_ROWS - 4; i++, n++) {
+    const nmn_gain_info *e = &nmn_gain_table[i];
+    gain_rows[n] = (nms_field){.key = e->name, .type = NMS_FT_NUMBER, .offset = e->offset, .def = e->def,
+                               .lo = e->lo, .hi = e->hi, .unit = e->unit, .doc = e->doc, .flags = NMS_FF_DOC_RANGE};
   }
-  for (int i = 0; option_keys[i]; i++) {
-    luaL_addstring(&b, ", ");
-    luaL_addstring(&b, option_keys[i]);
-  }
-  luaL_pushresult(&b);
-}
-
-/* option string at the top of the stack -> index in names, or a Lua error */
-static int read_option(lua_State *L, const char *where, const char *key,
-                       const char *const names[]) {
-  const char *v = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
-  for (int i = 0; v && names[i]; i++)
-    if (strcmp(names[i], v) == 0) return i;
-  return luaL_error(L, "%s: %s must be '%s' or '%s' (got %s%s%s)", where, key, names[0],
-                    names[1], v ? "'" : "a ", v ? v : luaL_typename(L, -1), v ? "'" : "");
+  gain_rows[n++] = (nms_field)NMS_F_ENUM("hip_wiring", nmn_gains, hip_wiring, 1, wiring_names, wiring_values,
+                                          "the hip laws: the appendix's (paper) or the Simulink model's");
+  gain_rows[n++] = (nms_field)NMS_F_ENUM("load_norm", nmn_gains, load_norm, 1, load_names, load_values,
+                                          "leg load over body weight times k_bw, or over the HAT's weight");
+  gain_rows[n++] = (nms_field)NMS_F_BOOL("delay_prefill", nmn_gains, delay_prefill, 0,
+                                          "fill the delay lines with the initial values");
+  gain_rows[n] = (nms_field)NMS_F_END;
+  return gain_rows;
 }
 
 void nms_lua_read_gains(lua_State *L, int idx, nmn_gains *g, const char *where) {
   if (lua_isnoneornil(L, idx)) return;
   idx = lua_absindex(L, idx);
-  if (!lua_istable(L, idx))
-    luaL_error(L, "%s: reflex gains must be a table (got a %s)", where, luaL_typename(L, idx));
-
-  /* unknown keys: report the first in sorted order, so the message does not
-   * depend on the table's traversal order. The key strings stay alive while
-   * they are keys of the (unchanged) table. */
-  const char *bad = NULL;
-  int nonstring = 0;
-  lua_pushnil(L); /* [nil] */
-  while (lua_next(L, idx)) { /* [key, value] */
-    if (lua_type(L, -2) != LUA_TSTRING) {
-      nonstring = 1;
-    } else {
-      const char *k = lua_tostring(L, -2);
-      if (!known_key(k) && (!bad || strcmp(k, bad) < 0)) bad = k;
-    }
-    lua_pop(L, 1); /* [key] */
+  nms_field_set_source(L, where);
+  if (!lua_istable(L, idx)) nms_field_error(L, "gains", "must be a table (got %s)", luaL_typename(L, idx));
+  /* a gain set has no array part */
+  lua_pushnil(L);
+  while (lua_next(L, idx)) {
+    lua_pop(L, 1);
+    if (lua_type(L, -1) != LUA_TSTRING) nms_field_error(L, "gains", "keys must be gain names (strings)");
   }
-  if (nonstring) luaL_error(L, "%s: reflex gain keys must be strings", where);
-  if (bad) {
-    push_valid_list(L); /* [list] */
-    luaL_error(L, "%s: unknown reflex gain '%s' (valid: %s)", where, bad, lua_tostring(L, -1));
-  }
-
-  /* numeric gains, in table order */
-  for (int i = 0; i < nmn_gain_count; i++) {
-    const char *name = nmn_gain_table[i].name;
-    int t = lua_getfield(L, idx, name); /* [v] */
-    if (t != LUA_TNIL) {
-      int isnum = 0;
-      double v = lua_type(L, -1) == LUA_TNUMBER ? lua_tonumberx(L, -1, &isnum) : 0.0;
-      if (!isnum || !isfinite(v))
-        luaL_error(L, "%s: gain '%s' must be a finite number", where, name);
-      *nmn_gain_ptr(g, i) = v;
-    }
-    lua_pop(L, 1); /* [] */
-  }
-
-  /* options */
-  if (lua_getfield(L, idx, "hip_wiring") != LUA_TNIL) /* [v] */
-    g->hip_wiring = read_option(L, where, "hip_wiring", wiring_names) == 0
-                        ? NMN_WIRING_PAPER
-                        : NMN_WIRING_SIMULINK;
-  lua_pop(L, 1);
-  if (lua_getfield(L, idx, "load_norm") != LUA_TNIL) /* [v] */
-    g->load_norm = read_option(L, where, "load_norm", load_names) == 0 ? NMN_LOAD_BODYWEIGHT
-                                                                        : NMN_LOAD_HAT;
-  lua_pop(L, 1);
-  int t = lua_getfield(L, idx, "delay_prefill"); /* [v] */
-  if (t != LUA_TNIL) {
-    if (t != LUA_TBOOLEAN) luaL_error(L, "%s: delay_prefill must be a boolean", where);
-    g->delay_prefill = lua_toboolean(L, -1);
-  }
-  lua_pop(L, 1); /* [] */
-
+  /* unknown keys named sorted (fields.c), then every gain checked finite and
+   * stored, in table order */
+  nms_fields_read(L, idx, "gains", nms_gain_fields(), g);
   /* delays >= 0 (the capacity check needs dt: the engine repeats it) */
   char err[200];
-  if (nmn_gains_check(g, 0.0, err, sizeof err)) luaL_error(L, "%s: %s", where, err);
+  if (nmn_gains_check(g, 0.0, err, sizeof err)) nms_field_error(L, "gains", "%s", err);
 }
 
 void nms_lua_push_gains(lua_State *L, const nmn_gains *g) {

@@ -19,6 +19,7 @@
 
 #include <lua.h>
 
+#include "fields.h"
 #include "reflex.h"
 
 /* Pushes a new table of functions (like a luaopen_ function); returns 1. */
@@ -27,14 +28,17 @@ int nms_open_reflex(lua_State *L);
 /* Reads the gain table at idx over *g, which the caller has filled (with
  * nmn_gains_default or nmn_gains_seed_ref): every key present replaces
  * that field; absent keys keep *g. nil/none at idx leaves *g alone.
- * Keys: the names of nmn_gain_table (numbers), hip_wiring = "paper" |
- * "simulink", load_norm = "bodyweight" | "hat", delay_prefill = boolean.
- * Raises a Lua error prefixed with `where` (a file or context name) on a
- * non-table, a non-string key, an unknown key ("unknown reflex gain 'X'
- * (valid: ...)"; with several, the first in sorted order), a non-number or
- * non-finite value ("gain 'X' must be a finite number"), a bad option
- * string, or a negative delay. Leaves the stack as it found it. */
+ * Keys: the rows of nms_gain_fields() (nmn_gain_table's names, numbers;
+ * hip_wiring = "paper" | "simulink", load_norm = "bodyweight" | "hat",
+ * delay_prefill = boolean), read by the field reader (engine/fields.h).
+ * Raises "<where>: gains...: <problem>" (where: a file or context name) on a
+ * non-table, a non-string key, unknown keys (all named, sorted), a
+ * non-number or non-finite value, a bad option string, or a negative delay.
+ * Leaves the stack as it found it. */
 void nms_lua_read_gains(lua_State *L, int idx, nmn_gains *g, const char *where);
+
+/* The gains' field table (from nmn_gain_table; docs, nms.fields). */
+const nms_field *nms_gain_fields(void);
 
 /* Pushes *g as a Lua table in the form defaults() returns. */
 void nms_lua_push_gains(lua_State *L, const nmn_gains *g);

@@ -94,28 +94,29 @@ NMT_TEST(lua_reflex_read_errors) {
   lua_State *L = new_state();
   nmn_gains g;
   char err[1024];
-  /* unknown key: names the context, the key and the valid list; with two
-   * unknown keys always the first in sorted order */
+  /* unknown keys: the context, every unknown key in sorted order (whatever
+   * the traversal order), a near miss, and the valid list */
   CHECK(!read_chunk(L, "return {zeta = 1, G_SOL = 1, G_S0L = 2}", &g, err, sizeof err));
-  CHECK(strstr(err, "scene.lua: unknown reflex gain 'G_S0L' (valid: G_SOL, G_TA,") != NULL);
+  CHECK(strstr(err, "scene.lua: gains: unknown fields 'G_S0L', 'zeta'; did you mean 'G_SOL'? (fields: G_SOL, G_TA,") != NULL);
   CHECK(strstr(err, "load_tau, hip_wiring, load_norm, delay_prefill)") != NULL);
   CHECK(!read_chunk(L, "return {G_SOL = 'x'}", &g, err, sizeof err));
-  CHECK(strstr(err, "scene.lua: gain 'G_SOL' must be a finite number") != NULL);
+  CHECK(strstr(err, "scene.lua: gains.G_SOL: must be a number (got string)") != NULL);
   CHECK(!read_chunk(L, "return {G_VAS = 0/0}", &g, err, sizeof err));
-  CHECK(strstr(err, "gain 'G_VAS' must be a finite number") != NULL);
+  CHECK(strstr(err, "scene.lua: gains.G_VAS: must be a finite number (got nan)") != NULL);
   CHECK(!read_chunk(L, "return {k_p = math.huge}", &g, err, sizeof err));
-  CHECK(strstr(err, "gain 'k_p' must be a finite number") != NULL);
+  CHECK(strstr(err, "scene.lua: gains.k_p: must be a finite number (got inf)") != NULL);
   CHECK(!read_chunk(L, "return {G_TA = '1.1'}", &g, err, sizeof err)); /* no coercion */
+  CHECK(strstr(err, "scene.lua: gains.G_TA: must be a number (got string)") != NULL);
   CHECK(!read_chunk(L, "return {hip_wiring = 'both'}", &g, err, sizeof err));
-  CHECK(strstr(err, "hip_wiring must be 'paper' or 'simulink'") != NULL);
+  CHECK(strstr(err, "scene.lua: gains.hip_wiring: must be \"paper\" or \"simulink\" (got \"both\")") != NULL);
   CHECK(!read_chunk(L, "return {load_norm = 1}", &g, err, sizeof err));
-  CHECK(strstr(err, "load_norm must be 'bodyweight' or 'hat'") != NULL);
+  CHECK(strstr(err, "scene.lua: gains.load_norm: must be \"bodyweight\" or \"hat\" (got number)") != NULL);
   CHECK(!read_chunk(L, "return {t_l = -0.01}", &g, err, sizeof err));
-  CHECK(strstr(err, "scene.lua: gain 't_l'") != NULL);
+  CHECK(strstr(err, "scene.lua: gains: gain 't_l' = -0.01 s must be >= 0") != NULL);
   CHECK(!read_chunk(L, "return {1, 2}", &g, err, sizeof err));
-  CHECK(strstr(err, "keys must be strings") != NULL);
+  CHECK(strstr(err, "scene.lua: gains: keys must be gain names (strings)") != NULL);
   CHECK(!read_chunk(L, "return 3", &g, err, sizeof err));
-  CHECK(strstr(err, "must be a table") != NULL);
+  CHECK(strstr(err, "scene.lua: gains: must be a table (got number)") != NULL);
   CHECK(lua_gettop(L) == 0);
   lua_close(L);
 }
