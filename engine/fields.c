@@ -444,6 +444,14 @@ static void default_text(const nms_field *f, char *buf, size_t n) {
   if (f->flags & NMS_FF_REQUIRED) snprintf(buf, n, "required");
 }
 
+/* text into a markdown table cell: '|' escaped */
+static void add_cell(luaL_Buffer *b, const char *s) {
+  for (; *s; s++) {
+    if (*s == '|') luaL_addchar(b, '\\');
+    luaL_addchar(b, *s);
+  }
+}
+
 void nms_fields_markdown(luaL_Buffer *b, const nms_field *tab) {
   luaL_addstring(b, "| field | type | default | range | what |\n|---|---|---|---|---|\n");
   for (const nms_field *f = tab; f->key; f++) {
@@ -458,16 +466,17 @@ void nms_fields_markdown(luaL_Buffer *b, const nms_field *tab) {
     } else if (f->type == NMS_FT_ENUM) {
       names_text(f->names, r, sizeof r);
     }
+    const char *range = !strncmp(r, "in ", 3) ? r + 3 : r;
     luaL_addstring(b, "| `");
-    luaL_addstring(b, f->key);
+    add_cell(b, f->key);
     luaL_addstring(b, "` | ");
-    luaL_addstring(b, type_name(f));
+    add_cell(b, type_name(f));
     luaL_addstring(b, " | ");
-    luaL_addstring(b, def);
+    add_cell(b, def);
     luaL_addstring(b, " | ");
-    luaL_addstring(b, r);
+    add_cell(b, range);
     luaL_addstring(b, " | ");
-    luaL_addstring(b, f->doc ? f->doc : "");
+    add_cell(b, f->doc ? f->doc : "");
     luaL_addstring(b, " |\n");
   }
 }

@@ -58,7 +58,7 @@ static const int JOINT_ROWS_VALUES[] = {NMS_JOINTS_HINGE, NMS_JOINTS_POINT};
 
 static const nms_field SCENE_FIELDS[] = {
     {.key = "name", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .doc = "the model's name (in `summary.json` as `model`)", .def_doc = "`\"scene\"`"},
-    NMS_F_SUB("description", "free text"),
+    {.key = "description", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .doc = "free text"},
     {.key = "dt", .type = NMS_FT_NUMBER, .offset = offsetof(nms_model, dt), .def = 0.0005, .lo = 1e-6, .hi = 0.01, .unit = "s", .doc = "the fixed step"},
     {.key = "gravity", .type = NMS_FT_NUMBER, .offset = offsetof(nms_model, gravity), .def = 9.81, .lo = 0, .hi = 100, .unit = "m/s^2", .doc = "gravity, towards -y"},
     NMS_F_BOOL("planar_joints", nms_model, planar_joints, 1, "a Plane2D joint on every body"),
@@ -153,8 +153,8 @@ static const nms_field GROUND_FIELDS[] = {
 
 static const char *const LIMIT_DAMPING_NAMES[] = {"clamp", "law", "motor", NULL};
 static const nms_field LIMITS_FIELDS[] = {
-    {.key = "k", .type = NMS_FT_NUMBER, .offset = offsetof(nms_limits_def, k), .def = 0.3 * 180 / M_PI, .lo = 0, .hi = 1e7, .unit = "N m/rad", .doc = "stop stiffness (0.3 N m/deg, [MI])"},
-    {.key = "w_max", .type = NMS_FT_NUMBER, .offset = offsetof(nms_limits_def, w_max), .def = M_PI / 180, .lo = 1e-9, .hi = 1e3, .unit = "rad/s", .doc = "stop damping speed (1 deg/s)"},
+    {.key = "k", .type = NMS_FT_NUMBER, .offset = offsetof(nms_limits_def, k), .def = 0.3 * 180 / M_PI, .lo = 0, .hi = 1e7, .unit = "N m/rad", .def_doc = "0.3 N m/deg", .doc = "stop stiffness ([MI])"},
+    {.key = "w_max", .type = NMS_FT_NUMBER, .offset = offsetof(nms_limits_def, w_max), .def = M_PI / 180, .lo = 1e-9, .hi = 1e3, .unit = "rad/s", .def_doc = "1 deg/s", .doc = "stop damping speed"},
     NMS_F_BOOL("clamp", nms_limits_def, implicit_clamp, 1, "cap the damping so it cannot reverse the joint rate in a step"),
     {.key = "damping", .type = NMS_FT_ENUM, .offset = NMS_NO_OFFSET, .names = LIMIT_DAMPING_NAMES, .def_doc = "from `clamp`",
      .doc = "`\"clamp\"` (explicit, capped), `\"law\"` (explicit, bare) or `\"motor\"` (implicit, an ODE motor row); overrides `clamp`"},

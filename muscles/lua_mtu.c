@@ -90,7 +90,7 @@ static const nms_field MTU_FIELDS[] = {
     POS(eps_pe, "l_opt", "PE reference strain"),
     POS(eps_be, "l_opt", "BE reference strain"),
     {.key = "v_clamp", .type = NMS_FT_NUMBER, .offset = offsetof(nmm_mtu_params, v_clamp), .lo = 1, .hi = INFINITY,
-     .unit = "v_max l_opt", .flags = NMS_FF_NO_DEFAULT, .def_doc = "1.5", .doc = "|v| limit of the inverse f_v"},
+     .unit = "v_max l_opt", .flags = NMS_FF_NO_DEFAULT, .def_doc = "1.5", .doc = "the limit of abs(v_ce) of the inverse f_v"},
     {.key = "substeps", .type = NMS_FT_INT, .offset = offsetof(nmm_mtu_params, substeps), .lo = 1, .hi = 1000,
      .flags = NMS_FF_WHOLE | NMS_FF_NO_DEFAULT, .def_doc = "1", .doc = "implicit CE sub-steps per step"},
     NMS_F_ENUM("fv_inverse", nmm_mtu_params, fv_inverse, 0, FV_NAMES, NULL, "the inverse force-velocity law"),
