@@ -5,6 +5,7 @@
 #include "lua_actuation.h"
 #include "lua_mtu.h"
 #include "lua_reflex.h"
+#include "lua_render.h"
 #include "scene.h"
 
 const nms_field_group nms_field_groups[] = {
@@ -29,5 +30,6 @@ const nms_field_group nms_field_groups[] = {
     {"actuation.cables[i].joints[j]", nms_cable_joint_fields},
     {"actuation.cpg", nms_cpg_fields},
     {"actuation.cpg.outputs[i]", nms_cpg_output_fields},
+    {"render.opts", nms_render_opts_fields},
     {NULL, NULL},
 };

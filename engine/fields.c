@@ -16,6 +16,16 @@ void nms_field_set_source(lua_State *L, const char *source) {
   lua_setfield(L, LUA_REGISTRYINDEX, SOURCE_KEY);
 }
 
+void nms_field_set_source_here(lua_State *L, const char *fallback) {
+  luaL_where(L, 1);
+  size_t n;
+  const char *w = lua_tolstring(L, -1, &n);
+  while (n > 0 && (w[n - 1] == ' ' || w[n - 1] == ':')) n--;
+  lua_pushlstring(L, w, n);
+  nms_field_set_source(L, n ? lua_tostring(L, -1) : fallback);
+  lua_pop(L, 2);
+}
+
 int nms_field_error(lua_State *L, const char *path, const char *fmt, ...) {
   char msg[768];
   va_list ap;
@@ -461,8 +471,8 @@ void nms_fields_markdown(luaL_Buffer *b, const nms_field *tab) {
       range_text(f, r, sizeof r);
       if (f->flags & NMS_FF_DOC_RANGE) strncat(r, " (warned)", sizeof r - strlen(r) - 1);
     } else if (f->type == NMS_FT_VEC2) {
-      snprintf(r, sizeof r, "[%g, %g]%s%s each", f->lo, f->hi, f->unit && *f->unit ? " " : "",
-               f->unit ? f->unit : "");
+      range_text(f, r, sizeof r);
+      strncat(r, " each", sizeof r - strlen(r) - 1);
     } else if (f->type == NMS_FT_ENUM) {
       names_text(f->names, r, sizeof r);
     }

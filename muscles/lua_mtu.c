@@ -108,16 +108,8 @@ void nms_lua_read_mtu_params_at(lua_State *L, int table_idx, const char *path, n
   nmm_mtu_prepare(p); /* c may have changed */
 }
 
-/* the calling script's position "file:line", the source of nms.mtu's messages */
-static void source_here(lua_State *L) {
-  luaL_where(L, 1);
-  size_t n;
-  const char *w = lua_tolstring(L, -1, &n);
-  while (n > 0 && (w[n - 1] == ' ' || w[n - 1] == ':')) n--;
-  lua_pushlstring(L, w, n);
-  nms_field_set_source(L, n ? lua_tostring(L, -1) : "nms.mtu");
-  lua_pop(L, 2);
-}
+/* nms.mtu's messages name the calling script's line */
+static void source_here(lua_State *L) { nms_field_set_source_here(L, "nms.mtu"); }
 
 void nms_lua_read_mtu_params(lua_State *L, int table_idx, nmm_mtu_params *p) {
   nms_lua_read_mtu_params_at(L, table_idx, "", p);

@@ -19,9 +19,11 @@
 
 #include <lauxlib.h>
 #include <limits.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "fields.h"
 #include "render.h"
 
 #include "lua_host.h" /* nms_lua_checksim */
@@ -295,37 +297,43 @@ typedef struct opts {
   int muscles, grf, legend;
 } opts;
 
+/* the options' field table (engine/fields.h): every key checked, the
+ * unknown ones named sorted; errors "opts: opts.width: must be ..." */
+static const nms_field OPTS_FIELDS[] = {
+    {.key = "width", .type = NMS_FT_INT, .offset = offsetof(opts, w), .lo = 1, .hi = 8192, .unit = "px",
+     .flags = NMS_FF_NO_DEFAULT, .def_doc = "640 (filmstrip side: 160 per figure)", .doc = "image width"},
+    {.key = "height", .type = NMS_FT_INT, .offset = offsetof(opts, h), .lo = 1, .hi = 8192, .unit = "px",
+     .flags = NMS_FF_NO_DEFAULT, .def_doc = "480 (filmstrip side: 400)", .doc = "image height"},
+    NMS_F_BOOL("follow", opts, follow, 1, "the camera follows the figure"),
+    {.key = "center", .type = NMS_FT_VEC2, .offset = offsetof(opts, center), .lo = -INFINITY, .hi = INFINITY, .unit = "m",
+     .doc = "a fixed camera centre"},
+    {.key = "scale", .type = NMS_FT_NUMBER, .offset = offsetof(opts, scale), .def = 0, .lo = -INFINITY, .hi = INFINITY, .unit = "m",
+     .doc = "metres per image height (<= 0: the figure's camera)"},
+    NMS_F_STR("title", opts, title, "a title over the image"),
+    NMS_F_STR("font", opts, font, "a TrueType font file for the text"),
+    {.key = "mode", .type = NMS_FT_STRING, .offset = offsetof(opts, mode), .def_doc = "`\"overlay\"`",
+     .doc = "filmstrip: `\"overlay\"` (figures over each other, shifted by spread) or `\"side\"` (side by side)"},
+    NMS_F_NUM("spread", opts, spread, 0, -INFINITY, INFINITY, "m", "filmstrip overlay: shift of figure i by i spread"),
+    NMS_F_INT("muscles", opts, muscles, 0, -INFINITY, INFINITY, "", "draw the muscles (non-zero)"),
+    NMS_F_INT("grf", opts, grf, 0, -INFINITY, INFINITY, "", "draw the ground reaction forces (non-zero)"),
+    NMS_F_BOOL("legend", opts, legend, 0, "a legend of the colours"),
+    NMS_F_END};
+
+const nms_field *nms_render_opts_fields(void) { return OPTS_FIELDS; }
+
 static void read_opts(lua_State *L, int idx, opts *o, int w, int h) {
   memset(o, 0, sizeof *o);
-  o->w = w, o->h = h, o->follow = 1, o->mode = "overlay";
+  nms_fields_default(OPTS_FIELDS, o);
+  o->w = w, o->h = h, o->mode = "overlay";
   if (lua_isnoneornil(L, idx)) return;
   luaL_checktype(L, idx, LUA_TTABLE);
   int t = lua_absindex(L, idx);
-  o->w = opt_int(L, t, "width", w, "opts");
-  o->h = opt_int(L, t, "height", h, "opts");
-  if (o->w < 1 || o->w > 8192) luaL_error(L, "opts.width: %d outside 1..8192", o->w);
-  if (o->h < 1 || o->h > 8192) luaL_error(L, "opts.height: %d outside 1..8192", o->h);
-  if (lua_getfield(L, t, "follow") != LUA_TNIL) o->follow = lua_toboolean(L, -1);
+  nms_field_set_source_here(L, "render");
+  nms_fields_read(L, t, "opts", OPTS_FIELDS, o);
+  lua_getfield(L, t, "center");
+  o->has_center = !lua_isnil(L, -1);
   lua_pop(L, 1);
-  if (lua_getfield(L, t, "center") != LUA_TNIL) {
-    pop_point(L, o->center, "opts", "center", 0);
-    o->has_center = 1;
-  } else {
-    lua_pop(L, 1);
-  }
-  o->scale = opt_num(L, t, "scale", 0.0, "opts");
   o->has_scale = o->scale > 0;
-  if (lua_getfield(L, t, "title") == LUA_TSTRING) o->title = lua_tostring(L, -1);
-  lua_pop(L, 1); /* the string stays alive in opts table */
-  if (lua_getfield(L, t, "font") == LUA_TSTRING) o->font = lua_tostring(L, -1);
-  lua_pop(L, 1);
-  if (lua_getfield(L, t, "mode") == LUA_TSTRING) o->mode = lua_tostring(L, -1);
-  lua_pop(L, 1);
-  o->spread = opt_num(L, t, "spread", 0.0, "opts");
-  o->muscles = opt_int(L, t, "muscles", 0, "opts");
-  o->grf = opt_int(L, t, "grf", 0, "opts");
-  if (lua_getfield(L, t, "legend") != LUA_TNIL) o->legend = lua_toboolean(L, -1);
-  lua_pop(L, 1);
 }
 
 /* the view of one figure through the options' camera */

@@ -1,31 +1,41 @@
--- docs/SCENES.md's field tables are the reader's field tables: every block
--- "<!-- fields: GROUP -->" ... "<!-- /fields -->" must equal
--- nms.fields.markdown(GROUP), and every group has a block, so the docs cannot
--- drift from the code. -D update=1 rewrites the blocks from the tables.
+-- The field lists of docs/SCENES.md (and the render options of docs/API.md)
+-- are the reader's field tables: every block "<!-- fields: GROUP -->" ...
+-- "<!-- /fields -->" must equal nms.fields.markdown(GROUP), and every group
+-- has one block, so the docs cannot drift from the code. -D update=1 rewrites
+-- the blocks from the tables.
 local T = require("nms.test")
 
-local path = nms.home .. "/docs/SCENES.md"
+local seen, blocks = {}, 0
+local update = tostring(nms.param("update", 0)) == "1"
+for _, doc in ipairs({ "docs/SCENES.md", "docs/API.md" }) do
+local path = nms.home .. "/" .. doc
 local f = assert(io.open(path))
 local text = f:read("a")
 f:close()
 
-local seen, blocks = {}, 0
 local new = text:gsub("(<!%-%- fields: (%S+) %-%->\n)(.-)(<!%-%- /fields %-%->)", function(open, name, body, close)
   blocks = blocks + 1
-  T.check("docs/SCENES.md: group " .. name .. " appears once", not seen[name], name)
+  T.check(doc .. ": group " .. name .. " appears once in the docs", not seen[name], name)
   seen[name] = true
   local ok, want = pcall(nms.fields.markdown, name)
-  T.check("docs/SCENES.md: " .. name .. " is a field group", ok, tostring(want))
+  T.check(doc .. ": " .. name .. " is a field group", ok, tostring(want))
   if not ok then return open .. body .. close end
-  T.check("docs/SCENES.md: the " .. name .. " table equals its field table", body == want,
+  T.check(doc .. ": the " .. name .. " table equals its field table", body == want,
     "run: build/nms run tests/lua/test_fields_doc.lua -D update=1\n--- docs\n" .. body .. "--- table\n" .. want)
   return open .. want .. close
 end)
+if update and new ~= text then
+  local w = assert(io.open(path, "w"))
+  w:write(new)
+  w:close()
+  print("rewrote " .. path)
+end
+end
 
 local groups = nms.fields.groups()
 T.check("the reader has the scene, actuation and gain groups (>= 20)", #groups >= 20, tostring(#groups))
 for _, g in ipairs(groups) do
-  T.check("docs/SCENES.md lists group " .. g, seen[g] == true)
+  T.check("the docs list group " .. g, seen[g] == true)
 end
 T.check("as many blocks as groups", blocks == #groups, blocks .. " blocks, " .. #groups .. " groups")
 
@@ -42,10 +52,4 @@ T.check("a value past the row's hi is refused with the row's range",
 ok = pcall(nms.load, "drop", { ground = { damping = rows.damping.hi } })
 T.check("the row's hi itself is accepted", ok)
 
-if tostring(nms.param("update", 0)) == "1" and new ~= text then
-  local w = assert(io.open(path, "w"))
-  w:write(new)
-  w:close()
-  print("rewrote " .. path)
-end
 T.finish()
