@@ -22,7 +22,7 @@ void nms_field_set_source_here(lua_State *L, const char *fallback) {
   const char *w = lua_tolstring(L, -1, &n);
   while (n > 0 && (w[n - 1] == ' ' || w[n - 1] == ':')) n--;
   lua_pushlstring(L, w, n);
-  nms_field_set_source(L, n ? lua_tostring(L, -1) : fallback);
+  nms_field_set_source(L, n ? lua_tostring(L, -1) : fallback ? fallback : "");
   lua_pop(L, 2);
 }
 
@@ -34,8 +34,10 @@ int nms_field_error(lua_State *L, const char *path, const char *fmt, ...) {
   va_end(ap);
   lua_getfield(L, LUA_REGISTRYINDEX, SOURCE_KEY);
   const char *src = lua_isstring(L, -1) ? lua_tostring(L, -1) : "scene";
-  /* no position prefix: the Lua library re-raises at the user's line */
-  if (path && *path) lua_pushfstring(L, "%s: %s: %s", src, path, msg);
+  /* no position prefix: the Lua library re-raises at the user's line; an
+   * empty source (a call with no script line) is left out */
+  if (!*src) lua_pushfstring(L, "%s: %s", path && *path ? path : "?", msg);
+  else if (path && *path) lua_pushfstring(L, "%s: %s: %s", src, path, msg);
   else lua_pushfstring(L, "%s: %s", src, msg);
   return lua_error(L);
 }

@@ -81,7 +81,8 @@ extern const nms_field_group nms_field_groups[];
 /* the file named in messages, until the next call (kept in the registry) */
 void nms_field_set_source(lua_State *L, const char *source);
 /* the source is the calling script's position "file:line" (luaL_where(L, 1)),
- * or `fallback` when it has none: for functions called with an options table */
+ * or `fallback` when it has none (NULL: no source, the message starts at the
+ * path): for functions called with an options table */
 void nms_field_set_source_here(lua_State *L, const char *fallback);
 /* raises "<source>: <path>: <message>" */
 int nms_field_error(lua_State *L, const char *path, const char *fmt, ...)

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "fields.h"
 #include "lua_host.h"
 #include "sim.h"
 
@@ -15,77 +16,39 @@ static int joint_index(lua_State *L, const nms_model *m, const char *name, const
   return luaL_error(L, "%sunknown joint '%s' (joints: %s)", what, name, nms_lua_names(L, m, 1));
 }
 
-/* every key of table t must be one of keys (names the bad one and the good ones) */
+/* The option tables are read by the field reader (fields.h): unknown keys
+ * named sorted, one error format, at the calling script's line. */
+
+/* every key of table t must be one of keys (names the bad ones, sorted, and the good ones) */
 static void check_keys(lua_State *L, int t, const char *what, const char *const keys[]) {
-  lua_pushnil(L);
-  while (lua_next(L, t)) {
-    lua_pop(L, 1);
-    int ok = 0;
-    if (lua_type(L, -1) == LUA_TSTRING)
-      for (int i = 0; keys[i] && !ok; i++) ok = !strcmp(keys[i], lua_tostring(L, -1));
-    if (!ok) {
-      luaL_Buffer b;
-      const char *k = luaL_tolstring(L, -1, NULL);
-      luaL_buffinit(L, &b);
-      for (int i = 0; keys[i]; i++) {
-        if (i) luaL_addstring(&b, ", ");
-        luaL_addstring(&b, keys[i]);
-      }
-      luaL_pushresult(&b);
-      luaL_error(L, "%s: unknown field '%s' (fields: %s)", what, k, lua_tostring(L, -1));
-    }
-  }
+  nms_field_set_source_here(L, NULL);
+  nms_check_keys(L, t, what, keys);
 }
 
 static double opt_field(lua_State *L, int t, const char *k, double def, const char *what) {
-  lua_getfield(L, t, k);
-  double v = def;
-  if (!lua_isnil(L, -1)) {
-    if (!lua_isnumber(L, -1)) luaL_error(L, "%s.%s: must be a number", what, k);
-    v = lua_tonumber(L, -1);
-    if (!isfinite(v)) luaL_error(L, "%s.%s: must be finite", what, k);
-  }
-  lua_pop(L, 1);
-  return v;
+  char p[96];
+  nms_field_set_source_here(L, NULL);
+  return nms_field_number(L, t, k, nms_field_path(p, sizeof p, what, k), def, -INFINITY, INFINITY, 0);
 }
 
 /* a {x, y} pair at field k of table t; returns 0 when absent */
 static int opt_pair(lua_State *L, int t, const char *k, double out[2], const char *what) {
+  static const nms_field pair = {.key = "", .type = NMS_FT_VEC2, .offset = 0, .lo = -INFINITY, .hi = INFINITY};
   if (lua_getfield(L, t, k) == LUA_TNIL) {
     lua_pop(L, 1);
     return 0;
   }
-  if (!lua_istable(L, -1)) luaL_error(L, "%s.%s: must be a pair {x, y}", what, k);
-  for (int i = 0; i < 2; i++) {
-    lua_rawgeti(L, -1, i + 1);
-    if (!lua_isnumber(L, -1) || !isfinite(lua_tonumber(L, -1)))
-      luaL_error(L, "%s.%s[%d]: must be a finite number", what, k, i + 1);
-    out[i] = lua_tonumber(L, -1);
-    lua_pop(L, 1);
-  }
+  char p[96];
+  nms_field_set_source_here(L, NULL);
+  nms_field_read_value(L, -1, nms_field_path(p, sizeof p, what, k), &pair, out);
   lua_pop(L, 1);
   return 1;
 }
 
 static int option(lua_State *L, int t, const char *k, const char *const names[], int def, const char *what) {
-  if (lua_getfield(L, t, k) == LUA_TNIL) {
-    lua_pop(L, 1);
-    return def;
-  }
-  const char *v = lua_tostring(L, -1);
-  for (int i = 0; v && names[i]; i++)
-    if (!strcmp(v, names[i])) {
-      lua_pop(L, 1);
-      return i;
-    }
-  luaL_Buffer b;
-  luaL_buffinit(L, &b);
-  for (int i = 0; names[i]; i++) {
-    if (i) luaL_addstring(&b, ", ");
-    luaL_addstring(&b, names[i]);
-  }
-  luaL_pushresult(&b);
-  return luaL_error(L, "%s.%s: must be one of %s (got %s)", what, k, lua_tostring(L, -1), v ? v : "?");
+  char p[96];
+  nms_field_set_source_here(L, NULL);
+  return nms_field_enum(L, t, k, nms_field_path(p, sizeof p, what, k), names, def);
 }
 
 /* sim:push{segment, point = "name" | {x, y}, force = {fx, fy}, torque, frame

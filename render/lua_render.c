@@ -328,7 +328,7 @@ static void read_opts(lua_State *L, int idx, opts *o, int w, int h) {
   if (lua_isnoneornil(L, idx)) return;
   luaL_checktype(L, idx, LUA_TTABLE);
   int t = lua_absindex(L, idx);
-  nms_field_set_source_here(L, "render");
+  nms_field_set_source_here(L, NULL);
   nms_fields_read(L, t, "opts", OPTS_FIELDS, o);
   lua_getfield(L, t, "center");
   o->has_center = !lua_isnil(L, -1);
