@@ -67,7 +67,7 @@ int nms_field_name_index(const char *const *names, const char *s) {
 static void range_text(const nms_field *f, char *buf, size_t n) {
   const char *unit = f->unit && *f->unit ? f->unit : NULL;
   int lo_inf = isinf(f->lo) && f->lo < 0, hi_inf = isinf(f->hi) && f->hi > 0;
-  if (lo_inf && hi_inf) snprintf(buf, n, "finite%s%s", unit ? ", " : "", unit ? unit : "");
+  if (lo_inf && hi_inf) snprintf(buf, n, "%s", unit ? unit : ""); /* any finite value */
   else if (hi_inf)
     snprintf(buf, n, "%s %g%s%s", f->flags & NMS_FF_LO_OPEN ? ">" : ">=", f->lo, unit ? " " : "",
              unit ? unit : "");
@@ -109,6 +109,7 @@ static double check_number(lua_State *L, const nms_field *f, const char *p) {
   if (!(f->flags & NMS_FF_DOC_RANGE)) {
     r[0] = ' ';
     range_text(f, r + 1, sizeof r - 1);
+    if (!r[1]) r[0] = 0;
   }
   const char *what = f->type == NMS_FT_INT ? "an integer" : "a number";
   if (lua_type(L, -1) != LUA_TNUMBER)
@@ -130,7 +131,9 @@ void nms_field_read_one(lua_State *L, int tidx, const char *path, const nms_fiel
     if (f->flags & NMS_FF_REQUIRED) {
       char r[96] = "";
       if (f->type == NMS_FT_NUMBER || f->type == NMS_FT_INT) range_text(f, r, sizeof r);
-      nms_field_error(L, p, "missing%s%s%s", *r ? " (a number " : "", r, *r ? ")" : "");
+      if (f->type == NMS_FT_NUMBER || f->type == NMS_FT_INT)
+        nms_field_error(L, p, "missing (%s%s%s)", f->type == NMS_FT_INT ? "an integer" : "a number", *r ? " " : "", r);
+      nms_field_error(L, p, "missing");
     }
     return;
   }
@@ -340,6 +343,15 @@ void nms_fields_check_keys2(lua_State *L, int t, const char *path, const nms_fie
   check_keys(L, t, path, tab, tab2, NULL);
 }
 
+void nms_fields_no_array(lua_State *L, int t, const char *path, const char *what) {
+  t = absidx(L, t);
+  lua_pushnil(L);
+  while (lua_next(L, t)) {
+    lua_pop(L, 1);
+    if (lua_type(L, -1) != LUA_TSTRING) nms_field_error(L, path, "keys must be %s (strings)", what);
+  }
+}
+
 void nms_check_keys(lua_State *L, int t, const char *path, const char *const allowed[]) {
   check_keys(L, t, path, NULL, NULL, allowed);
 }
@@ -367,7 +379,7 @@ double nms_field_number(lua_State *L, int tidx, const char *key, const char *pat
     if (required) {
       char r[96];
       range_text(&f, r, sizeof r);
-      nms_field_error(L, path, "missing (a number %s)", r);
+      nms_field_error(L, path, "missing (a number%s%s)", *r ? " " : "", r);
     }
     return def;
   }

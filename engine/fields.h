@@ -128,6 +128,8 @@ const char *nms_field_string(lua_State *L, int tidx, const char *key, const char
 /* an enum by name: the index of the value in names, def when absent */
 int nms_field_enum(lua_State *L, int tidx, const char *key, const char *path,
                    const char *const *names, int def);
+/* every key of table t must be a string ("keys must be <what> (strings)") */
+void nms_fields_no_array(lua_State *L, int t, const char *path, const char *what);
 /* every string key of table t must be in `allowed` (NULL-terminated): the unknown
  * ones named, sorted */
 void nms_check_keys(lua_State *L, int t, const char *path, const char *const allowed[]);

@@ -203,6 +203,7 @@ static void read_muscles(lua_State *L, int cfg, nms_actuation *a) {
     const char *names[NMM_MUSCLE_COUNT + 1];
     for (int i = 0; i < NMM_MUSCLE_COUNT; i++) names[i] = nmm_muscle_name((nmm_muscle)i);
     names[NMM_MUSCLE_COUNT] = NULL;
+    nms_fields_no_array(L, t, "muscles", "muscle names");
     nms_check_keys(L, t, "muscles", names); /* unknown muscles named, sorted */
     /* in sorted name order, so the predicate registered first (and the first
      * error) does not depend on pairs() */

@@ -476,6 +476,7 @@ static void read_initial(lua_State *L, int sidx, nms_model *m) {
   const char *names[NMS_MAX_JOINTS + 1];
   for (int j = 0; j < m->njoint; j++) names[j] = m->joint[j].name;
   names[m->njoint] = NULL;
+  nms_fields_no_array(L, jt, "initial.joints_deg", "joint names");
   nms_check_keys(L, jt, "initial.joints_deg", names);
   for (int j = 0; j < m->njoint; j++) {
     char f[96];

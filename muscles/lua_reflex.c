@@ -41,12 +41,7 @@ void nms_lua_read_gains(lua_State *L, int idx, nmn_gains *g, const char *where) 
   idx = lua_absindex(L, idx);
   nms_field_set_source(L, where);
   if (!lua_istable(L, idx)) nms_field_error(L, "gains", "must be a table (got %s)", luaL_typename(L, idx));
-  /* a gain set has no array part */
-  lua_pushnil(L);
-  while (lua_next(L, idx)) {
-    lua_pop(L, 1);
-    if (lua_type(L, -1) != LUA_TSTRING) nms_field_error(L, "gains", "keys must be gain names (strings)");
-  }
+  nms_fields_no_array(L, idx, "gains", "gain names"); /* a gain set has no array part */
   /* unknown keys named sorted (fields.c), then every gain checked finite and
    * stored, in table order */
   nms_fields_read(L, idx, "gains", nms_gain_fields(), g);
