@@ -7,13 +7,14 @@
 #include <string.h>
 
 #include "fields.h"
+#include "scene.h"
 #include "lua_host.h"
 #include "sim.h"
 
+/* a joint by name: the scene's one resolver (scene.h), at the script's line */
 static int joint_index(lua_State *L, const nms_model *m, const char *name, const char *what) {
-  int j = nms_model_find_joint(m, name);
-  if (j >= 0) return j;
-  return luaL_error(L, "%sunknown joint '%s' (joints: %s)", what, name, nms_lua_names(L, m, 1));
+  nms_field_set_source_here(L, NULL);
+  return nms_scene_joint_index(L, m, name, what);
 }
 
 /* The option tables are read by the field reader (fields.h): unknown keys
@@ -185,7 +186,7 @@ static int l_set_velocity(lua_State *L) {
 /* sim:set_joint_rate(joint, rad_per_s) */
 static int l_set_joint_rate(lua_State *L) {
   nms_sim *s = nms_lua_checksim(L, 1);
-  int j = joint_index(L, nms_sim_model(s), luaL_checkstring(L, 2), "sim:set_joint_rate: ");
+  int j = joint_index(L, nms_sim_model(s), luaL_checkstring(L, 2), "sim:set_joint_rate");
   double r = luaL_checknumber(L, 3);
   if (!isfinite(r)) return luaL_argerror(L, 3, "rate must be finite (rad/s)");
   nms_sim_set_joint_rate(s, j, r);
