@@ -210,7 +210,7 @@ void nms_fields_default(const nms_field *tab, void *base) {
       case NMS_FT_INT:
       case NMS_FT_BOOL: *(int *)member(base, f) = (int)f->def; break;
       case NMS_FT_ENUM: *(int *)member(base, f) = f->values ? f->values[(int)f->def] : (int)f->def; break;
-      case NMS_FT_STRING: *(const char **)member(base, f) = f->def_doc; break;
+      case NMS_FT_STRING: *(const char **)member(base, f) = NULL; break; /* absent; def_doc is text */
       default: break;
     }
   }

@@ -26,12 +26,12 @@ static int push_table(lua_State *L, int tidx, const char *key, const char *path,
     lua_pop(L, 1);
     return 0;
   }
-  nms_scene_error(L, path, "must be a table (got %s)", luaL_typename(L, -1));
+  nms_field_error(L, path, "must be a table (got %s)", luaL_typename(L, -1));
   return 0;
 }
 
 static void copy_name(lua_State *L, char *dst, const char *src, const char *path) {
-  if (strlen(src) >= NMS_NAME) nms_scene_error(L, path, "name '%s' is longer than %d", src, NMS_NAME - 1);
+  if (strlen(src) >= NMS_NAME) nms_field_error(L, path, "name '%s' is longer than %d", src, NMS_NAME - 1);
   snprintf(dst, NMS_NAME, "%s", src);
 }
 
@@ -224,8 +224,8 @@ static void read_points(lua_State *L, int tidx, const char *path, nms_segment_de
   int n = 0;
   lua_pushnil(L);
   while (lua_next(L, t)) {
-    if (lua_type(L, -2) != LUA_TSTRING) nms_scene_error(L, p, "keys must be point names");
-    if (n >= NMS_MAX_POINTS) nms_scene_error(L, p, "at most %d points", NMS_MAX_POINTS);
+    if (lua_type(L, -2) != LUA_TSTRING) nms_field_error(L, p, "keys must be point names");
+    if (n >= NMS_MAX_POINTS) nms_field_error(L, p, "at most %d points", NMS_MAX_POINTS);
     names[n++] = lua_tostring(L, -2);
     lua_pop(L, 1);
   }
@@ -249,7 +249,7 @@ static void read_segments(lua_State *L, int sidx, nms_model *m) {
   int t = lua_gettop(L);
   int n = (int)lua_rawlen(L, t);
   if (n < 1 || n > NMS_MAX_SEGMENTS)
-    nms_scene_error(L, "segments", "needs 1 to %d segments (got %d)", NMS_MAX_SEGMENTS, n);
+    nms_field_error(L, "segments", "needs 1 to %d segments (got %d)", NMS_MAX_SEGMENTS, n);
   m->nseg = n;
   for (int i = 0; i < n; i++) {
     char p[64], f[96];
@@ -261,7 +261,7 @@ static void read_segments(lua_State *L, int sidx, nms_model *m) {
     const char *name = nms_field_string(L, -1, "name", nms_field_path(f, sizeof f, p, "name"), NULL);
     copy_name(L, sd->name, name, f);
     for (int k = 0; k < i; k++)
-      if (!strcmp(m->seg[k].name, sd->name)) nms_scene_error(L, f, "duplicate segment '%s'", name);
+      if (!strcmp(m->seg[k].name, sd->name)) nms_field_error(L, f, "duplicate segment '%s'", name);
     read_points(L, lua_gettop(L), p, sd);
     lua_pop(L, 1);
   }
@@ -285,21 +285,21 @@ static const char *name_list(const nms_model *m, int kind, int seg, char *buf, s
 
 static int seg_ref(lua_State *L, const nms_model *m, int tidx, const char *key, const char *path) {
   const char *name = nms_field_string(L, tidx, key, path, NULL);
-  if (!name) nms_scene_error(L, path, "missing (a segment name)");
+  if (!name) nms_field_error(L, path, "missing (a segment name)");
   int s = nms_model_find_segment(m, name);
   char names[512];
-  if (s < 0) nms_scene_error(L, path, "unknown segment '%s' (segments: %s)", name, name_list(m, 0, 0, names, sizeof names));
+  if (s < 0) nms_field_error(L, path, "unknown segment '%s' (segments: %s)", name, name_list(m, 0, 0, names, sizeof names));
   return s;
 }
 
 static int point_ref(lua_State *L, const nms_model *m, int seg, int tidx, const char *key,
                      const char *path) {
   const char *name = nms_field_string(L, tidx, key, path, NULL);
-  if (!name) nms_scene_error(L, path, "missing (a point name of segment '%s')", m->seg[seg].name);
+  if (!name) nms_field_error(L, path, "missing (a point name of segment '%s')", m->seg[seg].name);
   int p = nms_model_find_point(m, seg, name);
   char names[512];
   if (p < 0)
-    nms_scene_error(L, path, "segment '%s' has no point '%s' (points: %s)", m->seg[seg].name, name,
+    nms_field_error(L, path, "segment '%s' has no point '%s' (points: %s)", m->seg[seg].name, name,
                     name_list(m, 1, seg, names, sizeof names));
   return p;
 }
@@ -307,13 +307,13 @@ static int point_ref(lua_State *L, const nms_model *m, int seg, int tidx, const 
 int nms_scene_joint_index(lua_State *L, const nms_model *m, const char *name, const char *path) {
   int j = nms_model_find_joint(m, name);
   char names[512];
-  if (j < 0) nms_scene_error(L, path, "unknown joint '%s' (joints: %s)", name, name_list(m, 2, 0, names, sizeof names));
+  if (j < 0) nms_field_error(L, path, "unknown joint '%s' (joints: %s)", name, name_list(m, 2, 0, names, sizeof names));
   return j;
 }
 
 int nms_scene_joint_ref(lua_State *L, const nms_model *m, int tidx, const char *key, const char *path) {
   const char *name = nms_field_string(L, tidx, key, path, NULL);
-  if (!name) nms_scene_error(L, path, "missing (a joint name)");
+  if (!name) nms_field_error(L, path, "missing (a joint name)");
   return nms_scene_joint_index(L, m, name, path);
 }
 
@@ -327,15 +327,15 @@ static void read_deg_pair(lua_State *L, int tidx, const char *key, const char *p
     if (lua_isnumber(L, -1)) {
       double v = lua_tonumber(L, -1);
       if (!isfinite(v) || v < -720 || v > 720)
-        nms_scene_error(L, path, "%s must be a finite number in [-720, 720] deg (got %g)", k ? "hi" : "lo", v);
+        nms_field_error(L, path, "%s must be a finite number in [-720, 720] deg (got %g)", k ? "hi" : "lo", v);
       if (k) *hi = v * DEG;
       else *lo = v * DEG;
     } else if (!lua_isnil(L, -1) && !(lua_isboolean(L, -1) && !lua_toboolean(L, -1))) {
-      nms_scene_error(L, path, "must be {lo_deg, hi_deg} (use false for none)");
+      nms_field_error(L, path, "must be {lo_deg, hi_deg} (use false for none)");
     }
     lua_pop(L, 1);
   }
-  if (!isnan(*lo) && !isnan(*hi) && *lo >= *hi) nms_scene_error(L, path, "lo must be below hi");
+  if (!isnan(*lo) && !isnan(*hi) && *lo >= *hi) nms_field_error(L, path, "lo must be below hi");
   lua_pop(L, 1);
 }
 
@@ -346,10 +346,10 @@ static void read_sheet(lua_State *L, int ti, const char *p, nms_joint_def *jd) {
   snprintf(f, sizeof f, "%s.sheet", p);
   int has = push_table(L, ti, "sheet", f, jd->type == NMS_JOINT_SHEET);
   if (!has) return;
-  if (jd->type != NMS_JOINT_SHEET) nms_scene_error(L, f, "only a joint of type \"sheet\" has one");
+  if (jd->type != NMS_JOINT_SHEET) nms_field_error(L, f, "only a joint of type \"sheet\" has one");
   if (jd->kind >= 0 || !isnan(jd->lim_lo) || !isnan(jd->lim_hi) || !isnan(jd->range_lo) ||
       !isnan(jd->range_hi))
-    nms_scene_error(L, p, "a sheet has no kind, limits_deg or range_deg");
+    nms_field_error(L, p, "a sheet has no kind, limits_deg or range_deg");
   nms_fields_read(L, -1, f, SHEET_FIELDS, jd);
   lua_pop(L, 1);
 }
@@ -359,7 +359,7 @@ static void read_joints(lua_State *L, int sidx, nms_model *m) {
   int t = lua_gettop(L);
   int n = (int)lua_rawlen(L, t);
   if (n > NMS_MAX_JOINTS || n != m->nseg - 1)
-    nms_scene_error(L, "joints", "a tree of %d segments needs %d joints (got %d)", m->nseg,
+    nms_field_error(L, "joints", "a tree of %d segments needs %d joints (got %d)", m->nseg,
                     m->nseg - 1, n);
   m->njoint = n;
   for (int j = 0; j < n; j++) {
@@ -376,7 +376,7 @@ static void read_joints(lua_State *L, int sidx, nms_model *m) {
     jd->pa = point_ref(L, m, jd->a, ti, "pa", nms_field_path(f, sizeof f, p, "pa"));
     jd->b = seg_ref(L, m, ti, "b", nms_field_path(f, sizeof f, p, "b"));
     jd->pb = point_ref(L, m, jd->b, ti, "pb", nms_field_path(f, sizeof f, p, "pb"));
-    if (jd->a == jd->b) nms_scene_error(L, p, "a and b are the same segment");
+    if (jd->a == jd->b) nms_field_error(L, p, "a and b are the same segment");
     read_deg_pair(L, ti, "limits_deg", nms_field_path(f, sizeof f, p, "limits_deg"), &jd->lim_lo, &jd->lim_hi);
     read_deg_pair(L, ti, "range_deg", nms_field_path(f, sizeof f, p, "range_deg"), &jd->range_lo, &jd->range_hi);
     read_sheet(L, ti, p, jd);
@@ -389,7 +389,7 @@ static void read_contacts(lua_State *L, int sidx, nms_model *m) {
   if (!push_table(L, sidx, "contacts", "contacts", 0)) return;
   int t = lua_gettop(L);
   int n = (int)lua_rawlen(L, t);
-  if (n > NMS_MAX_CONTACTS) nms_scene_error(L, "contacts", "at most %d contact points", NMS_MAX_CONTACTS);
+  if (n > NMS_MAX_CONTACTS) nms_field_error(L, "contacts", "at most %d contact points", NMS_MAX_CONTACTS);
   m->ncontact = n;
   for (int c = 0; c < n; c++) {
     char p[64], f[96];
@@ -413,12 +413,12 @@ static void weight_scaled(lua_State *L, const nms_model *m) {
   const nms_ground_def *g = &m->ground;
   if (m->ncontact == 0) return; /* nothing touches the ground */
   if (g->model == NMS_GROUND_GEYER && (g->k_y < 1 || g->k_x < 1))
-    nms_scene_error(L, "gravity",
+    nms_field_error(L, "gravity",
                     "%g m/s^2 makes the weight-scaled ground k_y = M g / 1 cm = %g N/m and "
                     "k_x = M g / 10 cm = %g N/m; use gravity > 0 or give ground.k_y and ground.k_x "
                     "(in [1, 1e9] N/m)", m->gravity, g->k_y, g->k_x);
   if (g->model == NMS_GROUND_ODE && g->stiffness < 1)
-    nms_scene_error(L, "gravity",
+    nms_field_error(L, "gravity",
                     "%g m/s^2 makes the weight-scaled ground stiffness M g / 1 cm = %g N/m; use "
                     "gravity > 0 or give ground.stiffness (in [1, 1e9] N/m)", m->gravity, g->stiffness);
 }
@@ -443,7 +443,7 @@ static void read_ground(lua_State *L, int sidx, nms_model *m) {
     int pt = lua_gettop(L);
     int n = (int)lua_rawlen(L, pt);
     if (n < 2 || n > NMS_MAX_GROUND)
-      nms_scene_error(L, "ground.profile", "needs 2 to %d vertices {x, y} (got %d)", NMS_MAX_GROUND, n);
+      nms_field_error(L, "ground.profile", "needs 2 to %d vertices {x, y} (got %d)", NMS_MAX_GROUND, n);
     g->nvert = n;
     static const nms_field vert = {.key = "", .type = NMS_FT_VEC2, .offset = 0, .lo = -WORLD_EXTENT,
                                    .hi = WORLD_EXTENT, .unit = "m", .flags = NMS_FF_REQUIRED};
@@ -454,7 +454,7 @@ static void read_ground(lua_State *L, int sidx, nms_model *m) {
       nms_field_read_value(L, -1, f, &vert, g->vert[i]);
       lua_pop(L, 1);
       if (i > 0 && g->vert[i][0] < g->vert[i - 1][0])
-        nms_scene_error(L, f, "x must not decrease along the profile");
+        nms_field_error(L, f, "x must not decrease along the profile");
     }
     lua_pop(L, 1);
   }
@@ -485,7 +485,7 @@ static void read_initial(lua_State *L, int sidx, nms_model *m) {
       /* a sheet starts unloaded, its two segments in line */
       in->joint_angle[j] = m->joint[j].offset;
       if (lua_getfield(L, jt, m->joint[j].name) != LUA_TNIL)
-        nms_scene_error(L, f, "a sheet's angle is fixed by its joint (leave it out)");
+        nms_field_error(L, f, "a sheet's angle is fixed by its joint (leave it out)");
       lua_pop(L, 1);
       continue;
     }
@@ -516,7 +516,7 @@ static void read_limits_fall(lua_State *L, int sidx, nms_model *m) {
       m->fall.hat_segment = nms_model_find_segment(m, hat);
       char names[512];
       if (m->fall.hat_segment < 0)
-        nms_scene_error(L, "fall.trunk", "unknown segment '%s' (segments: %s)", hat, name_list(m, 0, 0, names, sizeof names));
+        nms_field_error(L, "fall.trunk", "unknown segment '%s' (segments: %s)", hat, name_list(m, 0, 0, names, sizeof names));
     }
     lua_pop(L, 1);
   }
@@ -540,7 +540,7 @@ void nms_scene_read(lua_State *L, int idx, const char *source, nms_model *m) {
   memset(m, 0, sizeof *m);
   nms_scene_set_source(L, source);
   snprintf(m->source, sizeof m->source, "%s", source);
-  if (!lua_istable(L, idx)) nms_scene_error(L, "scene", "must be a table (got %s)", luaL_typename(L, idx));
+  if (!lua_istable(L, idx)) nms_field_error(L, "scene", "must be a table (got %s)", luaL_typename(L, idx));
   nms_fields_default(SCENE_FIELDS, m);
   nms_fields_read(L, idx, "", SCENE_FIELDS, m);
   snprintf(m->name, sizeof m->name, "%s", nms_field_string(L, idx, "name", "name", "scene"));

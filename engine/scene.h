@@ -32,9 +32,8 @@ const nms_field *nms_fall_fields(void);
 const nms_field *nms_initial_fields(void);
 const nms_field *nms_numerics_fields(void);
 
-/* Raises "<source>: <path>: <message>" (nms_field_error). */
-#define nms_scene_error nms_field_error
-/* The file being read, for messages (set by nms_scene_read). */
+/* The file being read, for messages (set by nms_scene_read; the same as
+ * nms_field_set_source). */
 void nms_scene_set_source(lua_State *L, const char *source);
 
 #endif
