@@ -292,18 +292,19 @@ static void check_keys(lua_State *L, int t, const char *path, const nms_field *t
   } else {
     add(msg, sizeof msg, "keys must be field names (strings)");
   }
-  /* did you mean: the allowed key nearest the first unknown one, at most 2 edits */
+  /* did you mean: the allowed key nearest the first unknown one, at most 2
+   * edits, for a key of more than 3 characters (scripts/nms/init.lua's rule) */
   const char *best = NULL;
   int bd = 3;
-  for (int i = 0; nbad && strlen(bad[0]) > 2 && tab && tab[i].key; i++) {
+  for (int i = 0; nbad && strlen(bad[0]) > 3 && tab && tab[i].key; i++) {
     int d = distance(bad[0], tab[i].key);
     if (d < bd) bd = d, best = tab[i].key;
   }
-  for (int i = 0; nbad && strlen(bad[0]) > 2 && tab2 && tab2[i].key; i++) {
+  for (int i = 0; nbad && strlen(bad[0]) > 3 && tab2 && tab2[i].key; i++) {
     int d = distance(bad[0], tab2[i].key);
     if (d < bd) bd = d, best = tab2[i].key;
   }
-  for (int i = 0; nbad && strlen(bad[0]) > 2 && extra && extra[i]; i++) {
+  for (int i = 0; nbad && strlen(bad[0]) > 3 && extra && extra[i]; i++) {
     int d = distance(bad[0], extra[i]);
     if (d < bd) bd = d, best = extra[i];
   }
