@@ -43,20 +43,20 @@ local scene = script("bad_scene.lua",
   "local s = dofile(nms.home .. '/scenes/human.lua')\ns.segments[2].mass = -1\nreturn s\n")
 p = script("negative_mass.lua", ("nms.load(%q)\n"):format(scene))
 rc, out = run(p)
-expect("negative mass", rc, out, "bad_scene.lua: segments[2].mass:", "-1")
+expect("negative mass", rc, out, "bad_scene.lua: segments[2].mass: must be a number in [1e-06, 1e+06] kg (got -1)")
 
 -- an unknown muscle is named
 p = script("unknown_muscle.lua",
   "local sim = nms.load('human')\nnms.muscles_lua.attach(sim, {muscles = {FOO = {}}})\n")
 rc, out = run(p)
-expect("unknown muscle", rc, out, "'FOO'", "unknown_muscle.lua:2:")
+expect("unknown muscle", rc, out, "muscles: unknown field 'FOO' (fields: SOL, TA, GAS, VAS, HAM, GLU, HFL)", "unknown_muscle.lua:2:")
 
 -- a negative spring stiffness names muscles.GAS.k
 p = script("negative_k.lua",
   "local sim = nms.load('human')\n"
   .. "nms.muscles_lua.attach(sim, {muscles = {GAS = {mode = 'spring', k = -5}}})\n")
 rc, out = run(p)
-expect("negative stiffness", rc, out, "muscles.GAS.k")
+expect("negative stiffness", rc, out, "muscles.GAS.k: must be a number in [0, 1e+09] N/m (got -5)", "negative_k.lua:2:")
 
 -- -D without '=' is refused
 p = script("ok.lua", "print('ran')\n")
