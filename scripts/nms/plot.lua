@@ -1,4 +1,4 @@
--- nms.plot_lua = require("nms.plot"): PNG plots through gnuplot from CSV files.
+-- nms.plot = require("nms.plot"): PNG plots through gnuplot from CSV files.
 --
 --   plot.gait_cycle{csv=, out=, x="gait_cycle_pct", columns={hip=, knee=, ankle=,
 --       ankle_power=}, geyer=false, reference="falisse"|"winter"|"schwartz"|spec|false,
@@ -121,8 +121,12 @@ local function column(csv, name, level)
 end
 
 -- ---- gnuplot ----
+-- The project's one set of gnuplot helpers (the plots here, the paper's
+-- figures in nms.paper_plots, sweep.lua's): P.terminal, P.gq, P.shq,
+-- P.write_dat, P.run_gnuplot.
 
 local term_name
+-- P.terminal(w, h) -> the "set terminal" line: pngcairo, else png
 local function terminal(w, h)
   if not term_name then
     local p = io.popen('gnuplot -e "set terminal" 2>&1')
@@ -137,16 +141,17 @@ local function terminal(w, h)
   end
   return ("set terminal png size %d,%d noenhanced"):format(w, h)
 end
+P.terminal = terminal
 
 local function gq(s) return "'" .. (tostring(s):gsub("'", "''")) .. "'" end -- gnuplot string
-local function shq(s) return "'" .. (tostring(s):gsub("'", "'\\''")) .. "'" end
+local function shq(s) return "'" .. (tostring(s):gsub("'", "'\\''")) .. "'" end -- shell word
+P.gq, P.shq = gq, shq
 
-local function num(v)
-  if v ~= v then return "NaN" end
-  return ("%.10g"):format(v)
+local function num(v, fmt)
+  if type(v) ~= "number" or v ~= v then return "NaN" end
+  return (fmt or "%.10g"):format(v)
 end
 
--- writes columns (lists of equal length) as a whitespace table
 -- vertical marker lines (e.g. where a push acts) at x values, with a label
 local function markers(j, m, label)
   if m == nil then return end
@@ -157,21 +162,52 @@ local function markers(j, m, label)
   end
 end
 
-local function write_dat(path, cols)
+-- P.write_dat(path, cols, fmt) -> path: columns (lists of equal length) as a
+-- whitespace table, numbers with fmt ("%.10g"), anything else as NaN;
+-- scratch (no fsync): gnuplot's input
+local function write_dat(path, cols, fmt)
   local lines = {}
   for i = 1, #cols[1] do
     local parts = {}
-    for c = 1, #cols do parts[c] = num(cols[c][i]) end
+    for c = 1, #cols do parts[c] = num(cols[c][i], fmt) end
     lines[#lines + 1] = table.concat(parts, " ") .. "\n"
   end
-  nms.core.write_file(path, table.concat(lines), false) -- scratch: gnuplot's input
+  nms.core.write_file(path, table.concat(lines), false)
+  return path
 end
+P.write_dat = write_dat
+
+-- P.run_gnuplot(out, script, files) -> out: runs script (its first line
+-- "set terminal ...", P.terminal) into "<out>.tmp", removes the script and the data files,
+-- renames the PNG into place; an error names out and gnuplot's message
+local function run_gnuplot(out, script, files)
+  local tmp, gp = out .. ".tmp", out .. ".gp"
+  -- "set output" after the "set terminal" line (gnuplot's advice)
+  local term, rest = script:match("^(set terminal[^\n]*)\n(.*)$")
+  local text = term and (term .. "\nset output " .. gq(tmp) .. "\n" .. rest)
+    or ("set output " .. gq(tmp) .. "\n" .. script)
+  nms.core.write_file(gp, text .. "\nunset output\n", false)
+  local p = io.popen("gnuplot " .. shq(gp) .. " 2>&1")
+  local msg = p:read("a")
+  local ok = p:close()
+  local made = io.open(tmp, "rb")
+  if made then made:close() end
+  os.remove(gp)
+  for _, d in ipairs(files or {}) do os.remove(d) end
+  if not ok or not made then
+    os.remove(tmp)
+    error(("plot: gnuplot failed for %s: %s"):format(out, msg), 2)
+  end
+  local rok, rerr = os.rename(tmp, out)
+  if not rok then os.remove(tmp); error(("plot: cannot rename %s: %s"):format(tmp, tostring(rerr)), 2) end
+  return out
+end
+P.run_gnuplot = run_gnuplot
 
 -- a plot job: temp files next to out, run, rename, clean up
 local function job(out, w, h)
-  local j = { out = out, tmp = out .. ".tmp", files = {}, lines = {} }
+  local j = { out = out, files = {}, lines = {} }
   j.lines[1] = terminal(w, h)
-  j.lines[2] = "set output " .. gq(j.tmp)
   function j.dat(cols)
     local path = ("%s.%d.dat"):format(out, #j.files + 1)
     write_dat(path, cols)
@@ -180,23 +216,9 @@ local function job(out, w, h)
   end
   function j.add(s) j.lines[#j.lines + 1] = s end
   function j.run()
-    local gp = out .. ".gp"
-    j.add("unset output")
-    nms.core.write_file(gp, table.concat(j.lines, "\n") .. "\n", false)
-    local p = io.popen("gnuplot " .. shq(gp) .. " 2>&1")
-    local msg = p:read("a")
-    local ok = p:close()
-    local made = io.open(j.tmp, "rb")
-    if made then made:close() end
-    os.remove(gp)
-    for _, d in ipairs(j.files) do os.remove(d) end
-    if not ok or not made then
-      os.remove(j.tmp)
-      error(("plot: gnuplot failed for %s: %s"):format(out, msg), 3)
-    end
-    local rok, rerr = os.rename(j.tmp, out)
-    if not rok then os.remove(j.tmp); error(("plot: cannot rename %s: %s"):format(j.tmp, tostring(rerr)), 3) end
-    return out
+    local ok, r = pcall(run_gnuplot, out, table.concat(j.lines, "\n"), j.files)
+    if not ok then error(r, 3) end
+    return r
   end
   return j
 end

@@ -1,8 +1,10 @@
--- nms.serialize: Lua values <-> Lua source text that round-trips exactly.
--- Used for optimiser checkpoints.
+-- nms.serialize: Lua values <-> Lua source text: the library's one encoder
+-- of Lua values (besides JSON). Exact for optimiser checkpoints and the
+-- process pool; readable (opts.pretty) for regression scenes and gain sets.
 --
 --   local ser = require("nms.serialize")
 --   local text = ser.encode(value)            -- "return { ... }\n"-free body
+--   local text = ser.encode(value, {pretty = true, number = "%.17g"})
 --   local value = ser.decode(text)            -- loads in an empty env
 --   ser.write_file(path, value)               -- temp name + os.rename
 --   local value, err = ser.read_file(path)    -- nil, err when missing/bad
@@ -71,10 +73,74 @@ local function enc(v, out, depth, seen)
   seen[v] = nil
 end
 
-function M.encode(v)
+-- the readable layout (opts.pretty): what a person edits or reviews
+-- (regression scenes, gain-set files). Numbers with an integer value print
+-- as integers, others with opts.number ("%.17g", which round-trips; the
+-- regression scenes use "%.10g"); inf and nan as %q does. A list of at most
+-- 80 characters stays on one line; keys are sorted as above, two spaces per
+-- level.
+local function pretty(v, indent, nfmt, depth, seen)
+  local t = type(v)
+  if t == "number" then
+    if v ~= v or v == math.huge or v == -math.huge then return fmt("%q", v) end
+    if v == math.floor(v) and math.abs(v) < 1e15 then return fmt("%d", v) end
+    return fmt(nfmt, v)
+  elseif t == "string" or t == "boolean" or t == "nil" then
+    return fmt("%q", v)
+  elseif t ~= "table" then
+    error("serialize: cannot encode a value of type " .. t, 0)
+  end
+  if seen[v] then error("serialize: cycle in value", 0) end
+  if depth > 100 then error("serialize: nesting deeper than 100", 0) end
+  seen[v] = true
+  local inner = indent .. "  "
+  local n = #v
+  local keys = {}
+  for k in pairs(v) do
+    if not (math.type(k) == "integer" and k >= 1 and k <= n) then keys[#keys + 1] = k end
+  end
+  table.sort(keys, key_less)
+  local parts = {}
+  for i = 1, n do parts[i] = pretty(v[i], inner, nfmt, depth + 1, seen) end
+  if n > 0 and #keys == 0 then
+    local one = "{ " .. table.concat(parts, ", ") .. " }"
+    if #one < 80 then seen[v] = nil; return one end
+  end
+  for i = 1, n do parts[i] = inner .. parts[i] .. "," end
+  for _, k in ipairs(keys) do
+    local key = is_ident(k) and k or ("[" .. pretty(k, inner, nfmt, depth + 1, seen) .. "]")
+    parts[#parts + 1] = inner .. key .. " = " .. pretty(v[k], inner, nfmt, depth + 1, seen) .. ","
+  end
+  seen[v] = nil
+  if #parts == 0 then return "{}" end
+  return "{\n" .. table.concat(parts, "\n") .. "\n" .. indent .. "}"
+end
+
+-- M.encode(v) -> compact text, exact (every double bit-identical);
+-- M.encode(v, {pretty = true, number = "%.17g"}) -> the readable layout
+function M.encode(v, opts)
+  if opts and opts.pretty then return pretty(v, opts.indent or "", opts.number or "%.17g", 0, {}) end
   local out = {}
   enc(v, out, 0, {})
   return table.concat(out)
+end
+
+-- M.plain(v) -> a deep copy holding only numbers, strings, booleans and
+-- tables of them (no json.null, functions or userdata): what encode, JSON and
+-- nms.parallel can carry
+function M.plain(v)
+  local t = type(v)
+  if t == "table" then
+    local out = {}
+    for k, x in pairs(v) do
+      local tx = type(x)
+      if tx == "table" then out[k] = M.plain(x)
+      elseif tx == "number" or tx == "string" or tx == "boolean" then out[k] = x end
+    end
+    return out
+  end
+  if t == "number" or t == "string" or t == "boolean" then return v end
+  return nil
 end
 
 function M.decode(text)
