@@ -18,8 +18,8 @@
 -- A configuration that falls is reported (walked = false, fall time and
 -- reason); its findings did not hold; nothing else stops.
 local E = require("nms.experiments")
-local gait = nms.gait_lua
-local plot = nms.plot_lua
+local gait = nms.gait
+local plot = nms.plot
 local o = E.options({ filmstrip = true })
 local root = nms.out_dir
 nms.mkdir(root)
@@ -28,8 +28,10 @@ local t0 = E.now()
 local springs = E.springs(o)
 print(("paper: gains %s, springs %s, %g s per configuration, springs on after step %d"):format(o.gains,
   springs.source, o.duration, o.after_steps))
-print(("  GAS spring k %.0f N/mm l0 %.4f m; SOL spring k %.0f N/mm l0 %.4f m (paper 60/0.440, 200/0.290)"):format(
-  springs.GAS.k_N_per_m / 1000, springs.GAS.l0_m, springs.SOL.k_N_per_m / 1000, springs.SOL.l0_m))
+local ps = E.PAPER_SPRINGS
+print(("  GAS spring k %.0f N/mm l0 %.4f m; SOL spring k %.0f N/mm l0 %.4f m (paper %.0f/%.3f, %.0f/%.3f)"):format(
+  springs.GAS.k_N_per_m / 1000, springs.GAS.l0_m, springs.SOL.k_N_per_m / 1000, springs.SOL.l0_m,
+  ps.GAS.k_N_per_m / 1000, ps.GAS.l0_m, ps.SOL.k_N_per_m / 1000, ps.SOL.l0_m))
 if springs.note then print("  note: " .. springs.note) end
 
 local list, errs = nms.parallel.map(function(c)

@@ -1,14 +1,15 @@
 -- nms regress [--update] [PATH ...] [-o DIR] [-D workers=N]
 -- Runs regression scenes and says what moved by how much. PATH is a scene
 -- file, or a folder whose *.lua files are scenes; no PATH: the project's
--- scenes/regress/. The scene format is in scripts/nms/experiments.lua
--- (section "regression"); a scene of runner = "script" runs any script
+-- scenes/regress/. The scene format is in scripts/nms/regress.lua
+-- (its header); a scene of runner = "script" runs any script
 -- (`script` relative to the scene file's folder, or to the project) and
 -- compares the metrics of the summary.json it writes.
 -- Exit codes (for CI): 0 every scene passed (or was updated), 1 a scene
 -- moved outside its bands, 2 an error (a scene that does not load or run,
 -- a bad argument).
 local E = require("nms.experiments")
+local G = require("nms.regress") -- the regression harness
 local update, paths = false, {}
 for _, a in ipairs(nms.args or {}) do
   if a == "--update" then update = true
@@ -22,7 +23,7 @@ local workers = nms.param("workers", nil)
 local function is_dir(p) return os.execute("test -d " .. E.shq(p)) == true end
 local function is_file(p) return os.execute("test -f " .. E.shq(p)) == true end
 
--- one scene file, loaded as E.regress_scenes does
+-- one scene file, loaded as G.scenes does
 local function load_scene(path)
   local chunk, err = loadfile(path)
   local ok, sc = false, err
@@ -34,10 +35,10 @@ local function load_scene(path)
 end
 
 local scenes = {}
-if #paths == 0 then paths = { nms.home .. "/" .. E.REGRESS_DIR } end
+if #paths == 0 then paths = { nms.home .. "/" .. G.DIR } end
 for _, p in ipairs(paths) do
   if is_dir(p) then
-    local list = E.regress_scenes(p)
+    local list = G.scenes(p)
     if #list == 0 then io.stderr:write(("nms regress: %s: no *.lua scenes in this folder\n"):format(p)); os.exit(2) end
     for _, sc in ipairs(list) do scenes[#scenes + 1] = sc end
   elseif is_file(p) then
@@ -59,7 +60,7 @@ end
 nms.mkdir(nms.out_dir)
 local t0 = E.now()
 local res, errs = nms.parallel.map(function(sc)
-  return E.regress_run(sc, nms.out_dir .. "/" .. sc.name)
+  return G.run(sc, nms.out_dir .. "/" .. sc.name)
 end, scenes, { workers = workers, timeout_s = 600, progress = "regress" })
 
 local n_pass, n_moved, n_error = 0, 0, 0
@@ -74,16 +75,16 @@ for i, sc in ipairs(scenes) do
   else
     local moved = {}
     if sc.expected then
-      for _, c in ipairs(E.regress_compare(sc, r)) do if not c.ok then moved[#moved + 1] = c.line end end
+      for _, c in ipairs(G.compare(sc, r)) do if not c.ok then moved[#moved + 1] = c.line end end
     end
     if update then
       local old = sc.expected and E.merge(sc.expected, { runner_script = sc.runner == "script" }) or nil
-      sc.expected = E.regress_expected(r, old)
+      sc.expected = G.expected(r, old)
       local path = sc.path
       local keep = {}
       for k, v in pairs(sc) do keep[k] = v end
       keep.path, keep.script_path = nil, nil
-      E.write_text(path, E.regress_scene_text(keep))
+      E.write_text(path, G.scene_text(keep))
       print(("%s %s: %s (%s, hash %s)"):format(#moved > 0 and "UPDATED" or "same   ", sc.name,
         #moved > 0 and (#moved .. " values rewritten") or "unchanged", E.status(r), tostring(r.state_hash)))
       for _, l in ipairs(moved) do print("  " .. l) end

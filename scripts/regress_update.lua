@@ -8,16 +8,17 @@
 -- created. Scenes of other runners (e.g. robot.lua, runner = "script") are
 -- re-measured the same way.
 local E = require("nms.experiments")
+local G = require("nms.regress") -- the regression harness
 local only, dry = nms.params.only, nms.param("dry", false)
 local gains = nms.params.gains
-local dir = nms.home .. "/" .. E.REGRESS_DIR
+local dir = nms.home .. "/" .. G.DIR
 nms.mkdir(dir)
-local scenes = E.regress_scenes(dir)
+local scenes = G.scenes(dir)
 local have = {}
 for _, sc in ipairs(scenes) do have[sc.name] = true end
-for _, d in ipairs(E.REGRESS_DEFAULTS) do
+for _, d in ipairs(G.DEFAULTS) do
   if not have[d.name] then
-    local sc = E.regress_default(d, gains)
+    local sc = G.default(d, gains)
     sc.path = dir .. "/" .. d.name .. ".lua"
     sc.new = true
     scenes[#scenes + 1] = sc
@@ -34,7 +35,7 @@ for _, sc in ipairs(scenes) do
 end
 local t0 = E.now()
 local res, errs = nms.parallel.map(function(sc)
-  return E.regress_run(sc, nms.out_dir .. "/" .. sc.name)
+  return G.run(sc, nms.out_dir .. "/" .. sc.name)
 end, todo, { workers = nms.params.workers, timeout_s = 600 })
 local changed = 0
 for i, sc in ipairs(todo) do
@@ -44,10 +45,10 @@ for i, sc in ipairs(todo) do
   else
     local moved = {}
     if sc.expected then
-      for _, c in ipairs(E.regress_compare(sc, r)) do if not c.ok then moved[#moved + 1] = "  " .. c.line end end
+      for _, c in ipairs(G.compare(sc, r)) do if not c.ok then moved[#moved + 1] = "  " .. c.line end end
     end
     local old = sc.expected and E.merge(sc.expected, { runner_script = sc.runner == "script" }) or nil
-    local ex = E.regress_expected(r, old)
+    local ex = G.expected(r, old)
     if not sc.expected then
       print(("%s: new scene, %s, hash %s"):format(sc.name, E.status(r), tostring(r.state_hash)))
     elseif #moved == 0 then
@@ -70,9 +71,9 @@ for i, sc in ipairs(todo) do
     if not dry then
       local path = sc.path
       sc.path, sc.new = nil, nil
-      E.write_text(path, E.regress_scene_text(sc))
+      E.write_text(path, G.scene_text(sc))
     end
   end
 end
 print(("%s %d of %d scenes in %s (%.1f s)"):format(dry and "would rewrite" or "rewrote", dry and changed or #todo,
-  #todo, E.REGRESS_DIR, E.now() - t0))
+  #todo, G.DIR, E.now() - t0))

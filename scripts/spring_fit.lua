@@ -15,7 +15,9 @@ local fit = E.fit({ gains = o.gains, dt = o.dt, step = o.step, steady_step = o.s
 print(("NMS-ref (gains %s, dt %g s): %s, %d steps, state hash %s"):format(fit.gains, fit.dt_s,
   fit.ref.walked and "walked" or ("fell at %.2f s (%s)"):format(fit.ref.fall_time_s or -1, tostring(fit.ref.fall_reason)),
   fit.ref.n_steps, fit.ref.state_hash))
-print("spring fits (ours beside the paper's l0,GAS 0.440 m, k_GAS 60 N/mm, l0,SOL 0.290 m, k_SOL 200 N/mm):")
+local ps = E.PAPER_SPRINGS
+print(("spring fits (ours beside the paper's l0,GAS %.3f m, k_GAS %.0f N/mm, l0,SOL %.3f m, k_SOL %.0f N/mm):"):format(
+  ps.GAS.l0_m, ps.GAS.k_N_per_m / 1000, ps.SOL.l0_m, ps.SOL.k_N_per_m / 1000))
 print(E.fit_report(fit))
 if fit.springs then
   print(("springs=fit uses the %s stride (step %d): GAS k %.0f N/mm l0 %.4f m, SOL k %.0f N/mm l0 %.4f m"):format(

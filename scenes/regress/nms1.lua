@@ -2,7 +2,7 @@
 -- tests/lua/test_regress.lua); every metric must stay in its band {value, tol_rel} and the state
 -- hash must match. Re-measure after an intended change with: nms regress --update <this file>
 -- (or build/nms run scripts/regress_update.lua [-D only=nms1])
--- (the format is described in scripts/nms/experiments.lua, section regression)
+-- (the format is described in scripts/nms/regress.lua)
 return {
   config = "nms1",
   description = "NMS-1: GAS MTU replaced by a spring (paper springs, 10 s)",

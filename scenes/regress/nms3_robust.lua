@@ -2,7 +2,7 @@
 -- tests/lua/test_regress.lua); every metric must stay in its band {value, tol_rel} and the state
 -- hash must match. Re-measure after an intended change with: nms regress --update <this file>
 -- (or build/nms run scripts/regress_update.lua [-D only=nms3_robust])
--- (the format is described in scripts/nms/experiments.lua, section regression)
+-- (the format is described in scripts/nms/regress.lua)
 return {
   config = "nms3",
   description = "NMS-3: GAS and SOL MTUs replaced by springs (paper springs, 10 s), appendix model, gains nms_ref_robust",

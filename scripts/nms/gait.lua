@@ -1,4 +1,4 @@
--- nms.gait (nms.gait_lua): gait events, the analysed stride and the seed
+-- nms.gait: gait events, the analysed stride and the seed
 -- paper's "Global gait measures and ankle power analysis" on a RECORDED run.
 --
 -- Pure Lua over a series table: equal-length arrays keyed by the column
@@ -518,38 +518,13 @@ function M.spring_fit(s, stride, muscle, opts)
 end
 
 -- ---------------------------------------------------------------- paper
--- The seed's table "Global gait measures and ankle power analysis" (sixth
--- step, 80 kg) and the push-off onsets of its Results text.
-M.ROWS = {
-  { key = "v_hat_mps", name = "v_HAT", unit = "m/s" },
-  { key = "stride_time_s", name = "t_s", unit = "s" },
-  { key = "duty_factor", name = "DF", unit = "-" },
-  { key = "metabolic_w_per_kg", name = "E_metab", unit = "W/kg" },
-  { key = "ankle_e_pos_J", name = "dE+", unit = "J" },
-  { key = "ankle_e_neg_J", name = "dE-", unit = "J" },
-  { key = "ankle_e_tot_J", name = "dE_tot", unit = "J" },
-  { key = "ankle_p_max_W", name = "P_max", unit = "W" },
-  { key = "ankle_p_min_W", name = "P_min", unit = "W" },
-  { key = "ankle_ppa", name = "P_PA", unit = "-" },
-  { key = "apo_onset_pct", name = "APO onset", unit = "% stride" },
-  { key = "toe_off_pct", name = "toe-off", unit = "% stride" },
-}
-
-local function cfg(v, t, df, e, ep, en, et, pmax, pmin, ppa, apo)
-  return { v_hat_mps = v, stride_time_s = t, duty_factor = df, metabolic_w_per_kg = e,
-    ankle_e_pos_J = ep, ankle_e_neg_J = en, ankle_e_tot_J = et, ankle_p_max_W = pmax,
-    ankle_p_min_W = pmin, ankle_ppa = ppa, apo_onset_pct = apo }
-end
-M.paper = {
-  ["NMS-ref"] = cfg(1.3, 1.2, 0.6, 5.9, 15.9, -10.8, 5.2, 157.5, -57.3, 2.8, 37),
-  ["NMS-1"] = cfg(1.3, 1.2, 0.6, 5.5, 18.6, -13.1, 5.5, 142.0, -51.8, 2.7, 40),
-  ["NMS-2"] = cfg(1.3, 1.2, 0.6, 5.3, 18.8, -21.3, -2.5, 288.8, -109.4, 2.6, nil),
-  ["NMS-3"] = cfg(1.2, 1.1, 0.6, 4.7, 17.8, -23.1, -5.3, 304.7, -93.0, 3.2, nil),
-  -- human: APO onset 45 % (Results); dE+ 14.6 J at 1.3 m/s for 70.9 kg
-  -- (Lipfert 2014, quoted in the Results)
-  human = { apo_onset_pct = 45, ankle_e_pos_J = 14.6, v_hat_mps = 1.3, mass_kg = 70.9 },
-}
-M.CONFIGS = { "NMS-ref", "NMS-1", "NMS-2", "NMS-3" }
+-- The seed's table "Global gait measures and ankle power analysis": its rows,
+-- its printed values per configuration and the configuration names, defined
+-- in nms.paper (scripts/nms/paper.lua) and shown here under their gait names.
+local paper = require("nms.paper")
+M.ROWS = paper.ROWS
+M.paper = paper.TABLE
+M.CONFIGS = paper.NAMES
 
 -- The paper's ankle columns read two ways: its caption says "ankle power
 -- analysis for stance phase", its text "integral over one stride". The
@@ -583,11 +558,8 @@ function M.ankle_way(by_config)
   if out.stride and out.stance then out.best = out.stance <= out.stride and "stance" or "stride" end
   return out
 end
--- the paper's spring fit of its NMS-ref
-M.paper_springs = {
-  GAS = { l0_m = 0.440, k_N_per_m = 60e3 },
-  SOL = { l0_m = 0.290, k_N_per_m = 200e3 },
-}
+-- the paper's spring fit of its NMS-ref (nms.paper.SPRINGS)
+M.paper_springs = paper.SPRINGS
 
 -- M.table_row(metrics) -> {key = value} for the keys of M.ROWS
 function M.table_row(m)

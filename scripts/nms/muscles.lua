@@ -141,14 +141,15 @@ function M.attach(sim, opts)
 end
 
 -- The paper's spring replacement of a muscle (NMS-1: GAS, NMS-2: SOL):
--- F = k (l_mtu - l0)+ while heel and ball are down, after the third step.
+-- F = k (l_mtu - l0)+ while heel and ball are down, after the third step;
+-- k and l0 default to the paper's springs (nms.paper.SPRINGS).
 function M.spring(name, k, l0, opts)
   opts = opts or {}
-  local defaults = { GAS = { 60e3, 0.440 }, SOL = { 200e3, 0.290 } }
-  local d = defaults[name] or {}
+  local paper = require("nms.paper")
+  local d = paper.SPRINGS[name] or {}
   return {
-    mode = "spring", k = k or d[1], l0 = l0 or d[2],
-    engage = opts.engage or "paper", after_steps = opts.after_steps or 3,
+    mode = "spring", k = k or d.k_N_per_m, l0 = l0 or d.l0_m,
+    engage = opts.engage or "paper", after_steps = opts.after_steps or paper.AFTER_STEPS,
   }
 end
 

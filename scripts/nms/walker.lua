@@ -6,7 +6,7 @@ local W = {}
 -- The gains NMS-ref walks with by default: the one default of the muscle
 -- layer (scripts/nms/muscles.lua M.DEFAULT_GAINS, the place to change it):
 -- the seed paper's ("seed_ref"), on Geyer's Simulink model (scenes/human.lua).
-W.DEFAULT_GAINS = (nms.muscles_lua or require("nms.muscles")).DEFAULT_GAINS
+W.DEFAULT_GAINS = (nms.muscles or require("nms.muscles")).DEFAULT_GAINS
 
 -- The human model every walker run builds: -D model=NAME picks another scene
 -- ("human_appendix": the paper appendix's wiring, one-piece thigh, ground-
@@ -19,7 +19,7 @@ function W.build(opts)
   local over = opts.scene_overrides or {}
   if opts.dt then over.dt = opts.dt end
   local sim = nms.load(opts.scene or W.scene(), over)
-  nms.muscles_lua.attach(sim, { gains = opts.gains or W.DEFAULT_GAINS, muscles = opts.muscles })
+  nms.muscles.attach(sim, { gains = opts.gains or W.DEFAULT_GAINS, muscles = opts.muscles })
   return sim
 end
 
@@ -33,7 +33,7 @@ end
 -- Metrics of the analysed stride (default: the paper's sixth step).
 function W.measure(sim, opts)
   opts = opts or {}
-  local gait = nms.gait_lua
+  local gait = nms.gait
   local s = sim:series()
   local ok, stride = pcall(gait.stride, s, { step = opts.step or 6, side = opts.side })
   if not ok or not stride then return nil, nil, s, tostring(stride) end
@@ -67,8 +67,8 @@ function W.run(opts)
   local sim = W.build(opts)
   nms.mkdir(dir)
   W.record(sim, dir .. "/timeseries.csv")
-  if opts.frames and nms.render_lua then
-    nms.render_lua.record(sim, { dir = dir .. "/frames", every_ms = 1000 / 30, follow = true,
+  if opts.frames and nms.render then
+    nms.render.record(sim, { dir = dir .. "/frames", every_ms = 1000 / 30, follow = true,
       title = opts.title or nms.scenario })
   end
   -- an error or an interruption inside the run (also in a forked worker,
@@ -82,24 +82,24 @@ function W.run(opts)
   local extra = { metrics = metrics or {}, gains = nms.actuation.describe(sim:actuation()).gains }
   if stride then
     extra.analysed_stride = { t_start_s = stride.t_start_s, t_end_s = stride.t_end_s, side = stride.side }
-    local cyc = nms.gait_lua.cycle(series, stride)
-    nms.gait_lua.write_cycle_csv(dir .. "/cycle.csv", cyc)
+    local cyc = nms.gait.cycle(series, stride)
+    nms.gait.write_cycle_csv(dir .. "/cycle.csv", cyc)
     -- every recorded sample of the stride: what plots draw, so peaks are the true ones
-    nms.gait_lua.write_cycle_csv(dir .. "/cycle_full.csv", nms.gait_lua.cycle(series, stride, nil, "full"))
+    nms.gait.write_cycle_csv(dir .. "/cycle_full.csv", nms.gait.cycle(series, stride, nil, "full"))
   else
     extra.analysed_stride = nms.json.null
     extra.metrics_error = why
   end
   local summary = nms.write_outputs(sim, extra, dir, { report = opts.report })
-  if opts.frames and nms.render_lua and nms.render_lua.video then
-    nms.render_lua.video(dir .. "/frames", { mp4 = true, fps = 30 })
+  if opts.frames and nms.render and nms.render.video then
+    nms.render.video(dir .. "/frames", { mp4 = true, fps = 30 })
   end
   return summary, sim, series, stride
 end
 
 -- The metrics table beside the paper's column `col` ("NMS-ref", "NMS-1", ...).
 function W.report(summary, col)
-  local gait = nms.gait_lua
+  local gait = nms.gait
   local rows = gait.compare(summary.metrics, gait.paper[col or "NMS-ref"])
   return gait.markdown_table(rows)
 end
@@ -129,23 +129,30 @@ end
 W.SEED_FALL = { com_min_height = 1.0, hat_vx_min = 0, joint_ranges = true }
 
 -- The muscles option of a configuration of the paper by name ("NMS-ref",
--- "NMS-1", "NMS-2", "NMS-3"); an unknown name is an error naming the flag.
+-- "NMS-1", "NMS-2", "NMS-3", or its key "ref", "nms1", ...); an unknown name
+-- is an error naming the flag.
 function W.config_muscles(name, flag)
   for _, c in ipairs(W.configs()) do
-    if c.name == name then return c.muscles end
+    if c.name == name or c.key == name then return c.muscles end
   end
-  error(("%s=%s: must be NMS-ref, NMS-1, NMS-2 or NMS-3"):format(flag or "config", tostring(name)), 2)
+  local names = require("nms.paper").NAMES
+  error(("%s=%s: must be %s or %s"):format(flag or "config", tostring(name),
+    table.concat(names, ", ", 1, #names - 1), names[#names]), 2)
 end
 
--- The configurations of the paper, by their spring replacements.
+-- The configurations of the paper (nms.paper.CONFIGS) with their muscles
+-- option: {key, name, muscles = nil | {GAS = nms.muscles.spring("GAS"), ...}}
 function W.configs()
-  local SP = nms.muscles.spring
-  return {
-    { name = "NMS-ref", muscles = nil },
-    { name = "NMS-1", muscles = { GAS = SP("GAS") } },
-    { name = "NMS-2", muscles = { SOL = SP("SOL") } },
-    { name = "NMS-3", muscles = { GAS = SP("GAS"), SOL = SP("SOL") } },
-  }
+  local out = {}
+  for i, c in ipairs(require("nms.paper").CONFIGS) do
+    local m
+    for _, mus in ipairs(c.springs) do
+      m = m or {}
+      m[mus] = nms.muscles.spring(mus)
+    end
+    out[i] = { key = c.key, name = c.name, muscles = m }
+  end
+  return out
 end
 
 -- One optimiser evaluation of a gain set: a walk of `duration` s (default 10)

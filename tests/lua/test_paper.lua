@@ -1,11 +1,11 @@
--- The paper's Table writer and the findings logic (scripts/nms/experiments.lua)
+-- The paper's Table writer and the findings logic (scripts/nms/findings.lua, through nms.experiments)
 -- on synthetic metric sets: one where every finding holds (the paper's own
 -- numbers), one with the metabolic order violated, one where NMS-2 falls,
 -- tolerance edges; the spring sources; nothing raises for a missing or fallen
 -- configuration.
 local T = require("nms.test")
 local E = require("nms.experiments")
-local gait = nms.gait_lua
+local gait = nms.gait
 
 -- a result set from the paper's table (NMS-ref push-off 37 %, double hump in 2 and 3)
 local function paper_set()

@@ -6,11 +6,12 @@
 --   FAIL nms2 ankle_p_max_W: 288.1 -> 301.5 (+4.6 %, band 2 %)
 -- and prints the new hash to paste; after an intended change of the science
 -- run build/nms run scripts/regress_update.lua (it prints the diff and
--- rewrites the expected values). The scene format: scripts/nms/experiments.lua,
--- section "regression". Budget: the whole test under 60 s (4 x 10 s walks
+-- rewrites the expected values). The scene format: scripts/nms/regress.lua
+-- (its header). Budget: the whole test under 60 s (4 x 10 s walks
 -- take ~2 s on 2 cores).
 local T = require("nms.test")
 local E = require("nms.experiments")
+local G = require("nms.regress") -- the regression harness
 local out = nms.out_dir or "out/tests/test_regress"
 nms.mkdir(out)
 local t0 = E.now()
@@ -20,7 +21,7 @@ do
   local sc = { name = "syn", expected = { walked = true, state_hash = "abc",
     metrics = { ankle_p_max_W = { 288.1, 0.02 }, n_steps = { 19, 0 }, v_hat_mps = { 1.3, 0.02 } } } }
   local r = { walked = true, state_hash = "abc", n_steps = 19, metrics = { ankle_p_max_W = 301.5, v_hat_mps = 1.31 } }
-  local c = E.regress_compare(sc, r)
+  local c = G.compare(sc, r)
   local by = {}
   for _, x in ipairs(c) do by[x.text:match("^syn (%S+)") or x.text] = x end
   T.check("compare: a moved metric fails with its size and band", by["ankle_p_max_W:"] and not by["ankle_p_max_W:"].ok
@@ -30,7 +31,7 @@ do
   T.check("compare: n_steps from the top level, exact", by["n_steps:"] and by["n_steps:"].ok)
   T.check("compare: the same hash passes", by["state_hash:"] and by["state_hash:"].ok)
   r.state_hash, r.walked = "def", false
-  c = E.regress_compare(sc, r)
+  c = G.compare(sc, r)
   local hash_line, walked_ok
   for _, x in ipairs(c) do
     if x.text:find("state_hash", 1, true) then hash_line = x end
@@ -39,12 +40,12 @@ do
   T.check("compare: a new hash fails and is printed to paste", hash_line and not hash_line.ok
     and hash_line.line:find('state_hash = "def"', 1, true), hash_line and hash_line.line)
   T.check("compare: walked true -> false fails", walked_ok == false)
-  local ex = E.regress_expected({ walked = false, fall_time_s = 4.1, n_steps = 7, state_hash = "x", metrics = {} },
+  local ex = G.expected({ walked = false, fall_time_s = 4.1, n_steps = 7, state_hash = "x", metrics = {} },
     { metrics = { fall_time_s = { 4, 0.05 } } })
   T.check("expected: a fall pins fall_time_s (keeping its tolerance) and n_steps",
     ex.walked == false and ex.metrics.fall_time_s[1] == 4.1 and ex.metrics.fall_time_s[2] == 0.05
     and ex.metrics.n_steps[1] == 7 and ex.metrics.v_hat_mps == nil)
-  local text = E.regress_scene_text({ name = "syn", config = "nms2", runner = "experiment",
+  local text = G.scene_text({ name = "syn", config = "nms2", runner = "experiment",
     run = { gains = "seed_ref", duration = 10 }, expected = ex })
   local chunk = load(text)
   local back = chunk and chunk()
@@ -53,10 +54,18 @@ do
 end
 
 -- the scenes
-local scenes = E.regress_scenes()
+local scenes = G.scenes()
+-- each file is byte for byte what the writer (nms.serialize's readable
+-- layout) makes of it: regress --update changes only the values
+for _, sc in ipairs(scenes) do
+  local f = io.open(sc.path)
+  local text = f and f:read("a")
+  if f then f:close() end
+  T.check(sc.name .. ": the file is what G.scene_text writes for it", text == G.scene_text(sc))
+end
 T.check("scenes/regress has the four configurations", #scenes >= 4, tostring(#scenes))
 local res, errs = nms.parallel.map(function(sc)
-  return E.regress_run(sc, out .. "/" .. sc.name)
+  return G.run(sc, out .. "/" .. sc.name)
 end, scenes, { timeout_s = 120 })
 for i, sc in ipairs(scenes) do
   local r = type(res[i]) == "table" and res[i] or { error = tostring(errs[i]) }
@@ -65,7 +74,7 @@ for i, sc in ipairs(scenes) do
   elseif not sc.expected then
     T.check(sc.name .. " has expected values (run scripts/regress_update.lua -D only=" .. sc.name .. ")", false)
   else
-    for _, c in ipairs(E.regress_compare(sc, r)) do T.check(c.text, c.ok) end
+    for _, c in ipairs(G.compare(sc, r)) do T.check(c.text, c.ok) end
     print(("  %s: %s, %.1f s wall"):format(sc.name, E.status(r), r.wall_s or 0))
   end
 end

@@ -1,0 +1,227 @@
+-- nms.findings: the paper's Table and its findings from the results of the
+-- four configurations ({ref = r, nms1 = r, ...} as nms.paper_run.run returns
+-- them; any may be missing): the Table as markdown and CSV, each finding held
+-- or not against the tolerances of nms.paper.FINDING_TOL. A finding that
+-- needs a configuration which fell did not hold.
+--
+--   local F = require("nms.findings")
+--   print(F.table_markdown(results))
+--   print(F.findings_text(F.findings(results)))
+local P = require("nms.paper")
+local R = require("nms.paper_run")
+
+local E = {}
+local fmtnum = R.fmt
+local by = {}
+for _, c in ipairs(P.CONFIGS) do by[c.key] = c end
+
+-- ---------------------------------------------------------------- the Table
+-- rows of the seed's table, then the push-off timing of its Results text
+E.TABLE_ROWS = {}
+for _, r in ipairs(P.ROWS) do E.TABLE_ROWS[#E.TABLE_ROWS + 1] = r end
+E.TABLE_ROWS[#E.TABLE_ROWS + 1] = { key = "ankle_double_hump", name = "double hump", unit = "0/1" }
+-- the ankle columns over the stance only (see nms.gait.ankle_way: the caption
+-- says stance, the text says stride), each held against the same printed number
+for _, r in ipairs({
+  { key = "ankle_e_pos_stance_J", name = "dE+ stance", unit = "J", paper = "ankle_e_pos_J" },
+  { key = "ankle_e_neg_stance_J", name = "dE- stance", unit = "J", paper = "ankle_e_neg_J" },
+  { key = "ankle_e_tot_stance_J", name = "dE_tot stance", unit = "J", paper = "ankle_e_tot_J" },
+  { key = "ankle_p_max_stance_W", name = "P_max stance", unit = "W", paper = "ankle_p_max_W" },
+  { key = "ankle_p_min_stance_W", name = "P_min stance", unit = "W", paper = "ankle_p_min_W" },
+  { key = "ankle_ppa_stance", name = "P_PA stance", unit = "-", paper = "ankle_ppa" },
+}) do E.TABLE_ROWS[#E.TABLE_ROWS + 1] = r end
+
+-- relative error of ours against the paper's value, (ours - paper) / |paper|
+-- as in nms.gait.compare: "+8 %", or "-"
+local function relerr(ours, paper)
+  if type(ours) ~= "number" or type(paper) ~= "number" or paper == 0 then return "-" end
+  return ("%+.0f %%"):format(100 * (ours - paper) / math.abs(paper))
+end
+E.relerr = relerr
+
+-- E.table_markdown(results) where results = {ref = r, nms1 = r, ...} (any may be missing)
+function E.table_markdown(results)
+  local head = { "| measure | unit |" }
+  local sep = { "|---|---|" }
+  for _, c in ipairs(P.CONFIGS) do
+    head[#head + 1] = (" %s ours | paper | err |"):format(c.name)
+    sep[#sep + 1] = "---:|---:|---:|"
+  end
+  local out = { table.concat(head), table.concat(sep) }
+  local st = { "| status | |" }
+  for _, c in ipairs(P.CONFIGS) do
+    local r = results[c.key]
+    local s = "not run"
+    if r then
+      s = r.walked and R.status(r) or (r.fall_time_s and ("fell at %.2f s"):format(r.fall_time_s) or R.status(r))
+    end
+    st[#st + 1] = (" %s | walked | |"):format((s:gsub("|", "/")))
+  end
+  out[#out + 1] = table.concat(st)
+  for _, row in ipairs(E.TABLE_ROWS) do
+    local line = { ("| %s | %s |"):format(row.name, row.unit) }
+    for _, c in ipairs(P.CONFIGS) do
+      local r = results[c.key]
+      local ours = r and r.metrics and r.metrics[row.key]
+      local paper = P.TABLE[c.name] and P.TABLE[c.name][row.paper or row.key]
+      local d = (row.key == "apo_onset_pct" or row.key == "toe_off_pct") and 1 or 2
+      if row.key == "ankle_double_hump" then d = 0 end
+      line[#line + 1] = (" %s | %s | %s |"):format(fmtnum(ours, d), fmtnum(paper, d), relerr(ours, paper))
+    end
+    out[#out + 1] = table.concat(line)
+  end
+  return table.concat(out, "\n") .. "\n"
+end
+
+local function csvnum(v)
+  if type(v) ~= "number" then return "" end
+  if v ~= v then return "nan" end
+  return ("%.6g"):format(v)
+end
+
+function E.table_csv(results)
+  local head = { "key", "measure", "unit" }
+  for _, c in ipairs(P.CONFIGS) do head[#head + 1] = c.key .. "_ours"; head[#head + 1] = c.key .. "_paper" end
+  local out = { table.concat(head, ",") }
+  local function add(key, name, unit, f)
+    local line = { key, name, unit }
+    for _, c in ipairs(P.CONFIGS) do
+      local o, p = f(c, results[c.key])
+      line[#line + 1] = csvnum(o)
+      line[#line + 1] = csvnum(p)
+    end
+    out[#out + 1] = table.concat(line, ",")
+  end
+  add("walked", "walked", "0/1", function(_, r) return r and (r.walked and 1 or 0) or nil, 1 end)
+  add("fall_time_s", "fall time", "s", function(_, r) return r and r.fall_time_s or nil, nil end)
+  for _, row in ipairs(E.TABLE_ROWS) do
+    add(row.key, row.name, row.unit, function(c, r)
+      return r and r.metrics and r.metrics[row.key], P.TABLE[c.name] and P.TABLE[c.name][row.paper or row.key]
+    end)
+  end
+  return table.concat(out, "\n") .. "\n"
+end
+
+-- ---------------------------------------------------------------- findings
+-- the tolerances (nms.paper.FINDING_TOL)
+E.FINDING_TOL = P.FINDING_TOL
+
+-- E.findings(results) -> list of {id, text, held = bool, detail}
+function E.findings(results, tol)
+  tol = tol or E.FINDING_TOL
+  local F = {}
+  local function need(keys, fields)
+    for _, k in ipairs(keys) do
+      local r = results[k]
+      local name = by[k] and by[k].name or k
+      if not r then return false, name .. " was not run" end
+      if not r.walked then return false, name .. " " .. R.status(r) end
+      for _, f in ipairs(fields or {}) do
+        if type(r.metrics and r.metrics[f]) ~= "number" then return false, name .. " has no " .. f end
+      end
+    end
+    return true
+  end
+  local function add(id, text, ok, detail) F[#F + 1] = { id = id, text = text, held = ok and true or false, detail = detail } end
+  local function m(k, f) return results[k].metrics[f] end
+
+  -- 1. all four walk
+  do
+    local bad = {}
+    for _, c in ipairs(P.CONFIGS) do
+      local r = results[c.key]
+      if not (r and r.walked) then bad[#bad + 1] = c.name .. " " .. (r and R.status(r) or "not run") end
+    end
+    local dur = results.ref and results.ref.duration_s
+    add("all_walk", "all four configurations walk" .. (dur and (" the full %g s"):format(dur) or ""),
+      #bad == 0, #bad == 0 and "NMS-ref, NMS-1, NMS-2, NMS-3 walked" or table.concat(bad, "; "))
+  end
+  -- 2. metabolic order
+  do
+    local keys = { "ref", "nms1", "nms2", "nms3" }
+    local ok, why = need(keys, { "metabolic_w_per_kg" })
+    local detail = why
+    if ok then
+      local v = {}
+      for i, k in ipairs(keys) do v[i] = m(k, "metabolic_w_per_kg") end
+      ok = v[1] > v[2] and v[2] > v[3] and v[3] > v[4]
+      detail = ("E_metab %s > %s > %s > %s W/kg (paper 5.9 > 5.5 > 5.3 > 4.7)"):format(
+        fmtnum(v[1]), fmtnum(v[2]), fmtnum(v[3]), fmtnum(v[4]))
+      if not ok then detail = detail .. ": order violated" end
+    end
+    add("metab_order", "metabolic cost falls NMS-ref > NMS-1 > NMS-2 > NMS-3", ok, detail)
+  end
+  -- 3. about 20 % for NMS-3
+  do
+    local ok, why = need({ "ref", "nms3" }, { "metabolic_w_per_kg" })
+    local detail = why
+    if ok then
+      local drop = 1 - m("nms3", "metabolic_w_per_kg") / m("ref", "metabolic_w_per_kg")
+      ok = drop >= tol.metab_drop_nms3[1] and drop <= tol.metab_drop_nms3[2]
+      detail = ("NMS-3 %.1f %% below NMS-ref (paper 20 %%; held within %.0f..%.0f %%)"):format(100 * drop,
+        100 * tol.metab_drop_nms3[1], 100 * tol.metab_drop_nms3[2])
+    end
+    add("metab_drop_nms3", "metabolic cost of NMS-3 about 20 % below NMS-ref", ok, detail)
+  end
+  -- 4. Pmax of NMS-2 and NMS-3 about 1.8 x NMS-ref
+  do
+    local ok, why = need({ "ref", "nms2", "nms3" }, { "ankle_p_max_W" })
+    local detail = why
+    if ok then
+      local r2 = m("nms2", "ankle_p_max_W") / m("ref", "ankle_p_max_W")
+      local r3 = m("nms3", "ankle_p_max_W") / m("ref", "ankle_p_max_W")
+      local lo, hi = tol.pmax_ratio[1], tol.pmax_ratio[2]
+      ok = r2 >= lo and r2 <= hi and r3 >= lo and r3 <= hi
+      detail = ("Pmax NMS-2 / NMS-ref %.2f, NMS-3 / NMS-ref %.2f (paper 1.83, 1.93; held within %.1f..%.1f)"):format(
+        r2, r3, lo, hi)
+    end
+    add("pmax_ratio", "Pmax of NMS-2 and NMS-3 about 1.8 x NMS-ref", ok, detail)
+  end
+  -- 5. double hump
+  do
+    local ok, why = need({ "nms2", "nms3" }, { "ankle_double_hump" })
+    local detail = why
+    if ok then
+      local a, b = m("nms2", "ankle_double_hump"), m("nms3", "ankle_double_hump")
+      ok = a == 1 and b == 1
+      detail = ("double hump: NMS-2 %s, NMS-3 %s (gait.double_hump)"):format(a == 1 and "yes" or "no", b == 1 and "yes" or "no")
+    end
+    add("double_hump", "a double-hump push-off in NMS-2 and NMS-3", ok, detail)
+  end
+  -- 6. ref push-off before 45 %
+  do
+    local ok, why = need({ "ref" }, { "apo_onset_pct" })
+    local detail = why
+    if ok then
+      local on = m("ref", "apo_onset_pct")
+      ok = on < tol.ref_apo_onset_max_pct
+      detail = ("NMS-ref push-off starts at %.1f %% of the stride (paper 37 %%, human 45 %%)"):format(on)
+    end
+    add("ref_apo_early", "the NMS-ref push-off starts before 45 % of the stride", ok, detail)
+  end
+  return F
+end
+
+function E.findings_text(F)
+  local lines = {}
+  for i, f in ipairs(F) do
+    lines[#lines + 1] = ("%d. %-12s %s -- %s"):format(i, f.held and "held" or "did not hold", f.text, f.detail or "")
+  end
+  return table.concat(lines, "\n")
+end
+
+function E.findings_markdown(F, header)
+  local out = { "# The paper's findings" .. (header and (" (" .. header .. ")") or ""), "",
+    "| # | finding | outcome | detail |", "|---|---|---|---|" }
+  for i, f in ipairs(F) do
+    out[#out + 1] = ("| %d | %s | **%s** | %s |"):format(i, f.text, f.held and "held" or "did not hold", (f.detail or ""):gsub("|", "/"))
+  end
+  out[#out + 1] = ""
+  out[#out + 1] = ("Tolerances: NMS-3 metabolic drop %.0f..%.0f %%; Pmax ratio %.1f..%.1f; NMS-ref push-off onset < %d %%." ..
+    " A finding that needs a configuration which fell did not hold."):format(100 * E.FINDING_TOL.metab_drop_nms3[1],
+    100 * E.FINDING_TOL.metab_drop_nms3[2], E.FINDING_TOL.pmax_ratio[1], E.FINDING_TOL.pmax_ratio[2],
+    E.FINDING_TOL.ref_apo_onset_max_pct)
+  return table.concat(out, "\n") .. "\n"
+end
+
+return E
