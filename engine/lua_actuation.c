@@ -386,7 +386,7 @@ static int l_muscle(lua_State *L) {
   int mu = nms_lua_check_muscle(L, 2);
   int l = side_arg(L, 3);
   const nms_actuation *a = nms_sim_actuation(sim);
-  if (!a || !a->muscles) return luaL_error(L, "this sim has no muscles (attach them with nms.muscles_lua.attach)");
+  if (!a || !a->muscles) return luaL_error(L, "this sim has no muscles (attach them with nms.muscles.attach)");
   const nms_act_state *as = &nms_sim_state(sim)->act;
   const nms_mtu_def *d = &a->mtu[l][mu];
   lua_createtable(L, 0, 10);

@@ -20,7 +20,7 @@ elseif what == "nms_ref" then
   -- NMS-ref 10 s at the scene's step and numerics, outputs off; the engine as
   -- it was before issue 14 (MTU geometry at the start of the step, bracketing
   -- solver) alternately in the same process for the before/after ratio; best of 3
-  local W = nms.walker_lua
+  local W = nms.walker
   local old = { numerics = { muscle_lead = 0, muscle_solver = "bracket", refine = 1, delays = "step",
     contact_timing = "step" } }
   local old_default = nms.merge({}, old)
@@ -62,7 +62,7 @@ elseif what == "conv" then
 elseif what == "rss" then
   -- peak resident memory of a 60 s NMS-ref walk with recording on (W.record:
   -- every ~1 ms), as nms_ref.lua runs it
-  local W = nms.walker_lua
+  local W = nms.walker
   local sim = W.build({ dt = nms.params.dt })
   W.record(sim)
   local c0 = core.cpu_time()
@@ -73,7 +73,7 @@ elseif what == "rss" then
 elseif what == "nms_ref_coarse" then
   -- the same run at other steps (README "Step size" says which converge)
   for _, dt in ipairs({ 0.000125, 0.00025, 0.0005, 0.001 }) do
-    local sim = nms.walker_lua.build({ dt = dt })
+    local sim = nms.walker.build({ dt = dt })
     local r = rtf(sim, 10)
     print(("nms_ref_rtf_%gms: %.1f"):format(dt * 1e3, r))
   end

@@ -4,8 +4,8 @@ local duration = nms.param("duration", 4.0)
 local sim = nms.load("drop", { dt = nms.param("dt", nil) })
 nms.mkdir(nms.out_dir)
 sim:record({ every = math.max(1, math.floor(0.001 / sim:dt() + 0.5)), file = nms.out_dir .. "/timeseries.csv" })
-if nms.param("frames", false) and nms.render_lua then
-  nms.render_lua.record(sim, { dir = nms.out_dir .. "/frames", every_ms = 1000 / 30 })
+if nms.param("frames", false) and nms.render then
+  nms.render.record(sim, { dir = nms.out_dir .. "/frames", every_ms = 1000 / 30 })
 end
 -- the mean over the last 0.5 s: a collapsed joint resting on Geyer's soft
 -- stop switches its stop torque on and off from step to step

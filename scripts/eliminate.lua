@@ -8,7 +8,7 @@
 --   build/nms run scripts/eliminate.lua [-D gains=NAME] [-D duration=10] [-D workers=N]
 -- writes out/eliminate/eliminate.csv, eliminate.json and a folder per scenario
 local E = require("nms.experiments")
-local gait = nms.gait_lua
+local gait = nms.gait
 local o = E.options()
 local root = nms.out_dir
 nms.mkdir(root)

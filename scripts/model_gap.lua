@@ -7,7 +7,7 @@
 --     [-D only=default,latch,...] [-D workers=2]
 -- Writes gap.json and gap.md to the output folder.
 local W = nms.walker
-local gait = nms.gait_lua
+local gait = nms.gait
 local duration = nms.param("duration", 30)
 local gains = nms.param("gains", W.DEFAULT_GAINS)
 local steady, navg = nms.param("steady", 14), nms.param("average", 6)
@@ -63,7 +63,7 @@ local function one(job)
     cfg.muscles = m
   end
   for k, x in pairs(v.actuation or {}) do cfg[k] = x end
-  nms.muscles_lua.attach(sim, cfg)
+  nms.muscles.attach(sim, cfg)
   W.record(sim)
   sim:run(duration)
   local st, why, tf = sim:status()

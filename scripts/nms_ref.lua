@@ -5,7 +5,7 @@
 -- for it).
 --   nms run scripts/nms_ref.lua [-D duration=10] [-D frames=0|1] [-D gains=seed_ref] [-D model=human]
 --                               [-D dt=0.000125] [-D step=6]
-local W = nms.walker_lua
+local W = nms.walker
 local summary = W.run({
   gains = nms.param("gains", W.DEFAULT_GAINS),
   duration = nms.param("duration", 10),

@@ -68,8 +68,8 @@ end
 lines[#lines + 1] = "}"
 nms.write_file(dir .. "/best_gains.lua", table.concat(lines, "\n") .. "\n")
 optimize.write_history_csv(dir .. "/history.csv", result.history)
-if nms.plot_lua and nms.plot_lua.lines then
-  pcall(nms.plot_lua.lines, { csv = dir .. "/history.csv", out = dir .. "/convergence.png",
+if nms.plot and nms.plot.lines then
+  pcall(nms.plot.lines, { csv = dir .. "/history.csv", out = dir .. "/convergence.png",
     x = "gen", y = { "best", "median" }, title = "optimize_ref: " .. method, xlabel = "generation",
     ylabel = "cost J", logy = true })
 end

@@ -93,7 +93,7 @@ end
 print(("%d evaluations in %d rounds, %.1f s wall"):format(n_eval, rounds, wall))
 
 -- a picture of the largest survived push in each direction, while it acts
-if frames and nms.render_lua then
+if frames and nms.render then
   for _, d in ipairs(dirs) do
     sim:restore(warm)
     sim:push({ segment = "hat", force = { br[d].sign * br[d].lo, 0 }, start = at, duration = width,

@@ -29,7 +29,7 @@ local scene_name = nms.param("scene", "robot") -- a variant scene file (path) fo
 local scene = nms.scene(scene_name)
 local rb = scene.robot
 local sim = nms.load(scene)
-nms.muscles_lua.attach(sim, { muscles = false })
+nms.muscles.attach(sim, { muscles = false })
 local belt = scene.ground.belt_speed
 local g = scene.gravity
 local eng = R.engagement(scene)
@@ -75,9 +75,9 @@ sim:on_step(function(s)
   end
   poses[#poses + 1] = p
 end, every_pose)
-local render_ok = frames and nms.render_lua and sim.figure ~= nil
+local render_ok = frames and nms.render and sim.figure ~= nil
 if render_ok then
-  nms.render_lua.record(sim, { dir = dir .. "/frames", every_ms = 1000 / 30, follow = true })
+  nms.render.record(sim, { dir = dir .. "/frames", every_ms = 1000 / 30, follow = true })
 end
 
 local c0 = os.clock()
@@ -162,7 +162,7 @@ if #hs >= 2 and compare then
   local nmass = nsim:model().mass
   nms3 = { mass_kg = nmass, stride_time_s = nc.stride_s, strides = nc.strides,
            toe_off_pct = R.toe_off_pct(ns, "l", R.heel_strikes(ns, "l", fit.t_min_s)) }
-  local clin = nms.plot_lua and nms.plot_lua.to_clinical or function(j, p)
+  local clin = nms.plot and nms.plot.to_clinical or function(j, p)
     return (j == "ankle") and 90 - p or 180 - p end
   cycle_path = dir .. "/cycle.csv"
   local f = nms.output(cycle_path)
@@ -194,8 +194,8 @@ end
 -- The robot's ankle power is the seed's spring formula, in W/kg of 2.22 kg;
 -- NMS-3's is its ankle joint power in W/kg of its mass.
 local made = {}
-if plots and cycle_path and nms.plot_lua then
-  local P = nms.plot_lua
+if plots and cycle_path and nms.plot then
+  local P = nms.plot
   local E = require("nms.experiments")
   local c = E.read_cycle(dir)
   local robot_run = { key = "robot", label = "robot (mean stride)", side = "l", toe_off_pct = metrics.toe_off_pct,

@@ -6,7 +6,7 @@
 --   nms run scripts/step_halving.lua [-D gains=seed_ref] [-D model=human] [-D dt=0.000125] [-D duration=30]
 --                                    [-D config=NMS-ref|NMS-1|NMS-2|NMS-3]
 local W = nms.walker
-local dt = nms.param("dt", nms.scene(nms.walker_lua.scene()).dt)
+local dt = nms.param("dt", nms.scene(nms.walker.scene()).dt)
 local gains = nms.param("gains", W.DEFAULT_GAINS)
 local duration = nms.param("duration", 30)
 local steps = { nms.param("step", 6), nms.param("steady", 14) }

@@ -24,7 +24,7 @@
 -- best_gains.lua per point.
 local many = require("nms.optimize_many")
 local W = nms.walker
-local gait = nms.gait_lua
+local gait = nms.gait
 local P = nms.parallel
 
 local config = nms.param("config", "nms1")
@@ -160,9 +160,9 @@ for i, row in ipairs(rows) do
     row.reopt.metabolic_w_per_kg and ("%.2f"):format(row.reopt.metabolic_w_per_kg) or "-", row.evals))
 end
 
-if nms.plot_lua and nms.plot_lua.lines then
+if nms.plot and nms.plot.lines then
   local kcol = config == "nms2" and "k_SOL_Nmm" or "k_GAS_Nmm"
-  local ok, err = pcall(nms.plot_lua.lines, { csv = dir .. "/sweep_reopt.csv", out = dir .. "/sweep_reopt.png",
+  local ok, err = pcall(nms.plot.lines, { csv = dir .. "/sweep_reopt.csv", out = dir .. "/sweep_reopt.png",
     x = kcol, y = { "J_start", "J_reopt" },
     labels = { "J, gains fixed (" .. start_name .. ")", "J, gains re-optimised at each k" },
     title = ("%s: stiffness sweep with re-optimised gains (%s, %g s walks)"):format(config, method, duration),

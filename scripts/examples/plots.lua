@@ -26,13 +26,13 @@ local files = {}
 if stride then
   local cyc = nms.gait.cycle(s, stride, nil, "full")
   local pct = 100 * (at - stride.t_start_s) / (stride.t_end_s - stride.t_start_s)
-  files.cycle = nms.plot_lua.gait_cycle({ csv = cyc, out = nms.out_dir .. "/cycle.png", geyer = true,
+  files.cycle = nms.plot.gait_cycle({ csv = cyc, out = nms.out_dir .. "/cycle.png", geyer = true,
     mass = sim:model().mass, marker = pct, marker_label = "push",
     columns = { hip = "hip_angle_l_deg", knee = "knee_angle_l_deg", ankle = "ankle_angle_l_deg",
       ankle_power = "ankle_power_l_W" },
     title = ("NMS-ref, left stride with a %+.0f N push at %.0f %%"):format(force, pct), label = "NMS-ref (left)" })
 end
-files.speed = nms.plot_lua.lines({ csv = s, x = "t_s", y = { "hat_vx_mps", "com_vx_mps" }, out = nms.out_dir .. "/speed.png",
+files.speed = nms.plot.lines({ csv = s, x = "t_s", y = { "hat_vx_mps", "com_vx_mps" }, out = nms.out_dir .. "/speed.png",
   labels = { "trunk", "centre of mass" }, xlabel = "t (s)", ylabel = "forward speed (m/s)", marker = at,
   marker_label = "push", title = "forward speed" })
 local st = sim:status()

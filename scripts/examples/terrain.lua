@@ -15,7 +15,7 @@ if not profile then error("-D terrain=" .. kind .. ": must be downhill, uphill, 
 local sim = nms.walker.build({ scene_overrides = { ground = { profile = profile } } })
 sim:record({ every = 8 })
 if nms.param("frames", false) then
-  nms.render_lua.record(sim, { dir = nms.out_dir .. "/frames", every_ms = 1000 / 30, title = "NMS-ref, " .. kind })
+  nms.render.record(sim, { dir = nms.out_dir .. "/frames", every_ms = 1000 / 30, title = "NMS-ref, " .. kind })
 end
 sim:run(nms.param("duration", 10))
 local st, why, t = sim:status()

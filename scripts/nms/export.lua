@@ -6,7 +6,7 @@
 --                up), hip_flexion_<s>, knee_angle_<s>, ankle_angle_<s> in the
 --                Rajagopal 2015 senses (hip and knee flexion +, ankle
 --                dorsiflexion +), from Geyer's inner angles as in
---                nms.plot_lua.to_clinical.
+--                nms.plot.to_clinical.
 --   X_muscles.sto  per muscle /forceset/<MUS>_<s>/activation, fiber_length (m),
 --                  excitation (stim), tendon_force (N).
 --   X_grf.mot    ground reaction forces per leg as an external-loads data file:

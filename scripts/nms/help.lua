@@ -34,7 +34,7 @@ function H.names()
 end
 
 -- the module fields (not functions): nms.x and nms.<module>.x, skipping the
--- *_lua aliases of modules that also have a plain name
+-- tables listed under another name already (seen)
 function H.fields()
   local out, seen = {}, {}
   for _, k in ipairs(nms.sorted_keys(nms)) do

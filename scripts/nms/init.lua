@@ -387,25 +387,21 @@ end
 -- nms.write_json into it works from the first line)
 if nms.script then core.mkdir(nms.out_dir) end
 
--- optional Lua modules (present once written)
-for _, name in ipairs({ "render", "plot", "gait", "optimize", "muscles", "walker" }) do
-  local ok, mod = pcall(require, "nms." .. name)
-  if ok then
-    nms[name .. "_lua"] = mod
-  elseif not tostring(mod):find("module 'nms." .. name .. "' not found", 1, true) then
-    error(mod, 0)
-  end
+-- The Lua modules, one name each: nms.gait, nms.walker, ... (nms.render is
+-- the C module with the Lua functions of scripts/nms/render.lua added).
+for _, name in ipairs({ "render", "plot", "gait", "optimize", "muscles", "walker",
+  "cost", "rng", "serialize", "perturb", "export", "progress" }) do
+  nms[name] = require("nms." .. name)
 end
 
--- the public names of the Lua modules
-nms.optimize = nms.optimize_lua
-nms.gait = nms.gait_lua
-nms.walker = nms.walker_lua
-nms.muscles = nms.muscles_lua
-for _, name in ipairs({ "cost", "rng", "serialize", "perturb", "export", "progress" }) do
-  local ok, mod = pcall(require, "nms." .. name)
-  if ok then nms[name] = mod end
-end
+-- The names before issue 16 (nms.muscles_lua, ...) are gone: using one says
+-- the name to use.
+setmetatable(nms, { __index = function(_, k)
+  local base = type(k) == "string" and k:match("^(%a+)_lua$")
+  if base and rawget(nms, base) then
+    error(("nms.%s is now nms.%s"):format(k, base), 2)
+  end
+end })
 
 -- the backend of nms.parallel.map: -D backend=fork (default) | mpi
 require("nms.mpi_map").install(nms.parallel, nms.params.backend)

@@ -1,6 +1,7 @@
--- nms.render_lua = require("nms.render"): recording, video and filmstrips on
--- top of the C module nms.render (render/lua_render.c), whose functions this
--- table also exposes (render.figure_png, render.snapshot, ...).
+-- nms.render = require("nms.render"): the C module nms.render
+-- (render/lua_render.c: figure_png, snapshot, filmstrip, info, ...) with the
+-- Lua functions of this file added to it, one table under one name:
+-- recording, video and filmstrips.
 --
 --   rec = render.record(sim, {dir=, every_ms=33.3, width=640, height=480,
 --                             follow=true, scale=, center=, enabled=true})
@@ -13,24 +14,19 @@
 --       with sim:figure() tables as the sim runs.
 --   render.filmstrip_from_samples(figs, path, {mode="overlay"|"side",
 --       count=, spread=, width=, height=}) -> path, hash
-local M = {}
+local cmod = rawget(_G, "nms") and nms.render
+local M = type(cmod) == "table" and cmod or {}
 -- the folders record() wrote frames to in this process (dir -> rec): the
 -- report page shows frames only from these, never those of an earlier run
 M.recorded = {}
+local logged = false
 
 local function C()
-  local c = rawget(_G, "nms") and nms.render
-  if type(c) ~= "table" or not c.figure_png then
+  if not M.figure_png then
     error("nms.render: this build has no renderer (render/lua_render.c)", 3)
   end
-  return c
+  return M
 end
-
--- the C functions show through: M.figure_png, M.snapshot, M.info, ...
-setmetatable(M, { __index = function(_, k)
-  local c = rawget(_G, "nms") and nms.render
-  return type(c) == "table" and c[k] or nil
-end })
 
 local function out_dir()
   return (rawget(_G, "nms") and nms.out_dir) or "out"
@@ -83,8 +79,8 @@ function M.record(sim, opts)
   sim:on_step(shoot, rec.every_steps)
   if opts.log ~= false and c.info then
     local ok, info = pcall(c.info)
-    if ok and not M._logged then
-      M._logged = true
+    if ok and not logged then
+      logged = true
       print(("nms: frames to %s every %d steps (%s, EGL %s)"):format(
         rec.dir, rec.every_steps, info.renderer, info.platform))
     end

@@ -21,7 +21,7 @@
 -- nms-state holds what is shown (time, frame, cursor position) for tests.
 local R = {}
 
-local gait = nms.gait_lua or require("nms.gait")
+local gait = nms.gait or require("nms.gait")
 
 -- the human reference (data/gait/, plot.references.falisse): mean and SD
 -- over 100 points of the gait cycle from heel strike
@@ -148,7 +148,7 @@ local function png_size(p)
 end
 
 -- the frames of a run folder: {dir = "frames", n, every_s, width, height} or nil.
--- The interval comes from frames/frames.json (nms.render_lua.record writes it),
+-- The interval comes from frames/frames.json (nms.render.record writes it),
 -- else from the 30 fps rule of the scenarios (round(1/30 s / dt) steps).
 -- Frames past the run's end (left by an earlier, longer run in the same
 -- folder) are not counted when duration is given.
@@ -175,7 +175,7 @@ end
 local ref_cache
 local function reference()
   if ref_cache == nil then
-    local plot = nms.plot_lua or require("nms.plot")
+    local plot = nms.plot or require("nms.plot")
     local ok, csv = pcall(plot.read_csv, nms.home .. "/" .. R.REFERENCE.file)
     ref_cache = ok and csv or false
   end
@@ -326,7 +326,7 @@ local function params_html(summary, scene)
   -- (nms_ref.lua) took -D gains or the walker's default
   local gname = summary.gains_name
   if not gname and type(summary.gains) == "table" then
-    gname = nms.params.gains or (nms.walker_lua and nms.walker_lua.DEFAULT_GAINS)
+    gname = nms.params.gains or (nms.walker and nms.walker.DEFAULT_GAINS)
   end
   add("gain set", gname)
   local st = summary.analysed_stride
@@ -491,7 +491,7 @@ function R.write_sim(dir, sim, summary, opts)
   local model = sim:model()
   local c0 = os.clock()
   -- frames only when this run recorded them (a folder may hold an earlier run's)
-  local rl = nms.render_lua
+  local rl = nms.render
   local recorded = rl and rawget(rl, "recorded") and rl.recorded[dir .. "/frames"] ~= nil
   local path, bytes = R.write(dir, { summary = summary, series = sim:series(), mass = model.mass, frames = recorded,
     gravity = type(model.gravity) == "number" and model.gravity or nil, index = opts.index, name = opts.name,

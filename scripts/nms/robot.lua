@@ -215,10 +215,10 @@ function R.source_run(fit)
   local source = fit.source or "nms3"
   local config = ({ nms3 = "NMS-3", nms_ref = "NMS-ref" })[source]
   if not config then error("robot.source_run: source " .. tostring(source) .. ": must be nms_ref or nms3", 2) end
-  local muscles = nms.walker_lua.config_muscles(config)
+  local muscles = nms.walker.config_muscles(config)
   -- the engine settings the patterns were fitted with (scenes/robot.lua CPG_FIT)
-  local sim = nms.walker_lua.build({ gains = fit.gains, muscles = muscles, scene_overrides = fit.scene_overrides })
-  nms.walker_lua.record(sim)
+  local sim = nms.walker.build({ gains = fit.gains, muscles = muscles, scene_overrides = fit.scene_overrides })
+  nms.walker.record(sim)
   sim:run(fit.duration_s)
   local status = sim:status()
   if status ~= "running" then error("robot.source_run: the " .. source .. " run fell: " .. tostring(status), 2) end

@@ -182,11 +182,11 @@ local CALLS = {
   function(r)
     local mus = ({ "SOL", "GAS", "TA", "VAS", "FOO" })[r:int(5)]
     local field = ({ "F_max", "l_opt", "v_max", "l_slack", "k" })[r:int(5)]
-    return ("nms.muscles_lua.attach(sim, {muscles = {%s = {scale = {%s = %s}}}})"):format(mus, field, lit(num(r, 1)))
+    return ("nms.muscles.attach(sim, {muscles = {%s = {scale = {%s = %s}}}})"):format(mus, field, lit(num(r, 1)))
   end,
   function(r)
     local mus = ({ "SOL", "GAS" })[r:int(2)]
-    return ("nms.muscles_lua.attach(sim, {muscles = {%s = {mode = %s, k = %s}}})"):format(mus,
+    return ("nms.muscles.attach(sim, {muscles = {%s = {mode = %s, k = %s}}})"):format(mus,
       lit(({ "spring", "removed", "hill", "x" })[r:int(4)]), lit(num(r, 1e5)))
   end,
   function() return "local snap = sim:save(); sim:run(0.001); sim:restore(snap)" end,

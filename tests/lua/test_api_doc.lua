@@ -39,4 +39,19 @@ T.check("help(sim.push) finds the method's entry", text and text:find("half_sine
 text = H.text("set_belt")
 T.check("help('set_belt') searches names", text and text:find("sim:set_belt_speed", 1, true), tostring(text))
 T.check("help() lists the sections", H.text():find("Perturbations", 1, true))
+-- one name per module: the *_lua aliases are gone, and using one names the module
+for _, m in ipairs({ "render", "plot", "gait", "optimize", "muscles", "walker" }) do
+  local okx, err = pcall(function() return nms[m .. "_lua"] end)
+  T.check(("nms.%s_lua is gone, the error names nms.%s"):format(m, m), not okx
+    and tostring(err):find(("nms.%s_lua is now nms.%s"):format(m, m), 1, true) ~= nil, tostring(err))
+  T.check("nms." .. m .. " is the module require returns", nms[m] == require("nms." .. m))
+end
+T.check("nms.render holds the C functions and the Lua ones", type(nms.render.figure_png) == "function"
+  and type(nms.render.record) == "function" and type(nms.render.recorded) == "table")
+T.check("a missing field of nms is still nil", nms.no_such_field == nil)
+-- the C error for a sim without muscles names the module's one name
+local bare = nms.load("human")
+local okm, merr = pcall(nms.actuation.muscle, bare, "SOL", "l")
+T.check("no muscles: the error says nms.muscles.attach", not okm
+  and tostring(merr):find("nms.muscles.attach", 1, true) ~= nil and not tostring(merr):find("_lua", 1, true), tostring(merr))
 T.finish()

@@ -81,7 +81,7 @@ end
 for _, f in ipairs({ "F_max", "l_opt" }) do
   refused("scale " .. f .. " = 0", "scale_" .. f, ([[
 local sim = nms.load("human")
-nms.muscles_lua.attach(sim, { muscles = { SOL = { scale = { %s = 0 } } } })
+nms.muscles.attach(sim, { muscles = { SOL = { scale = { %s = 0 } } } })
 ]]):format(f), { "scale_" .. f .. ".lua:2:", "muscles.SOL.scale." .. f, "must be in [0.001, 1000]", "(got 0)" })
 end
 

@@ -47,14 +47,14 @@ expect("negative mass", rc, out, "bad_scene.lua: segments[2].mass:", "-1")
 
 -- an unknown muscle is named
 p = script("unknown_muscle.lua",
-  "local sim = nms.load('human')\nnms.muscles_lua.attach(sim, {muscles = {FOO = {}}})\n")
+  "local sim = nms.load('human')\nnms.muscles.attach(sim, {muscles = {FOO = {}}})\n")
 rc, out = run(p)
 expect("unknown muscle", rc, out, "'FOO'", "unknown_muscle.lua:2:")
 
 -- a negative spring stiffness names muscles.GAS.k
 p = script("negative_k.lua",
   "local sim = nms.load('human')\n"
-  .. "nms.muscles_lua.attach(sim, {muscles = {GAS = {mode = 'spring', k = -5}}})\n")
+  .. "nms.muscles.attach(sim, {muscles = {GAS = {mode = 'spring', k = -5}}})\n")
 rc, out = run(p)
 expect("negative stiffness", rc, out, "muscles.GAS.k")
 

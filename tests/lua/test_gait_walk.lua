@@ -3,12 +3,12 @@
 -- physically plausible, the two metabolic paths agree, the cycle and the
 -- GAS/SOL spring fits are sane.
 local T = require("nms.test")
-local gait = nms.gait_lua
-T.check("nms.gait_lua is loaded by the library", type(gait) == "table" and gait.metrics ~= nil)
+local gait = nms.gait
+T.check("nms.gait is loaded by the library", type(gait) == "table" and gait.metrics ~= nil)
 gait = gait or require("nms.gait")
 
 local sim = nms.load("human")
-nms.muscles_lua.attach(sim, { gains = nms.walker.DEFAULT_GAINS })
+nms.muscles.attach(sim, { gains = nms.walker.DEFAULT_GAINS })
 sim:record({ every = 8 })
 sim:run(10)
 local s = sim:series()

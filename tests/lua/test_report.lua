@@ -7,7 +7,7 @@
 -- checks are skipped with a message saying so.
 local T = require("nms.test")
 local report = require("nms.report")
-local gait = nms.gait_lua
+local gait = nms.gait
 local OUT = nms.out_dir or "out/tests/test_report"
 local BIN = nms.params.nms_bin or (nms.home .. "/build/nms")
 nms.mkdir(OUT)
@@ -45,7 +45,7 @@ T.near("SOL activation kept", byid.act and byid.act.lines[1].v[5], 0.25, 1e-9)
 T.check("no knee panel without knee columns", byid.knee == nil)
 T.check("the hip panel has the human band (100 points)", byid.hip.band and #byid.hip.band.mean == 100)
 T.near("band hip mean at heel strike = the file's first row", byid.hip.band.mean[1],
-  nms.plot_lua.read_csv(nms.home .. "/" .. report.REFERENCE.file).rows[1][2], 0.05)
+  nms.plot.read_csv(nms.home .. "/" .. report.REFERENCE.file).rows[1][2], 0.05)
 T.check("heel strikes of the left leg at 0.1 and 1.1 s", d.heel_strikes and #d.heel_strikes.l == 2
   and math.abs(d.heel_strikes.l[1] - 0.1) < 1e-9 and math.abs(d.heel_strikes.l[2] - 1.1) < 1e-9)
 -- 60 s at 1 ms: at most R.MAX_SAMPLES per channel

@@ -113,7 +113,7 @@ if ok then
     tostring(summary.robot.cpg_source))
   T.check("summary carries NMS-3's stride", type(summary.nms3) == "table" and (summary.nms3.strides or 0) >= 10,
     tostring(summary.nms3))
-  local okc, cyc = pcall(nms.plot_lua.read_csv, dir .. "/cycle.csv")
+  local okc, cyc = pcall(nms.plot.read_csv, dir .. "/cycle.csv")
   T.check("cycle.csv has NMS-3 columns", okc and cyc.index.nms3_knee_flex_deg ~= nil and cyc.index.nms3_ankle_power_W_per_kg ~= nil)
 end
 T.finish()

@@ -45,7 +45,7 @@ T.check("series length", n > 100, n)
 
 -- 2. the law in a walk ------------------------------------------------
 local walker = nms.load("human")
-nms.muscles_lua.attach(walker, {})
+nms.muscles.attach(walker, {})
 walker:record({ every = 1 })
 walker:run(2.5)
 T.check("the seed's gains walk on Geyer's model (2.5 s)", walker:status() == "running")
