@@ -55,18 +55,13 @@ local result = optimize({
 })
 
 -- best_gains.lua: a gain-set file scenario scripts load
-local lines = { "-- Reflex gains found by scripts/optimize_ref.lua",
-  ("-- method %s, seed %d, %d generations, %d evaluations, best J = %.6g"):format(
-    method, nms.param("seed", 1), result.generations, result.evals, result.best_cost),
-  "return {" }
 local full = {}
-for k, v in pairs(start) do full[k] = v end
-for k, v in pairs(result.best_x) do full[k] = v end
-for _, k in ipairs(nms.sorted_keys(full)) do
-  if type(full[k]) == "number" then lines[#lines + 1] = ("  %s = %.17g,"):format(k, full[k]) end
-end
-lines[#lines + 1] = "}"
-nms.write_file(dir .. "/best_gains.lua", table.concat(lines, "\n") .. "\n")
+for k, v in pairs(start) do if type(v) == "number" then full[k] = v end end
+for k, v in pairs(result.best_x) do if type(v) == "number" then full[k] = v end end
+nms.write_file(dir .. "/best_gains.lua", ("-- Reflex gains found by scripts/optimize_ref.lua\n" ..
+  "-- method %s, seed %d, %d generations, %d evaluations, best J = %.6g\nreturn %s\n"):format(
+    method, nms.param("seed", 1), result.generations, result.evals, result.best_cost,
+    nms.serialize.encode(full, { pretty = true, number = "%.17g" })))
 optimize.write_history_csv(dir .. "/history.csv", result.history)
 if nms.plot and nms.plot.lines then
   pcall(nms.plot.lines, { csv = dir .. "/history.csv", out = dir .. "/convergence.png",

@@ -20,8 +20,8 @@ for _, a in ipairs(nms.args or {}) do
 end
 local workers = nms.param("workers", nil)
 
-local function is_dir(p) return os.execute("test -d " .. E.shq(p)) == true end
-local function is_file(p) return os.execute("test -f " .. E.shq(p)) == true end
+local function is_dir(p) return os.execute("test -d " .. nms.plot.shq(p)) == true end
+local function is_file(p) return os.execute("test -f " .. nms.plot.shq(p)) == true end
 
 -- one scene file, loaded as G.scenes does
 local function load_scene(path)

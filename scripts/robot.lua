@@ -75,7 +75,7 @@ sim:on_step(function(s)
   end
   poses[#poses + 1] = p
 end, every_pose)
-local render_ok = frames and nms.render and sim.figure ~= nil
+local render_ok = frames and nms.render.record ~= nil
 if render_ok then
   nms.render.record(sim, { dir = dir .. "/frames", every_ms = 1000 / 30, follow = true })
 end
@@ -235,8 +235,10 @@ if plots and cycle_path and nms.plot then
   if ok3 then made[#made + 1] = "robot_ankle_power.png" else print("plot: " .. tostring(err3)) end
 end
 
--- stick-figure sequence of the last complete stride (gnuplot), and frames
+-- stick-figure sequence of the last complete stride (gnuplot, through
+-- nms.plot's helpers)
 local function gp_sticks(path, list, spread)
+  local plot = nms.plot
   local dat = path .. ".dat"
   local f = nms.output(dat, true)
   for k, p in ipairs(list) do
@@ -249,18 +251,12 @@ local function gp_sticks(path, list, spread)
   end
   f:close()
   local xr = spread and ("[-0.4:%g]"):format(#list * spread) or "[-0.6:0.6]"
-  local script = ("set terminal pngcairo size %d,300; set output '%s'; set size ratio -1; unset key;"
-    .. "set xrange %s; set yrange [-0.02:0.52]; set title 'robot stick figures, one stride (left leg dark, right red)';"
-    .. "plot '%s' using 1:2:($3 == 1 ? 0xc0392b : 0x222222) with lines lw 2 lc rgb variable, 0 with lines lc rgb '#888888'")
-    :format(spread and 1400 or 400, path, xr, dat)
-  local gpf = path .. ".gp"
-  local g2 = nms.output(gpf, true)
-  g2:write((script:gsub("; ", "\n")), "\n")
-  g2:close()
-  local ok = os.execute("gnuplot '" .. gpf .. "' 2>/dev/null")
-  os.remove(dat)
-  os.remove(gpf)
-  return ok
+  local script = table.concat({ plot.terminal(spread and 1400 or 400, 300), "set size ratio -1", "unset key",
+    "set xrange " .. xr, "set yrange [-0.02:0.52]",
+    "set title 'robot stick figures, one stride (left leg dark, right red)'",
+    ("plot %s using 1:2:($3 == 1 ? 0xc0392b : 0x222222) with lines lw 2 lc rgb variable, 0 with lines lc rgb '#888888'"):format(
+      plot.gq(dat)) }, "\n")
+  return (pcall(plot.run_gnuplot, path, script, { dat }))
 end
 if #hs >= 2 then
   local t0, t1 = hs[#hs - 1], hs[#hs]
@@ -270,20 +266,6 @@ if #hs >= 2 then
   for k = 1, 12 do pick[k] = list[math.floor((k - 1) * #list / 12) + 1] end
   if #list >= 12 and gp_sticks(dir .. "/sticks.png", pick, 0.3) then made[#made + 1] = "sticks.png" end
 end
-local nframes = 0
-if frames and not render_ok then
-  -- the renderer has no sim:figure in this build: gnuplot stick frames of the
-  -- first 10 s (30 fps), centred on the trunk
-  nms.mkdir(dir .. "/frames")
-  for k, p in ipairs(poses) do
-    if p.t > 10 then break end
-    local q = {}
-    for i = 1, #CHAIN * 2 do q[i] = (i % 2 == 1) and p[i] - p[3] or p[i] end
-    gp_sticks(("%s/frames/frame_%05d.png"):format(dir, k - 1), { q }, nil)
-    nframes = nframes + 1
-  end
-end
-
 local summary = nms.write_outputs(sim, {
   metrics = metrics,
   paper = paper,
@@ -293,7 +275,7 @@ local summary = nms.write_outputs(sim, {
             cpg_source = rb.cpg_fit and rb.cpg_fit.text or nms.json.null },
   nms3 = nms3 or nms.json.null,
   plots = made,
-  frames = render_ok and "render" or (nframes > 0 and nframes or nms.json.null),
+  frames = render_ok and "render" or nms.json.null,
 }, dir)
 
 print(("robot: %s%s, %.1f s simulated, RTF %.1f, state hash %s"):format(status,

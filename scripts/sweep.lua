@@ -100,7 +100,10 @@ for _, row in ipairs(rows) do
 end
 
 -- plots: metabolic cost and Pmax against k, walked filled, fell crosses
-local gq = E.gq
+-- (nms.plot's gnuplot helpers; data files with 8 significant digits)
+local plot = nms.plot
+local gq = plot.gq
+local function write_dat(path, cols) return plot.write_dat(path, cols, "%.8g") end
 local figs = {}
 for _, sc in ipairs({ { "nms1", "GAS", "k_GAS_Nmm" }, { "nms2", "SOL", "k_SOL_Nmm" } }) do
   local key, mus, kcol = sc[1], sc[2], sc[3]
@@ -118,10 +121,10 @@ for _, sc in ipairs({ { "nms1", "GAS", "k_GAS_Nmm" }, { "nms2", "SOL", "k_SOL_Nm
   end
   if #xs > 0 then
     local out = root .. "/sweep_" .. key .. ".png"
-    local d = E.write_dat(out .. ".dat", { xs, ew, pw, ef, ft })
+    local d = write_dat(out .. ".dat", { xs, ew, pw, ef, ft })
     local kb = base[mus].k_N_per_m / 1000
     local script = table.concat({
-      "set terminal pngcairo size 900,800 font 'DejaVu Sans,10' noenhanced",
+      plot.terminal(900, 800),
       ("set multiplot layout 3,1 title %s"):format(gq(("%s: %s spring stiffness sweep (gains %s, base k %.0f N/mm, %g s runs; x: fell)"):format(
         E.config(key).name, mus, o.gains, kb, o.duration))),
       "set grid; set logscale x; set key top right",
@@ -133,7 +136,7 @@ for _, sc in ipairs({ { "nms1", "GAS", "k_GAS_Nmm" }, { "nms2", "SOL", "k_SOL_Nm
       ("set ylabel 'fall time (s)'; set xlabel '%s spring k (N/mm, log)'; set yrange [0:%g]"):format(mus, o.duration),
       ("plot %s using 1:5 with points pt 2 ps 2 lc rgb '#c0392b' title 'fell at'"):format(gq(d)),
       "unset multiplot" }, "\n")
-    local ok, err = pcall(E.run_gnuplot, out, script, { d })
+    local ok, err = pcall(plot.run_gnuplot, out, script, { d })
     if ok then figs[#figs + 1] = out else print("plot skipped: " .. tostring(err)) end
   end
 end
@@ -151,17 +154,17 @@ if grid then
   end
   local dats, items = {}, {}
   if #xs > 0 then
-    dats[#dats + 1] = E.write_dat(out .. ".w.dat", { xs, ys, es })
+    dats[#dats + 1] = write_dat(out .. ".w.dat", { xs, ys, es })
     items[#items + 1] = gq(dats[#dats]) .. " using 1:2:3 with points pt 5 ps 3 palette title 'walked (colour: W/kg)'"
   end
   if #fx > 0 then
-    dats[#dats + 1] = E.write_dat(out .. ".f.dat", { fx, fy })
+    dats[#dats + 1] = write_dat(out .. ".f.dat", { fx, fy })
     items[#items + 1] = gq(dats[#dats]) .. " using 1:2 with points pt 2 ps 2 lc rgb '#c0392b' title 'fell'"
   end
-  local script = table.concat({ "set terminal pngcairo size 800,700 font 'DejaVu Sans,10' noenhanced",
+  local script = table.concat({ plot.terminal(800, 700),
     "set title " .. gq("NMS-3: GAS x SOL stiffness grid, metabolic cost"), "set logscale xy; set grid",
     "set xlabel 'GAS k (N/mm)'; set ylabel 'SOL k (N/mm)'", "plot " .. table.concat(items, ", ") }, "\n")
-  local ok, err = pcall(E.run_gnuplot, out, script, dats)
+  local ok, err = pcall(plot.run_gnuplot, out, script, dats)
   if ok then figs[#figs + 1] = out else print("grid plot skipped: " .. tostring(err)) end
 end
 print("figures: " .. table.concat(figs, ", "))
