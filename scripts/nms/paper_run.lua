@@ -60,7 +60,8 @@ end
 E.fmt = fmtnum
 
 -- ---------------------------------------------------------------- options
--- E.options(defaults) -> options from -D flags:
+-- E.options(defaults) -> options from -D flags, read through nms.param (its
+-- types and ranges, nms.PARAM_RANGES; no parser of its own):
 --   gains=NAME (E.DEFAULT_GAINS)  springs=paper|fit  duration=10  dt=
 --   frames=0|1  filmstrip=0|1  step=6  after_steps=3  steady_step=14
 --   k_GAS=, k_SOL= (N/mm) and l0_GAS=, l0_SOL= (m): override one spring
@@ -72,14 +73,14 @@ function E.options(defaults)
     gains = tostring(p("gains", defaults.gains or E.DEFAULT_GAINS)),
     springs = tostring(p("springs", defaults.springs or SF.DEFAULT_SPRINGS)),
     duration = p("duration", defaults.duration or 10),
-    dt = nms.params.dt,
+    dt = p("dt", nil),
     frames = p("frames", defaults.frames or false),
     filmstrip = p("filmstrip", defaults.filmstrip == nil and false or defaults.filmstrip),
     step = p("step", defaults.step or P.STEP),
     after_steps = p("after_steps", defaults.after_steps or P.AFTER_STEPS),
     steady_step = p("steady_step", defaults.steady_step or SF.STEADY_STEP),
     springs_json = nms.params.springs_json or SF.SPRING_FIT_JSON,
-    workers = nms.params.workers,
+    workers = p("workers", nil),
     override = {},
   }
   if o.springs ~= "paper" and o.springs ~= "fit" then
