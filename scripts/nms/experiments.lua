@@ -39,9 +39,12 @@ local E = {}
 -- the paper (nms.paper)
 E.CONFIGS, E.config, E.PAPER_SPRINGS, E.AFTER_STEPS = P.CONFIGS, P.config, P.SPRINGS, P.AFTER_STEPS
 
--- the modules' own fields, under the same names
+-- the modules' own fields, under the same names (no name is in two of them)
 for _, m in ipairs({ SF, R, F, PP }) do
-  for k, v in pairs(m) do E[k] = v end
+  for k, v in pairs(m) do
+    assert(E[k] == nil, "nms.experiments: two modules define " .. tostring(k))
+    E[k] = v
+  end
 end
 
 -- the gnuplot helpers (nms.plot)
