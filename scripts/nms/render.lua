@@ -98,8 +98,8 @@ function M.collect(sim, opts)
   return figs
 end
 
--- shell quoting for paths handed to ffmpeg
-local function q(s) return "'" .. (tostring(s):gsub("'", "'\\''")) .. "'" end
+-- shell quoting for paths handed to ffmpeg (nms.plot.shq)
+local q = require("nms.plot").shq
 
 local ffmpeg_present, ffmpeg_warned
 local function has_ffmpeg()

@@ -368,7 +368,7 @@ end
 -- the PNG figures of a folder (not the frames), sorted by name
 local function figures(dir)
   local list = {}
-  local p = io.popen("ls -1 '" .. dir:gsub("'", "'\\''") .. "' 2>/dev/null")
+  local p = io.popen("ls -1 " .. require("nms.plot").shq(dir) .. " 2>/dev/null")
   if p then
     for line in p:lines() do
       if line:match("%.png$") then list[#list + 1] = line end
