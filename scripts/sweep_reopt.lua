@@ -24,7 +24,7 @@
 -- best_gains.lua per point.
 local many = require("nms.optimize_many")
 local W = nms.walker
-local gait = nms.gait_lua
+local gait = nms.gait
 local P = nms.parallel
 
 local config = nms.param("config", "nms1")
@@ -137,14 +137,11 @@ for i, pt in ipairs(points) do
     num(pt.k.SOL and pt.k.SOL / 1000 or base.SOL.k_N_per_m / 1000), num(s.J), s.walked and 1 or 0, num(s.t_end),
     num(s.metabolic_w_per_kg), num(s.ankle_p_max_W), num(r.J), r.walked and 1 or 0, num(r.t_end),
     num(r.metabolic_w_per_kg), num(r.ankle_p_max_W), res.evals, res.generations }, ",")
-  local g = { "-- Reflex gains re-optimised by scripts/sweep_reopt.lua", ("-- %s x%.3f, J = %.6g"):format(config,
-    pt.factor, res.best_cost), "return {" }
-  local fg = full_gains(res.best_x)
-  for _, key in ipairs(nms.sorted_keys(fg)) do
-    if type(fg[key]) == "number" then g[#g + 1] = ("  %s = %.17g,"):format(key, fg[key]) end
-  end
-  g[#g + 1] = "}"
-  nms.write_file(("%s/points/%d/best_gains.lua"):format(dir, i), table.concat(g, "\n") .. "\n")
+  local fg = {}
+  for k, v in pairs(full_gains(res.best_x)) do if type(v) == "number" then fg[k] = v end end
+  nms.write_file(("%s/points/%d/best_gains.lua"):format(dir, i),
+    ("-- Reflex gains re-optimised by scripts/sweep_reopt.lua\n-- %s x%.3f, J = %.6g\nreturn %s\n"):format(config,
+      pt.factor, res.best_cost, nms.serialize.encode(fg, { pretty = true, number = "%.17g" })))
 end
 nms.write_file(dir .. "/sweep_reopt.csv", table.concat(lines, "\n") .. "\n")
 nms.write_json(dir .. "/sweep_reopt.json", { config = config, springs = MUS, start = start_name, method = method,
@@ -160,9 +157,9 @@ for i, row in ipairs(rows) do
     row.reopt.metabolic_w_per_kg and ("%.2f"):format(row.reopt.metabolic_w_per_kg) or "-", row.evals))
 end
 
-if nms.plot_lua and nms.plot_lua.lines then
+if nms.plot and nms.plot.lines then
   local kcol = config == "nms2" and "k_SOL_Nmm" or "k_GAS_Nmm"
-  local ok, err = pcall(nms.plot_lua.lines, { csv = dir .. "/sweep_reopt.csv", out = dir .. "/sweep_reopt.png",
+  local ok, err = pcall(nms.plot.lines, { csv = dir .. "/sweep_reopt.csv", out = dir .. "/sweep_reopt.png",
     x = kcol, y = { "J_start", "J_reopt" },
     labels = { "J, gains fixed (" .. start_name .. ")", "J, gains re-optimised at each k" },
     title = ("%s: stiffness sweep with re-optimised gains (%s, %g s walks)"):format(config, method, duration),

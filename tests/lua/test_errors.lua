@@ -47,14 +47,14 @@ expect("negative mass", rc, out, "bad_scene.lua: segments[2].mass: must be a num
 
 -- an unknown muscle is named
 p = script("unknown_muscle.lua",
-  "local sim = nms.load('human')\nnms.muscles_lua.attach(sim, {muscles = {FOO = {}}})\n")
+  "local sim = nms.load('human')\nnms.muscles.attach(sim, {muscles = {FOO = {}}})\n")
 rc, out = run(p)
 expect("unknown muscle", rc, out, "muscles: unknown field 'FOO' (fields: SOL, TA, GAS, VAS, HAM, GLU, HFL)", "unknown_muscle.lua:2:")
 
 -- a negative spring stiffness names muscles.GAS.k
 p = script("negative_k.lua",
   "local sim = nms.load('human')\n"
-  .. "nms.muscles_lua.attach(sim, {muscles = {GAS = {mode = 'spring', k = -5}}})\n")
+  .. "nms.muscles.attach(sim, {muscles = {GAS = {mode = 'spring', k = -5}}})\n")
 rc, out = run(p)
 expect("negative stiffness", rc, out, "muscles.GAS.k: must be a number in [0, 1e+09] N/m (got -5)", "negative_k.lua:2:")
 
