@@ -1,6 +1,7 @@
 /* Plain-data state of the actuation layer (muscles, springs, reflexes,
  * servos, CPG), embedded in nms_state so that save, restore and hash see
- * it. The constants live in nms_actuation (engine/actuation.c). */
+ * it: everything a step or a script changes (set_stim too), no constant.
+ * The constants live in nms_actuation (engine/actuation.h). */
 #ifndef NMS_ACT_STATE_H
 #define NMS_ACT_STATE_H
 
@@ -22,6 +23,10 @@ typedef struct nms_act_state {
   double servo_target[8];                   /* rad */
   int touchdowns;                           /* heel strikes of either leg since the start */
   int was_contact[2];
+  /* stimulations a script (sim:set_stim) or the scene (muscles.<NAME>.stim)
+   * fixed: 1 at stim_value, 0 from the reflexes */
+  int stim_fixed[2][NMM_MUSCLE_COUNT];
+  double stim_value[2][NMM_MUSCLE_COUNT];
   nmn_reflex reflex;
   nmn_cpg cpg;
 } nms_act_state;

@@ -3,21 +3,17 @@
  * cable springs for the robot; Umberger energy after the step. */
 #include "actuation.h"
 
-#include <lauxlib.h>
-#include <lua.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "ground.h"
-#include "sim.h"
 
 void nms_actuation_default(nms_actuation *a) {
   memset(a, 0, sizeof *a);
   a->muscles = 1;
   a->reflex = 1;
   nmn_gains_default(&a->gains);
-  a->predicate_ref = LUA_NOREF;
   for (int l = 0; l < 2; l++)
     for (int m = 0; m < NMM_MUSCLE_COUNT; m++) {
       nms_mtu_def *d = &a->mtu[l][m];
@@ -80,14 +76,7 @@ static void leg_contacts(const nms_model *m, const nms_state *st, int leg, int *
   }
 }
 
-void nms_actuation_bind(nms_actuation *a, nms_sim *s) {
-  const nms_model *m = nms_sim_model(s);
-  nms_state *st = nms_sim_state_mut(s);
-  nms_act_state *as = &st->act;
-  const nms_kin *k = nms_sim_kin(s);
-  memset(as, 0, sizeof *as);
-  a->dt = m->dt;
-  a->law_evals = 0;
+void nms_actuation_bind(nms_actuation *a, const nms_model *m) {
   a->hat_segment = m->fall.hat_segment;
   for (int l = 0; l < 2; l++)
     for (int j = 0; j < 3; j++) a->joint_of[l][j] = m->leg_joint[l][j];
@@ -99,30 +88,16 @@ void nms_actuation_bind(nms_actuation *a, nms_sim *s) {
   a->gains.delay_mid = m->numerics.delays;
   a->gains.contact_frac = m->numerics.contact_frac && m->ground.model == NMS_GROUND_GEYER;
   double hat_mass = a->hat_segment >= 0 ? m->seg[a->hat_segment].mass : m->total_mass;
-  nmn_reflex_init(&as->reflex, &a->gains, F_max, l_opt, m->total_mass * m->gravity,
-                  hat_mass * m->gravity, m->dt);
-  for (int l = 0; l < 2; l++) {
-    double phi[3];
-    leg_angles(a, k, l, phi);
+  nmn_reflex_params_init(&a->reflex_params, &a->gains, F_max, l_opt, m->total_mass * m->gravity,
+                         hat_mass * m->gravity, m->dt);
+  for (int l = 0; l < 2; l++)
     for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
       nms_mtu_def *d = &a->mtu[l][mu];
       if (m->numerics.muscle_substeps > 0) d->p.substeps = m->numerics.muscle_substeps;
       if (m->numerics.muscle_solver >= 0) d->p.solver = m->numerics.muscle_solver;
       nmm_mtu_prepare(&d->p);
       d->mass = nmm_muscle_mass(d->p.F_max, d->p.l_opt, &d->up);
-      double lm = nmm_geometry_length(&d->g, d->p.l_opt + d->p.l_slack, phi);
-      as->lmtu[l][mu] = lm;
-      /* Geyer [SL]: A = preA = 0.01, tendon exactly slack */
-      nmm_mtu_init_state(&d->p, lm, NMN_STIM_MIN, &as->mtu[l][mu]);
-      as->ev[l][mu] = nmm_mtu_evaluate(&d->p, as->mtu[l][mu].act, as->mtu[l][mu].lce, lm);
-      as->stim[l][mu] = NMN_STIM_MIN;
     }
-    int any, heel, ball;
-    double fy;
-    leg_contacts(m, st, l, &any, &heel, &ball, &fy);
-    as->was_contact[l] = any;
-  }
-  if (a->cpg) nmn_cpg_init(&as->cpg, &a->cpg_params, NULL);
   /* column names */
   static const char *side[2] = {"l", "r"};
   int n = 0;
@@ -159,31 +134,54 @@ void nms_actuation_bind(nms_actuation *a, nms_sim *s) {
   a->ncols = n;
 }
 
-static int call_predicate(nms_actuation *a, nms_sim *s, int leg, int muscle, int *out) {
-  lua_State *L = a->lua;
-  lua_rawgeti(L, LUA_REGISTRYINDEX, a->predicate_ref);
-  lua_pushstring(L, leg ? "r" : "l");
-  lua_pushstring(L, nmm_muscle_name((nmm_muscle)muscle));
-  if (lua_pcall(L, 2, 1, 0) != LUA_OK) {
-    char why[96];
-    snprintf(why, sizeof why, "spring engagement predicate: %s", lua_tostring(L, -1));
-    lua_pop(L, 1);
-    nms_sim_abort(s, why);
+void nms_actuation_init_state(const nms_actuation *a, const nms_model *m, const nms_kin *k,
+                              nms_state *st) {
+  nms_act_state *as = &st->act;
+  memset(as, 0, sizeof *as);
+  nmn_reflex_init(&as->reflex, &a->gains, m->dt);
+  for (int l = 0; l < 2; l++) {
+    double phi[3];
+    leg_angles(a, k, l, phi);
+    for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
+      const nms_mtu_def *d = &a->mtu[l][mu];
+      double lm = nmm_geometry_length(&d->g, d->p.l_opt + d->p.l_slack, phi);
+      as->lmtu[l][mu] = lm;
+      /* Geyer [SL]: A = preA = 0.01, tendon exactly slack */
+      nmm_mtu_init_state(&d->p, lm, NMN_STIM_MIN, &as->mtu[l][mu]);
+      as->ev[l][mu] = nmm_mtu_evaluate(&d->p, as->mtu[l][mu].act, as->mtu[l][mu].lce, lm);
+      as->stim[l][mu] = NMN_STIM_MIN;
+      as->stim_fixed[l][mu] = d->stim_fixed;
+      as->stim_value[l][mu] = d->stim_fixed ? d->stim_value : 0;
+    }
+    int any, heel, ball;
+    double fy;
+    leg_contacts(m, st, l, &any, &heel, &ball, &fy);
+    as->was_contact[l] = any;
+  }
+  if (a->cpg) nmn_cpg_init(&as->cpg, &a->cpg_params, NULL);
+}
+
+/* the engagement hook of a replaced muscle: 0, or -1 with the reason in why */
+static int call_engage(const nms_actuation *a, int leg, int muscle, int *out, char *why,
+                       int whylen) {
+  char msg[96];
+  if (!a->engage) {
+    snprintf(why, (size_t)whylen, "spring engagement predicate: none installed");
     return -1;
   }
-  *out = lua_toboolean(L, -1);
-  lua_pop(L, 1);
+  if (a->engage(a->engage_user, leg, muscle, out, msg, (int)sizeof msg)) {
+    snprintf(why, (size_t)whylen, "spring engagement predicate: %s", msg);
+    return -1;
+  }
   return 0;
 }
 
 /* the human: reflexes -> MTUs/springs -> torques, over a (sub-)step of h s;
  * the reflexes run only on a step's first call (first = 1) */
-static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINTS], double h,
-                           int first) {
-  const nms_model *m = nms_sim_model(s);
-  nms_state *st = nms_sim_state_mut(s);
+static int muscle_torques(const nms_actuation *a, const nms_model *m, const nms_kin *k,
+                          nms_state *st, nms_act_work *w, double tau[NMS_MAX_JOINTS], double h,
+                          int first, char *why, int whylen) {
   nms_act_state *as = &st->act;
-  const nms_kin *k = nms_sim_kin(s);
   double stim[2][7];
   /* each leg's contacts once: the reflexes' sensors and the springs' engagement */
   int any[2], heel[2], ball[2];
@@ -217,7 +215,7 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
     int hs = a->hat_segment >= 0 ? a->hat_segment : 0;
     sn.theta = M_PI / 2 - k->seg_angle[hs];
     sn.dtheta = -k->seg_omega[hs];
-    nmn_reflex_step(&as->reflex, &a->gains, &sn, stim);
+    nmn_reflex_step(&as->reflex, &a->reflex_params, &a->gains, &sn, stim);
   } else {
     for (int l = 0; l < 2; l++)
       for (int mu = 0; mu < 7; mu++) stim[l][mu] = NMN_STIM_MIN;
@@ -232,9 +230,9 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
       phi1[j] = lead != 0 && sj >= 0 ? phi[j] + lead * k->joint_rate[sj] : phi[j];
     }
     for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
-      nms_mtu_def *d = &a->mtu[l][mu];
+      const nms_mtu_def *d = &a->mtu[l][mu];
       if (!d->present) continue;
-      double u = d->stim_fixed ? d->stim_value : stim[l][mu];
+      double u = as->stim_fixed[l][mu] ? as->stim_value[l][mu] : stim[l][mu];
       as->stim[l][mu] = u;
       double l0 = d->p.l_opt + d->p.l_slack;
       double lm = nmm_geometry_length(&d->g, l0, phi1);
@@ -252,14 +250,14 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
         int on = as->spring_on[l][mu];
         if (d->engage == NMS_ENGAGE_ALWAYS) on = 1;
         else if (d->engage == NMS_ENGAGE_PAPER) on = any[l] ? (on || (heel[l] && ball[l])) : 0;
-        else if (call_predicate(a, s, l, mu, &on)) return;
+        else if (call_engage(a, l, mu, &on, why, whylen)) return -1;
         as->spring_on[l][mu] = on;
         F = on ? nmm_linear_spring_force(d->k, d->l0, lm) : 0;
         as->metab[l][mu] = 0; /* a spring costs nothing */
       } else {
         /* the CE follows the MTU from its start length to its (predicted) end length */
         nmm_mtu_eval ev = nmm_mtu_step_ramp(&d->p, &as->mtu[l][mu], u, lm0, lm, h,
-                                            as->ev[l][mu].vce, &a->law_evals);
+                                            as->ev[l][mu].vce, &w->law_evals);
         as->ev[l][mu] = ev;
         F = ev.F;
         nmm_energy_rates er = nmm_umberger_rate(&d->up, &d->p, u, as->mtu[l][mu].act,
@@ -272,15 +270,15 @@ static void muscle_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOIN
     for (int j = 0; j < 3; j++)
       if (a->joint_of[l][j] >= 0) tau[a->joint_of[l][j]] += tl[j];
   }
+  return 0;
 }
 
 /* the robot: a position servo per actuated joint (rate-limited P loop into
  * a torque-limited rate loop, like a hobby servo), and cable springs */
-static void robot_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINTS]) {
-  const nms_kin *k = nms_sim_kin(s);
-  nms_act_state *as = &nms_sim_state_mut(s)->act;
+static void robot_torques(const nms_actuation *a, const nms_model *m, const nms_kin *k,
+                          nms_act_state *as, double tau[NMS_MAX_JOINTS]) {
   double out[NMN_CPG_MAX] = {0};
-  if (a->cpg) nmn_cpg_step(&as->cpg, &a->cpg_params, a->dt, out);
+  if (a->cpg) nmn_cpg_step(&as->cpg, &a->cpg_params, m->dt, out);
   for (int i = 0; i < a->nservo; i++) {
     const nms_servo_def *sv = &a->servo[i];
     double target = sv->cpg_output >= 0 ? out[sv->cpg_output] : sv->target;
@@ -305,34 +303,37 @@ static void robot_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINT
   }
 }
 
-void nms_actuation_torques(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINTS]) {
-  if (a->muscles) muscle_torques(a, s, tau, a->dt, 1);
-  if (a->nservo || a->ncable) robot_torques(a, s, tau);
+int nms_actuation_torques(const nms_actuation *a, const nms_model *m, const nms_kin *k,
+                          nms_state *st, nms_act_work *w, double tau[NMS_MAX_JOINTS], char *why,
+                          int whylen) {
+  if (a->muscles && muscle_torques(a, m, k, st, w, tau, m->dt, 1, why, whylen)) return -1;
+  if (a->nservo || a->ncable) robot_torques(a, m, k, &st->act, tau);
+  return 0;
 }
 
-void nms_actuation_torques_sub(nms_actuation *a, nms_sim *s, double tau[NMS_MAX_JOINTS], double h,
-                               int first) {
-  if (a->muscles) muscle_torques(a, s, tau, h, first);
+int nms_actuation_torques_sub(const nms_actuation *a, const nms_model *m, const nms_kin *k,
+                              nms_state *st, nms_act_work *w, double tau[NMS_MAX_JOINTS], double h,
+                              int first, char *why, int whylen) {
+  if (a->muscles && muscle_torques(a, m, k, st, w, tau, h, first, why, whylen)) return -1;
   if (a->nservo || a->ncable) {
     /* the robot's CPG and servos run once per step; later sub-steps hold them */
     if (first) {
-      memset(a->robot_tau, 0, sizeof a->robot_tau);
-      robot_torques(a, s, a->robot_tau);
+      memset(w->robot_tau, 0, sizeof w->robot_tau);
+      robot_torques(a, m, k, &st->act, w->robot_tau);
     }
-    for (int j = 0; j < NMS_MAX_JOINTS; j++) tau[j] += a->robot_tau[j];
+    for (int j = 0; j < NMS_MAX_JOINTS; j++) tau[j] += w->robot_tau[j];
   }
+  return 0;
 }
 
-void nms_actuation_after_step(nms_actuation *a, nms_sim *s) {
-  const nms_model *m = nms_sim_model(s);
-  nms_state *st = nms_sim_state_mut(s);
+void nms_actuation_after_step(const nms_actuation *a, const nms_model *m, nms_state *st) {
   nms_act_state *as = &st->act;
   double p = 0;
   for (int l = 0; l < 2; l++)
     for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++)
       if (a->mtu[l][mu].present) p += as->metab[l][mu];
   as->metab_W = p;
-  as->metab_J += p * a->dt;
+  as->metab_J += p * m->dt;
   for (int l = 0; l < 2; l++) {
     int any, heel, ball;
     double fy;
@@ -348,9 +349,8 @@ int nms_actuation_columns(const nms_actuation *a, const char **names, int max) {
   return n;
 }
 
-void nms_actuation_sample(const nms_actuation *a, const nms_sim *s, double *out) {
-  const nms_act_state *as = &nms_sim_state(s)->act;
-  const nms_model *m = nms_sim_model(s);
+void nms_actuation_sample(const nms_actuation *a, const nms_state *st, double *out) {
+  const nms_act_state *as = &st->act;
   int n = 0;
   for (int l = 0; a->muscles && l < 2; l++)
     for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
@@ -375,5 +375,4 @@ void nms_actuation_sample(const nms_actuation *a, const nms_sim *s, double *out)
   }
   for (int c = 0; c < a->ncable; c++) out[n++] = as->cable_force[c];
   for (int i = 0; i < a->nservo; i++) out[n++] = as->servo_target[i] * 180 / M_PI;
-  (void)m;
 }

@@ -1,7 +1,13 @@
 /* The actuation layer seen by the engine: muscles, springs and reflexes
  * (the human), servos, a CPG and cable springs (the robot) turn kinematics
- * into joint torques. Its state lives in nms_state.act (plain data); its
- * constants in nms_actuation, built once (engine/lua_actuation.c). */
+ * into joint torques. A stage of the step (engine/sim.c calls it, it calls
+ * nothing back): a function of the constant nms_actuation and nms_model,
+ * the step's kinematics (const) and the mutable nms_state, returning a
+ * status. Its state lives in nms_state.act (plain data: everything a step
+ * or a script changes); its constants in nms_actuation, built once from
+ * the scene (engine/lua_actuation.c) and completed for a model by
+ * nms_actuation_bind. No Lua here: a script's hook into the step (a spring
+ * engagement predicate) is a C callback with a user pointer. */
 #ifndef NMS_ACTUATION_H
 #define NMS_ACTUATION_H
 
@@ -9,13 +15,13 @@
 
 #include "cpg.h"
 #include "geometry.h"
+#include "kin.h"
 #include "model.h"
 #include "mtu.h"
 #include "reflex.h"
 #include "spring.h"
+#include "state.h"
 #include "umberger.h"
-
-struct nms_sim;
 
 enum { NMS_MTU_HILL = 0, NMS_MTU_SPRING = 1, NMS_MTU_REMOVED = 2 };
 enum { NMS_ENGAGE_PAPER = 0, NMS_ENGAGE_ALWAYS = 1, NMS_ENGAGE_PREDICATE = 2 };
@@ -35,8 +41,8 @@ typedef struct nms_mtu_def {
   double k, l0;                /* replacing spring, N/m and m */
   int engage;                  /* NMS_ENGAGE_* */
   int after_steps;             /* heel strikes before the spring takes over (paper: 3) */
-  int stim_fixed;              /* 1: stimulation fixed at stim_value (scripts) */
-  double stim_value;
+  int stim_fixed;              /* 1: the run starts with the stimulation fixed at stim_value */
+  double stim_value;           /* (scene muscles.<NAME>.stim; the live value is state: set_stim) */
 } nms_mtu_def;
 
 typedef struct nms_servo_def {
@@ -54,6 +60,13 @@ typedef struct nms_cable_def {
   nmm_cable c;                 /* joint indices 0 ankle 1 knee 2 hip of that leg */
 } nms_cable_def;
 
+/* A script's hook into the step: whether the spring that replaced muscle
+ * `muscle` of leg `leg` (0 left, 1 right) is engaged in this step. Returns
+ * 0 with *on set (0/1), or -1 with a message in why (the run then ends as
+ * diverged, "spring engagement predicate: <why>"). user is what the
+ * installer gave (engine/lua_actuation.c: the Lua predicate). */
+typedef int (*nms_engage_fn)(void *user, int leg, int muscle, int *on, char *why, int whylen);
+
 typedef struct nms_actuation {
   int muscles;                 /* the human muscle layer is on */
   nms_mtu_def mtu[2][NMM_MUSCLE_COUNT];
@@ -66,34 +79,50 @@ typedef struct nms_actuation {
   nmn_cpg_params cpg_params;
   int ncable;
   nms_cable_def cable[8];
-  int predicate_ref;           /* Lua registry ref of the engagement predicate (or LUA_NOREF) */
-  void *lua;                   /* lua_State for the predicate; NULL if none */
+  nms_engage_fn engage;        /* NMS_ENGAGE_PREDICATE's hook (NULL: none installed) */
+  void *engage_user;
+  /* set by nms_actuation_bind from the model: */
   int joint_of[2][3];          /* sim joint of each leg joint */
   int hat_segment;
-  double dt;
-  long law_evals;              /* muscle law evaluations since bind (a diagnostic, not state) */
-  double robot_tau[NMS_MAX_JOINTS]; /* scratch: the robot's torques of this step (sub-steps) */
+  nmn_reflex_params reflex_params; /* F_max, l_opt, weights, load filter */
   int ncols;
   const char *cols[NMS_MAX_COLS_ACT];
   char colbuf[NMS_MAX_COLS_ACT][40];
 } nms_actuation;
 
+/* What a step of the layer changes besides the state, owned by the sim:
+ * a diagnostic counter and scratch, neither saved nor hashed. */
+typedef struct nms_act_work {
+  long law_evals;                   /* muscle law evaluations since attached */
+  double robot_tau[NMS_MAX_JOINTS]; /* the robot's torques of this step (held over sub-steps) */
+} nms_act_work;
+
 /* Defaults: every Hill MTU of both legs on, Table I gains, no robot parts. */
 void nms_actuation_default(nms_actuation *a);
-/* Called once when attached to a sim: initial lengths, delay lines, CPG. */
-void nms_actuation_bind(nms_actuation *a, struct nms_sim *s);
-/* Adds the layer's joint torques (N m, increase the angle) for this step. */
-void nms_actuation_torques(nms_actuation *a, struct nms_sim *s, double tau[NMS_MAX_JOINTS]);
+/* Completes the constants for model m, once when attached to a sim: joint
+ * map, numerics, MTU preparation, the reflexes' constants, column names. */
+void nms_actuation_bind(nms_actuation *a, const nms_model *m);
+/* The layer's part of the initial state (st->act): MTU lengths at the
+ * pose k, delay lines, CPG, the scene's fixed stimulations. */
+void nms_actuation_init_state(const nms_actuation *a, const nms_model *m, const nms_kin *k,
+                              nms_state *st);
+/* The stage: adds the layer's joint torques (N m, increase the angle) for
+ * this step to tau, advancing st->act. Returns 0, or -1 with the reason in
+ * why (a hook failed): the caller ends the run. */
+int nms_actuation_torques(const nms_actuation *a, const nms_model *m, const nms_kin *k,
+                          nms_state *st, nms_act_work *w, double tau[NMS_MAX_JOINTS],
+                          char *why, int whylen);
 /* The same for a sub-step of h s of a refined step (numerics.refine_muscles):
  * the reflexes (and the robot's CPG and servos) run on the step's first
  * sub-step only (first = 1), the MTUs on every one. */
-void nms_actuation_torques_sub(nms_actuation *a, struct nms_sim *s, double tau[NMS_MAX_JOINTS],
-                               double h, int first);
-/* Called after each step with the new kinematics (energy, touch-downs). */
-void nms_actuation_after_step(nms_actuation *a, struct nms_sim *s);
+int nms_actuation_torques_sub(const nms_actuation *a, const nms_model *m, const nms_kin *k,
+                              nms_state *st, nms_act_work *w, double tau[NMS_MAX_JOINTS],
+                              double h, int first, char *why, int whylen);
+/* After each step, with the new contacts: energy, touch-downs. */
+void nms_actuation_after_step(const nms_actuation *a, const nms_model *m, nms_state *st);
 /* Recorded columns: up to max names (owned by a); returns the count.
- * nms_actuation_sample writes that many values. */
+ * nms_actuation_sample writes that many values of the state st. */
 int nms_actuation_columns(const nms_actuation *a, const char **names, int max);
-void nms_actuation_sample(const nms_actuation *a, const struct nms_sim *s, double *out);
+void nms_actuation_sample(const nms_actuation *a, const nms_state *st, double *out);
 
 #endif

@@ -19,6 +19,8 @@
 
 typedef struct lact {
   nms_actuation *a;
+  lua_State *L;      /* where the engagement predicate runs */
+  int predicate_ref; /* its registry ref, or LUA_NOREF */
 } lact;
 
 static nms_actuation *check_act(lua_State *L, int i) {
@@ -30,7 +32,7 @@ static nms_actuation *check_act(lua_State *L, int i) {
 static int l_gc(lua_State *L) {
   lact *u = luaL_checkudata(L, 1, ACT_MT);
   if (u->a) {
-    if (u->a->predicate_ref != LUA_NOREF) luaL_unref(L, LUA_REGISTRYINDEX, u->a->predicate_ref);
+    if (u->predicate_ref != LUA_NOREF) luaL_unref(L, LUA_REGISTRYINDEX, u->predicate_ref);
     free(u->a);
   }
   u->a = NULL;
@@ -57,6 +59,35 @@ static void read_mtu_params(lua_State *L, int t, const char *path, nmm_mtu_param
 }
 
 static const char *SIDES[2] = {"l", "r"};
+
+/* the engine's engagement hook (nms_engage_fn): calls the Lua predicate
+ * fn(side, muscle) -> boolean; user is the actuation userdata */
+static int lua_engage(void *user, int leg, int muscle, int *on, char *why, int whylen) {
+  lact *u = user;
+  lua_State *L = u->L;
+  lua_rawgeti(L, LUA_REGISTRYINDEX, u->predicate_ref);
+  lua_pushstring(L, SIDES[leg]);
+  lua_pushstring(L, nmm_muscle_name((nmm_muscle)muscle));
+  if (lua_pcall(L, 2, 1, 0) != LUA_OK) {
+    snprintf(why, (size_t)whylen, "%s", lua_tostring(L, -1));
+    lua_pop(L, 1);
+    return -1;
+  }
+  *on = lua_toboolean(L, -1);
+  lua_pop(L, 1);
+  return 0;
+}
+
+/* keeps the predicate at the top of the stack (the first one seen) and
+ * installs the hook that runs it */
+static void install_predicate(lua_State *L, nms_actuation *a) {
+  lact *u = a->engage_user;
+  if (u->predicate_ref != LUA_NOREF) return;
+  lua_pushvalue(L, -1);
+  u->predicate_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+  u->L = L;
+  a->engage = lua_engage;
+}
 
 /* muscles.<NAME> = { mode = "hill"|"spring"|"removed", k = N/m, l0 = m,
  *   engage = "paper"|"always"|"predicate", after_steps = n, sides = "both"|"l"|"r",
@@ -97,11 +128,7 @@ static void read_muscle(lua_State *L, int t, nms_actuation *a, int mu, const cha
     lua_getfield(L, t, "engage");
     if (lua_isfunction(L, -1)) {
       d->engage = NMS_ENGAGE_PREDICATE;
-      if (a->predicate_ref == LUA_NOREF) {
-        lua_pushvalue(L, -1);
-        a->predicate_ref = luaL_ref(L, LUA_REGISTRYINDEX);
-        a->lua = L;
-      }
+      install_predicate(L, a);
     } else if (lua_isstring(L, -1)) {
       const char *e = lua_tostring(L, -1);
       if (!strcmp(e, "paper")) d->engage = NMS_ENGAGE_PAPER;
@@ -331,11 +358,14 @@ static int l_new(lua_State *L) {
   nms_scene_set_source(L, luaL_optstring(L, 3, m->source));
   lact *u = lua_newuserdatauv(L, sizeof *u, 0);
   u->a = NULL;
+  u->L = NULL;
+  u->predicate_ref = LUA_NOREF;
   luaL_setmetatable(L, ACT_MT);
   nms_actuation *a = calloc(1, sizeof *a);
   if (!a) return luaL_error(L, "out of memory");
   u->a = a;
   nms_actuation_default(a);
+  a->engage_user = u; /* a full userdata does not move */
   static const char *const cfg_keys[] = {"muscles", "gains", "gains_source", "reflex", "servos",
                                          "cables", "cpg", "load_sensor", NULL};
   nms_check_keys(L, 2, "actuation", cfg_keys);
@@ -418,25 +448,23 @@ static int l_energy(lua_State *L) {
 /* nms.actuation.law_evals(sim) -> muscle law evaluations since the muscles were attached */
 static int l_law_evals(lua_State *L) {
   nms_sim *sim = nms_lua_checksim(L, 1);
-  const nms_actuation *a = nms_sim_actuation(sim);
-  lua_pushinteger(L, a ? (lua_Integer)a->law_evals : 0);
+  lua_pushinteger(L, (lua_Integer)nms_sim_law_evals(sim));
   return 1;
 }
 
-/* nms.actuation.set_stim(sim, name, side, value|nil): fix or release a stimulation */
+/* nms.actuation.set_stim(sim, name, side, value|nil): fix or release a
+ * stimulation (state: restore undoes it) */
 static int l_set_stim(lua_State *L) {
   nms_sim *sim = nms_lua_checksim(L, 1);
   int mu = nms_lua_check_muscle(L, 2);
   int l = side_arg(L, 3);
-  nms_actuation *a = nms_sim_actuation(sim);
-  if (!a) return luaL_error(L, "this sim has no muscles");
+  if (!nms_sim_actuation(sim)) return luaL_error(L, "this sim has no muscles");
   if (lua_isnoneornil(L, 4)) {
-    a->mtu[l][mu].stim_fixed = 0;
+    nms_sim_set_stim(sim, l, mu, 0, 0);
   } else {
     double v = luaL_checknumber(L, 4);
     if (!(v >= 0 && v <= 1)) return luaL_argerror(L, 4, "stimulation must be in [0, 1]");
-    a->mtu[l][mu].stim_fixed = 1;
-    a->mtu[l][mu].stim_value = v;
+    nms_sim_set_stim(sim, l, mu, 1, v);
   }
   return 0;
 }

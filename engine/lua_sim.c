@@ -299,7 +299,7 @@ static void sample(lua_State *L, int idx, lsim *s) {
   if (!row) luaL_error(L, "%s", s->rec.err[0] ? s->rec.err : "recording failed");
   std_sample(s, row);
   nms_actuation *a = nms_sim_actuation(s->sim);
-  if (a && s->nact) nms_actuation_sample(a, s->sim, row + s->nstd);
+  if (a && s->nact) nms_actuation_sample(a, nms_sim_state(s->sim), row + s->nstd);
   if (s->nchan) {
     push_uv(L, idx, "chan");
     s->sampling = 1; /* the row stays put: a channel cannot step (step_once) */
@@ -952,11 +952,10 @@ static int l_ground_height(lua_State *L) {
  * not part of the state */
 static int l_stats(lua_State *L) {
   lsim *s = check_lsim(L, 1);
-  const nms_actuation *a = nms_sim_actuation(s->sim);
   lua_createtable(L, 0, 2);
   lua_pushinteger(L, (lua_Integer)nms_sim_refined_steps(s->sim));
   lua_setfield(L, -2, "refined_steps");
-  lua_pushinteger(L, a ? (lua_Integer)a->law_evals : 0);
+  lua_pushinteger(L, (lua_Integer)nms_sim_law_evals(s->sim));
   lua_setfield(L, -2, "law_evals");
   return 1;
 }
@@ -979,8 +978,7 @@ static int l_set_actuation(lua_State *L) {
   lua_pushvalue(L, 2);
   lua_setfield(L, -2, "act"); /* keeps it alive as long as the sim */
   lua_pop(L, 1);
-  nms_sim_set_actuation(s->sim, a);
-  if (a) nms_actuation_bind(a, s->sim);
+  nms_sim_set_actuation(s->sim, a); /* binds it to the model and sets its state */
   return 0;
 }
 

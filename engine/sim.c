@@ -38,6 +38,7 @@ struct nms_sim {
   double limit_spring[NMS_MAX_JOINTS];
   nms_geyer_ground geyer;
   struct nms_actuation *act;
+  nms_act_work act_work;          /* the layer's counter and scratch (not state) */
   int broken; /* ODE raised an error inside a guard: the world is never stepped again */
   nms_perturb_state pt;           /* pushes, belt and ground changes (perturb.h) */
   nms_ground_def ground0;         /* the scene's ground, put back by restoring an unperturbed state */
@@ -457,7 +458,6 @@ const nms_model *nms_sim_model(const nms_sim *s) { return &s->m; }
 const nms_state *nms_sim_state(const nms_sim *s) { return &s->st; }
 const nms_kin *nms_sim_kin(const nms_sim *s) { return &s->kin; }
 long nms_sim_refined_steps(const nms_sim *s) { return s->refined_steps; }
-nms_state *nms_sim_state_mut(nms_sim *s) { return &s->st; }
 double nms_sim_time(const nms_sim *s) { return (double)s->st.step * s->m.dt; }
 void nms_sim_set_torque(nms_sim *s, int joint, double torque) {
   s->st.ext_torque[joint] = torque;
@@ -465,6 +465,15 @@ void nms_sim_set_torque(nms_sim *s, int joint, double torque) {
 void nms_sim_set_actuation(nms_sim *s, struct nms_actuation *a) {
   s->act = a;
   memset(&s->st.act, 0, sizeof s->st.act);
+  memset(&s->act_work, 0, sizeof s->act_work);
+  if (!a) return;
+  nms_actuation_bind(a, &s->m);
+  nms_actuation_init_state(a, &s->m, &s->kin, &s->st);
+}
+long nms_sim_law_evals(const nms_sim *s) { return s->act_work.law_evals; }
+void nms_sim_set_stim(nms_sim *s, int leg, int muscle, int fixed, double u) {
+  s->st.act.stim_fixed[leg][muscle] = fixed;
+  s->st.act.stim_value[leg][muscle] = fixed ? u : 0;
 }
 struct nms_actuation *nms_sim_actuation(const nms_sim *s) { return s->act; }
 double nms_sim_joint_torque(const nms_sim *s, int j) { return s->st.joint_torque[j]; }
@@ -737,10 +746,6 @@ static void end_run(nms_sim *s, int status, const char *why) {
   snprintf(s->st.fall_reason, sizeof s->st.fall_reason, "%s", why);
 }
 
-void nms_sim_abort(nms_sim *s, const char *why) {
-  if (s->st.status == NMS_RUNNING) end_run(s, NMS_DIVERGED, why);
-}
-
 static void check_fall(nms_sim *s) {
   const nms_model *m = &s->m;
   char why[96];
@@ -844,10 +849,12 @@ static int refine_count(nms_sim *s) {
   return 1;
 }
 
-/* the ODE part of a step (every sub-step), under the guard: 1, 0 when ODE
- * ran out of memory, or -1 once ODE raised an error (message in ode_msg);
- * n_out: the sub-steps taken, arrived_out: contacts that touched down */
-static int ode_step(nms_sim *s, int *n_out, int *arrived_out) {
+/* the stages of a step (every sub-step), the ODE part under the guard: 1,
+ * 0 when ODE ran out of memory, -1 once ODE raised an error (message in
+ * ode_msg), or -2 when the actuation stage failed (message in act_why,
+ * before any physics of the step); n_out: the sub-steps taken,
+ * arrived_out: contacts that touched down */
+static int ode_step(nms_sim *s, int *n_out, int *arrived_out, char *act_why, int whylen) {
   const nms_model *m = &s->m;
   jmp_buf jb;
   ode_jmp = &jb;
@@ -858,13 +865,21 @@ static int ode_step(nms_sim *s, int *n_out, int *arrived_out) {
   double h = n > 1 ? m->dt / n : m->dt;
   int sub_muscles = n > 1 && m->numerics.refine_muscles;
   double tau[NMS_MAX_JOINTS] = {0};
-  if (s->act && !sub_muscles) nms_actuation_torques(s->act, s, tau);
+  if (s->act && !sub_muscles &&
+      nms_actuation_torques(s->act, m, &s->kin, &s->st, &s->act_work, tau, act_why, whylen)) {
+    ode_jmp = NULL;
+    return -2;
+  }
   int arrived = 0;
   for (int i = 0; i < n; i++) {
     if (s->act && sub_muscles) {
       /* refine_muscles: the MTUs follow the sub-steps too */
       memset(tau, 0, sizeof tau);
-      nms_actuation_torques_sub(s->act, s, tau, h, i == 0);
+      if (nms_actuation_torques_sub(s->act, m, &s->kin, &s->st, &s->act_work, tau, h, i == 0,
+                                    act_why, whylen)) {
+        ode_jmp = NULL;
+        return -2;
+      }
     }
     apply_joint_torques(s, tau, h);
     if (s->pt.used) apply_pushes(s);
@@ -894,7 +909,12 @@ int nms_sim_step(nms_sim *s) {
   if (s->st.status != NMS_RUNNING) return 1;
   const nms_model *m = &s->m;
   int n = 1, arrived = 0;
-  int r = ode_step(s, &n, &arrived);
+  char act_why[sizeof s->st.fall_reason];
+  int r = ode_step(s, &n, &arrived, act_why, (int)sizeof act_why);
+  if (r == -2) {
+    end_run(s, NMS_DIVERGED, act_why);
+    return 1;
+  }
   if (r < 0) {
     char why[sizeof s->st.fall_reason];
     snprintf(why, sizeof why, "ODE error: %.80s", ode_msg);
@@ -913,7 +933,7 @@ int nms_sim_step(nms_sim *s) {
     if (arrived) s->st.refine_left = (int)ceil(m->numerics.refine_window / m->dt);
     s->refined_steps += n > 1;
   }
-  if (s->act) nms_actuation_after_step(s->act, s);
+  if (s->act) nms_actuation_after_step(s->act, m, &s->st);
   /* the whole state, before the fall checks: a blown-up state is a
    * divergence, not a joint that "left its range" */
   char why[sizeof s->st.fall_reason];

@@ -7,6 +7,7 @@
 
 #include <stdint.h>
 
+#include "kin.h"
 #include "model.h"
 #include "state.h"
 
@@ -14,20 +15,6 @@ typedef struct nms_sim nms_sim;
 struct nmv_figure;
 struct nms_actuation;
 
-/* Kinematics derived from the bodies after every step (world frame). */
-typedef struct nms_kin {
-  double seg_pos[NMS_MAX_SEGMENTS][2];   /* CoM, m */
-  double seg_vel[NMS_MAX_SEGMENTS][2];   /* CoM velocity, m/s */
-  double seg_angle[NMS_MAX_SEGMENTS];    /* alpha, rad, CCW from +x, unwrapped to (-pi, pi] */
-  double seg_omega[NMS_MAX_SEGMENTS];    /* rad/s */
-  double joint_angle[NMS_MAX_JOINTS];    /* Geyer inner angle, rad, in [c - pi, c + pi) around the joint range centre */
-  double joint_rate[NMS_MAX_JOINTS];     /* rad/s */
-  double sheet_x[NMS_MAX_JOINTS];        /* sheet joints: compression, m (> 0 loaded) */
-  double sheet_rate[NMS_MAX_JOINTS];     /* its rate, m/s */
-  double com[2], com_vel[2];
-  double contact_pos[NMS_MAX_CONTACTS][2];
-  double contact_vel[NMS_MAX_CONTACTS][2];
-} nms_kin;
 
 /* Builds the ODE world at the model's initial state. Returns NULL and a
  * message in err on failure. The model is copied. */
@@ -36,10 +23,6 @@ void nms_sim_destroy(nms_sim *s);
 
 const nms_model *nms_sim_model(const nms_sim *s);
 const nms_state *nms_sim_state(const nms_sim *s);
-/* Mutable state, for the actuation layer and restore-like tools. */
-nms_state *nms_sim_state_mut(nms_sim *s);
-/* Ends the run with a reason (the actuation layer's errors). */
-void nms_sim_abort(nms_sim *s, const char *why);
 const nms_kin *nms_sim_kin(const nms_sim *s);
 double nms_sim_time(const nms_sim *s); /* step * dt, s */
 
@@ -53,9 +36,19 @@ long nms_sim_refined_steps(const nms_sim *s);
 /* External joint torque (N m, increases the angle) held until changed. */
 void nms_sim_set_torque(nms_sim *s, int joint, double torque);
 
-/* Attaches the muscle/spring/neural layer (NULL to detach). Not owned. */
+/* Fixes muscle `muscle` of leg `leg` at stimulation u (fixed = 1), or
+ * gives it back to the reflexes (fixed = 0); held until changed. State:
+ * save, restore and hash see it. */
+void nms_sim_set_stim(nms_sim *s, int leg, int muscle, int fixed, double u);
+
+/* Attaches the muscle/spring/neural layer (NULL to detach), completing its
+ * constants for this sim's model (nms_actuation_bind) and setting the
+ * layer's part of the state from the current pose. Not owned. */
 void nms_sim_set_actuation(nms_sim *s, struct nms_actuation *a);
 struct nms_actuation *nms_sim_actuation(const nms_sim *s);
+/* Muscle law evaluations since the layer was attached: a diagnostic, not
+ * part of the state. */
+long nms_sim_law_evals(const nms_sim *s);
 
 /* 1 once ODE raised an error inside a step or build (the run is over and
  * the world must not be restored and stepped again). */

@@ -153,9 +153,21 @@ static int samples(double delay, double dt) {
   return n < 0 ? NMN_DELAY_MAX : n;
 }
 
-void nmn_reflex_init(nmn_reflex *r, const nmn_gains *g, const double F_max[7],
-                     const double l_opt[7], double body_weight, double hat_weight,
-                     double dt) {
+void nmn_reflex_params_init(nmn_reflex_params *p, const nmn_gains *g, const double F_max[7],
+                            const double l_opt[7], double body_weight, double hat_weight,
+                            double dt) {
+  memset(p, 0, sizeof *p);
+  for (int m = 0; m < NMN_MUSCLES; m++) {
+    p->F_max[m] = F_max[m];
+    p->l_opt[m] = l_opt[m];
+  }
+  p->body_weight = body_weight;
+  p->hat_weight = hat_weight;
+  /* exact discretisation of tau dy/dt = x - y for x constant over a step */
+  p->load_alpha = g->load_tau > 0.0 ? 1.0 - exp(-dt / g->load_tau) : 1.0;
+}
+
+void nmn_reflex_init(nmn_reflex *r, const nmn_gains *g, double dt) {
   memset(r, 0, sizeof *r);
   /* delay of each line, in line order (see NMN_LINE_*) */
   const double delay[NMN_LINES_PER_LEG] = {
@@ -171,23 +183,14 @@ void nmn_reflex_init(nmn_reflex *r, const nmn_gains *g, const double F_max[7],
     }
   nmn_delay_init(&r->theta, samples(g->t_s, dt), 0.0);
   nmn_delay_init(&r->dtheta, samples(g->t_s, dt), 0.0);
-  for (int m = 0; m < NMN_MUSCLES; m++) {
-    r->F_max[m] = F_max[m];
-    r->l_opt[m] = l_opt[m];
-  }
-  r->body_weight = body_weight;
-  r->hat_weight = hat_weight;
-  r->dt = dt;
-  /* exact discretisation of tau dy/dt = x - y for x constant over a step */
-  r->load_alpha = g->load_tau > 0.0 ? 1.0 - exp(-dt / g->load_tau) : 1.0;
 }
 
 /* the undelayed value of every line of one leg (normalised and rectified
  * before the delay, as the [SL] Sum + Saturation blocks do, §5.4, §7.2) */
-static void leg_inputs(const nmn_reflex *r, const nmn_gains *g, const nmn_sensors *s,
+static void leg_inputs(const nmn_reflex_params *p, const nmn_gains *g, const nmn_sensors *s,
                        int leg, double load_filt, double in[NMN_LINES_PER_LEG]) {
   const double *F = s->F[leg], *lce = s->lce[leg];
-  const double *Fm = r->F_max, *lo = r->l_opt;
+  const double *Fm = p->F_max, *lo = p->l_opt;
   double phi = s->phi_knee[leg], dphi = s->dphi_knee[leg];
   in[NMN_LINE_F_SOL] = F[NMN_SOL] / Fm[NMN_SOL];
   in[NMN_LINE_F_GAS] = F[NMN_GAS] / Fm[NMN_GAS];
@@ -204,9 +207,9 @@ static void leg_inputs(const nmn_reflex *r, const nmn_gains *g, const nmn_sensor
 }
 
 /* leg load signal k·|F_leg|/W of §7.3 in the chosen normalisation */
-static double load_signal(const nmn_reflex *r, const nmn_gains *g, double load_n) {
-  if (g->load_norm == NMN_LOAD_HAT) return pos(load_n) / r->hat_weight;
-  return g->k_bw * pos(load_n) / r->body_weight;
+static double load_signal(const nmn_reflex_params *p, const nmn_gains *g, double load_n) {
+  if (g->load_norm == NMN_LOAD_HAT) return pos(load_n) / p->hat_weight;
+  return g->k_bw * pos(load_n) / p->body_weight;
 }
 
 /* §8.1 stance laws of one leg; d = delayed lines of this leg, load_c = the
@@ -249,21 +252,21 @@ static void swing_laws(const nmn_gains *g, const double *d, double th_to, double
                g->G_HAMHFL * d[NMN_LINE_L_HAM];
 }
 
-void nmn_reflex_step(nmn_reflex *r, const nmn_gains *g, const nmn_sensors *s,
-                     double stim[2][7]) {
+void nmn_reflex_step(nmn_reflex *r, const nmn_reflex_params *p, const nmn_gains *g,
+                     const nmn_sensors *s, double stim[2][7]) {
   int first = r->steps == 0;
 
   /* leg-load low-pass (prefill starts it at the first sample) */
   for (int leg = 0; leg < 2; leg++) {
     if (first && g->delay_prefill) r->load_filt[leg] = s->load[leg];
-    r->load_filt[leg] += r->load_alpha * (s->load[leg] - r->load_filt[leg]);
+    r->load_filt[leg] += p->load_alpha * (s->load[leg] - r->load_filt[leg]);
   }
 
   /* push every sensor line; d = the delayed values */
   double d[2][NMN_LINES_PER_LEG];
   for (int leg = 0; leg < 2; leg++) {
     double in[NMN_LINES_PER_LEG];
-    leg_inputs(r, g, s, leg, r->load_filt[leg], in);
+    leg_inputs(p, g, s, leg, r->load_filt[leg], in);
     for (int k = 0; k < NMN_LINES_PER_LEG; k++) {
       if (first && g->delay_prefill) nmn_delay_fill(&r->leg[leg][k], in[k]);
       int mid = g->delay_mid == 2 || (g->delay_mid == 1 && k != NMN_LINE_CONTACT);
@@ -300,8 +303,8 @@ void nmn_reflex_step(nmn_reflex *r, const nmn_gains *g, const nmn_sensors *s,
     double f = d[leg][NMN_LINE_CONTACT];
     double th_to = r->theta_to[leg]; /* the swing laws' value before this step */
     if (st[leg]) {
-      double load_i = load_signal(r, g, d[leg][NMN_LINE_LOAD]);
-      double load_c = load_signal(r, g, d[1 - leg][NMN_LINE_LOAD]);
+      double load_i = load_signal(p, g, d[leg][NMN_LINE_LOAD]);
+      double load_c = load_signal(p, g, d[1 - leg][NMN_LINE_LOAD]);
       stance_laws(g, d[leg], load_i, load_c, r->dsup[leg], dth, dtheta, S);
       /* the value at the last stance step is held through the next swing */
       r->theta_to[leg] = dth;
@@ -315,8 +318,8 @@ void nmn_reflex_step(nmn_reflex *r, const nmn_gains *g, const nmn_sensors *s,
         swing_laws(g, d[leg], th_to, O);
         for (int m = 0; m < NMN_MUSCLES; m++) S[m] = f * S[m] + (1.0 - f) * O[m];
       } else {
-        double load_i = load_signal(r, g, d[leg][NMN_LINE_LOAD]);
-        double load_c = load_signal(r, g, d[1 - leg][NMN_LINE_LOAD]);
+        double load_i = load_signal(p, g, d[leg][NMN_LINE_LOAD]);
+        double load_c = load_signal(p, g, d[1 - leg][NMN_LINE_LOAD]);
         stance_laws(g, d[leg], load_i, load_c, r->dsup[leg], dth, dtheta, O);
         for (int m = 0; m < NMN_MUSCLES; m++) S[m] = f * O[m] + (1.0 - f) * S[m];
       }

@@ -7,8 +7,9 @@
  * seed paper's table "Muscle reflex gains for NMS-ref" (§8.5).
  *
  * Use: nmn_gains_default (or nmn_gains_seed_ref), optionally
- * nmn_gains_check, then nmn_reflex_init once and nmn_reflex_step once per
- * control step of length dt.
+ * nmn_gains_check, then nmn_reflex_params_init (the constants) and
+ * nmn_reflex_init (the state) once and nmn_reflex_step once per control
+ * step of length dt.
  *
  * Replaced muscles: the engine may replace a muscle (the seed's NMS-1..3
  * replace GAS and/or SOL) by a spring. The reflex layer still computes all 7
@@ -172,15 +173,24 @@ enum {
   NMN_LINES_PER_LEG
 };
 
-/* Controller state: plain old data (memcpy-able), about 200 kB (24 delay
- * lines of NMN_DELAY_MAX doubles): keep it static or in the run state. */
+/* The controller's constants for one model, fixed once the model is
+ * built (nmn_reflex_params_init): the muscle constants the force and length
+ * signals are normalised by, the weights the load signal is normalised by,
+ * and the load filter's step factor. Not part of the state. */
+typedef struct nmn_reflex_params {
+  double F_max[7], l_opt[7];      /* N, m (same for both legs) */
+  double body_weight, hat_weight; /* N */
+  double load_alpha;              /* 1 - exp(-dt/load_tau), 1 if load_tau = 0 */
+} nmn_reflex_params;
+
+/* Controller state: plain old data (memcpy-able), 393 kB: 24 delay lines
+ * of NMN_DELAY_MAX doubles (16 kB each, sized for the smallest dt the
+ * delays must fit; only the first n entries of a line are used) and a few
+ * flags. Only what the steps change: the constants are nmn_reflex_params
+ * and nmn_gains. Keep it static or in the run state. */
 typedef struct nmn_reflex {
   nmn_delay leg[2][NMN_LINES_PER_LEG];
   nmn_delay theta, dtheta;  /* trunk lean and rate, t_s */
-  double F_max[7], l_opt[7]; /* N, m (same for both legs) */
-  double body_weight, hat_weight; /* N */
-  double dt;                 /* control step, s */
-  double load_alpha;         /* 1 - exp(-dt/load_tau), 1 if load_tau = 0 */
   double load_filt[2];       /* low-pass state, N */
   int stance[2];             /* delayed contact: stance laws active (last step) */
   int dsup[2];               /* leg is the trailing leg in double support */
@@ -189,21 +199,26 @@ typedef struct nmn_reflex {
   long steps;                /* steps taken since init */
 } nmn_reflex;
 
-/* Sets up the delay lines for gains g (delays, load_tau, delay_prefill are
- * read here only) and the muscle constants F_max (N) and l_opt (m) of the
- * 7 muscles in nmn order, the body weight and the HAT weight (N, > 0) and
- * the control step dt (s, > 0). Delays too long for NMN_DELAY_MAX are
- * clamped: call nmn_gains_check first to report them. */
-void nmn_reflex_init(nmn_reflex *r, const nmn_gains *g, const double F_max[7],
-                     const double l_opt[7], double body_weight, double hat_weight,
-                     double dt);
+/* The constants of a model: the muscle constants F_max (N) and l_opt (m)
+ * of the 7 muscles in nmn order, the body weight and the HAT weight (N,
+ * > 0), and the load filter of gains g (load_tau) at control step dt (s,
+ * > 0). */
+void nmn_reflex_params_init(nmn_reflex_params *p, const nmn_gains *g, const double F_max[7],
+                            const double l_opt[7], double body_weight, double hat_weight,
+                            double dt);
+
+/* Sets up the state: the delay lines for gains g at control step dt (s,
+ * > 0; delays and delay_prefill are read here only), every flag and filter
+ * at 0. Delays too long for NMN_DELAY_MAX are clamped: call nmn_gains_check
+ * first to report them. */
+void nmn_reflex_init(nmn_reflex *r, const nmn_gains *g, double dt);
 
 /* One control step: pushes the sensors into the delay lines, updates the
  * stance/swing and double-support flags (§7.4), evaluates the stance laws
  * (§8.1, wiring by g->hip_wiring) or swing laws (§8.2) of each leg and
  * clips every stimulation to [NMN_STIM_MIN, NMN_STIM_MAX]. */
-void nmn_reflex_step(nmn_reflex *r, const nmn_gains *g, const nmn_sensors *s,
-                     double stim[2][7]);
+void nmn_reflex_step(nmn_reflex *r, const nmn_reflex_params *p, const nmn_gains *g,
+                     const nmn_sensors *s, double stim[2][7]);
 
 /* Read-only views of the phase logic after the last step (leg 0 or 1). */
 int nmn_reflex_stance(const nmn_reflex *r, int leg);

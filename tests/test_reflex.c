@@ -16,8 +16,9 @@ static const double LOPT[7] = {0.04, 0.06, 0.05, 0.08, 0.10, 0.11, 0.11};
 #define DT 1e-3
 #define TOL 1e-12
 
-static nmn_reflex R; /* ~200 kB: static, not on the stack */
+static nmn_reflex R; /* 393 kB: static, not on the stack */
 static nmn_reflex R2;
+static nmn_reflex_params P; /* the constants of the last start() */
 
 /* neutral sensors: no force, lengths at their offsets (length terms 0),
  * knee flexed below phi_k_off, trunk at theta_ref, no contact */
@@ -34,13 +35,14 @@ static void neutral(nmn_sensors *s, const nmn_gains *g) {
 }
 
 static void start(nmn_reflex *r, const nmn_gains *g, double dt) {
-  nmn_reflex_init(r, g, FMAX, LOPT, BW, HATW, dt);
+  nmn_reflex_params_init(&P, g, FMAX, LOPT, BW, HATW, dt);
+  nmn_reflex_init(r, g, dt);
 }
 
 /* n steps with constant sensors; stim holds the last step's output */
 static void run(nmn_reflex *r, const nmn_gains *g, const nmn_sensors *s, int n,
                 double stim[2][7]) {
-  for (int k = 0; k < n; k++) nmn_reflex_step(r, g, s, stim);
+  for (int k = 0; k < n; k++) nmn_reflex_step(r, &P, g, s, stim);
 }
 
 /* the paper appendix's wiring (8.1), which most tests below compute by
@@ -527,7 +529,7 @@ NMT_TEST(reflex_state_copy_determinism) {
     s.load[0] = 500.0 + k;
     s.F[0][NMN_SOL] = 30.0 * k;
     s.theta = 0.001 * k;
-    nmn_reflex_step(&R, &g, &s, a);
+    nmn_reflex_step(&R, &P, &g, &s, a);
   }
   memcpy(&R2, &R, sizeof R);
   int same = 1;
@@ -536,8 +538,8 @@ NMT_TEST(reflex_state_copy_determinism) {
     s.contact[1] = (k / 21) % 2;
     s.F[1][NMN_VAS] = 20.0 * k;
     s.dtheta = 0.01 * (k % 7);
-    nmn_reflex_step(&R, &g, &s, a);
-    nmn_reflex_step(&R2, &g, &s, b);
+    nmn_reflex_step(&R, &P, &g, &s, a);
+    nmn_reflex_step(&R2, &P, &g, &s, b);
     same &= memcmp(a, b, sizeof a) == 0;
   }
   CHECK(same);

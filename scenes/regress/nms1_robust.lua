@@ -23,7 +23,7 @@ return {
       toe_off_pct = { 61.19281046, 0.02 },
       v_hat_mps = { 1.102791971, 0.02 },
     },
-    state_hash = "9e757efcb9afedab",
+    state_hash = "1b988c33c267511e",
     walked = true,
   },
   name = "nms1_robust",

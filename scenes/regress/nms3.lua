@@ -23,7 +23,7 @@ return {
       toe_off_pct = { 67.36434109, 0.02 },
       v_hat_mps = { 1.030540052, 0.02 },
     },
-    state_hash = "b9c311e210d27412",
+    state_hash = "e33ca8e81f4793b3",
     walked = true,
   },
   name = "nms3",

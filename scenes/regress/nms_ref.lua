@@ -23,7 +23,7 @@ return {
       toe_off_pct = { 59.86394558, 0.02 },
       v_hat_mps = { 1.248075482, 0.02 },
     },
-    state_hash = "da313ae4988da236",
+    state_hash = "f390e2e6438afd87",
     walked = true,
   },
   name = "nms_ref",

@@ -24,7 +24,7 @@ return {
       toe_off_pct = { 76.24810893, 0.02 },
       v_hat_mps = { 1.827332769, 0.02 },
     },
-    state_hash = "3f16857765453424",
+    state_hash = "c9f80569b854f141",
     walked = false,
   },
   name = "nms_ref_appendix",
