@@ -76,6 +76,62 @@ static void leg_contacts(const nms_model *m, const nms_state *st, int leg, int *
   }
 }
 
+/* The recorded columns, each declared once beside its value: COL(value,
+ * printf format of the name, ...). walk_columns either writes the names
+ * into names->colbuf (out NULL: at bind, names = a, the model m for the
+ * joint names) or the values of state as into out (names and m NULL).
+ * Returns the count. */
+#define COL(value, ...)                                                       \
+  do {                                                                        \
+    if (out) {                                                                \
+      out[n] = (value);                                                       \
+    } else {                                                                  \
+      snprintf(names->colbuf[n], sizeof names->colbuf[n], __VA_ARGS__);       \
+      names->cols[n] = names->colbuf[n];                                      \
+    }                                                                         \
+    n++;                                                                      \
+  } while (0)
+
+/* every column fits: 8 per muscle of both legs, 6 of the body, 8 cables, 8 servos */
+_Static_assert(2 * NMM_MUSCLE_COUNT * 8 + 6 + 8 + 8 <= NMS_MAX_COLS_ACT, "NMS_MAX_COLS_ACT too small");
+
+static int walk_columns(const nms_actuation *a, const nms_model *m, nms_actuation *names,
+                        const nms_act_state *as, double *out) {
+  static const char *side[2] = {"l", "r"};
+  int n = 0;
+  for (int l = 0; a->muscles && l < 2; l++)
+    for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
+      if (!a->mtu[l][mu].present) continue;
+      const char *nm = nmm_muscle_name((nmm_muscle)mu), *sd = side[l];
+      int hill = out && !as->replaced[l][mu] && a->mtu[l][mu].mode != NMS_MTU_REMOVED;
+      COL(as->force[l][mu], "F_%s_%s_N", nm, sd);
+      COL(hill ? as->mtu[l][mu].act : 0, "act_%s_%s", nm, sd);
+      COL(as->stim[l][mu], "stim_%s_%s", nm, sd);
+      COL(as->lmtu[l][mu], "lmtu_%s_%s_m", nm, sd);
+      COL(hill ? as->mtu[l][mu].lce : 0, "lce_%s_%s_m", nm, sd);
+      COL(hill ? as->ev[l][mu].vce : 0, "vce_%s_%s_mps", nm, sd);
+      COL(as->metab[l][mu], "metab_%s_%s_W", nm, sd);
+      COL(as->replaced[l][mu] ? as->spring_on[l][mu] : 0, "spring_on_%s_%s", nm, sd);
+    }
+  if (a->muscles) {
+    COL(as->metab_W, "metab_W");
+    COL(as->metab_J, "metab_J");
+    COL(nmn_reflex_stance(&as->reflex, 0), "stance_l");
+    COL(nmn_reflex_stance(&as->reflex, 1), "stance_r");
+    COL(nmn_reflex_dsup(&as->reflex, 0), "dsup_l");
+    COL(nmn_reflex_dsup(&as->reflex, 1), "dsup_r");
+  }
+  for (int c = 0; c < a->ncable; c++) {
+    char name[sizeof a->cable[c].name]; /* a local copy: source and target share a struct */
+    memcpy(name, a->cable[c].name, sizeof name);
+    COL(as->cable_force[c], "F_%s_%s_N", name, side[a->cable[c].leg]);
+  }
+  for (int i = 0; i < a->nservo; i++)
+    COL(as->servo_target[i] * 180 / M_PI, "target_%s_deg", m->joint[a->servo[i].joint].name);
+  return n;
+}
+#undef COL
+
 void nms_actuation_bind(nms_actuation *a, const nms_model *m) {
   a->hat_segment = m->fall.hat_segment;
   for (int l = 0; l < 2; l++)
@@ -98,40 +154,7 @@ void nms_actuation_bind(nms_actuation *a, const nms_model *m) {
       nmm_mtu_prepare(&d->p);
       d->mass = nmm_muscle_mass(d->p.F_max, d->p.l_opt, &d->up);
     }
-  /* column names */
-  static const char *side[2] = {"l", "r"};
-  int n = 0;
-  for (int l = 0; a->muscles && l < 2; l++)
-    for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
-      if (!a->mtu[l][mu].present) continue;
-      const char *nm = nmm_muscle_name((nmm_muscle)mu);
-      const char *fmt[] = {"F_%s_%s_N", "act_%s_%s", "stim_%s_%s", "lmtu_%s_%s_m", "lce_%s_%s_m",
-                           "vce_%s_%s_mps", "metab_%s_%s_W", "spring_on_%s_%s"};
-      for (int f = 0; f < 8 && n < NMS_MAX_COLS_ACT; f++) {
-        snprintf(a->colbuf[n], sizeof a->colbuf[n], fmt[f], nm, side[l]);
-        a->cols[n] = a->colbuf[n];
-        n++;
-      }
-    }
-  const char *extra[] = {"metab_W", "metab_J", "stance_l", "stance_r", "dsup_l", "dsup_r"};
-  for (int i = 0; a->muscles && i < 6; i++) {
-    snprintf(a->colbuf[n], sizeof a->colbuf[n], "%s", extra[i]);
-    a->cols[n] = a->colbuf[n];
-    n++;
-  }
-  for (int c = 0; c < a->ncable && n + 1 < NMS_MAX_COLS_ACT; c++) {
-    char name[sizeof a->cable[c].name]; /* a local copy: source and target share a struct */
-    memcpy(name, a->cable[c].name, sizeof name);
-    snprintf(a->colbuf[n], sizeof a->colbuf[n], "F_%s_%s_N", name, side[a->cable[c].leg]);
-    a->cols[n] = a->colbuf[n];
-    n++;
-  }
-  for (int i = 0; i < a->nservo && n < NMS_MAX_COLS_ACT; i++) {
-    snprintf(a->colbuf[n], sizeof a->colbuf[n], "target_%s_deg", m->joint[a->servo[i].joint].name);
-    a->cols[n] = a->colbuf[n];
-    n++;
-  }
-  a->ncols = n;
+  a->ncols = walk_columns(a, m, a, NULL, NULL);
 }
 
 void nms_actuation_init_state(const nms_actuation *a, const nms_model *m, const nms_kin *k,
@@ -350,29 +373,5 @@ int nms_actuation_columns(const nms_actuation *a, const char **names, int max) {
 }
 
 void nms_actuation_sample(const nms_actuation *a, const nms_state *st, double *out) {
-  const nms_act_state *as = &st->act;
-  int n = 0;
-  for (int l = 0; a->muscles && l < 2; l++)
-    for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) {
-      if (!a->mtu[l][mu].present) continue;
-      int hill = !as->replaced[l][mu] && a->mtu[l][mu].mode != NMS_MTU_REMOVED;
-      out[n++] = as->force[l][mu];
-      out[n++] = hill ? as->mtu[l][mu].act : 0;
-      out[n++] = as->stim[l][mu];
-      out[n++] = as->lmtu[l][mu];
-      out[n++] = hill ? as->mtu[l][mu].lce : 0;
-      out[n++] = hill ? as->ev[l][mu].vce : 0;
-      out[n++] = as->metab[l][mu];
-      out[n++] = as->replaced[l][mu] ? as->spring_on[l][mu] : 0;
-    }
-  if (a->muscles) {
-    out[n++] = as->metab_W;
-    out[n++] = as->metab_J;
-    out[n++] = nmn_reflex_stance(&as->reflex, 0);
-    out[n++] = nmn_reflex_stance(&as->reflex, 1);
-    out[n++] = nmn_reflex_dsup(&as->reflex, 0);
-    out[n++] = nmn_reflex_dsup(&as->reflex, 1);
-  }
-  for (int c = 0; c < a->ncable; c++) out[n++] = as->cable_force[c];
-  for (int i = 0; i < a->nservo; i++) out[n++] = as->servo_target[i] * 180 / M_PI;
+  walk_columns(a, NULL, NULL, &st->act, out);
 }

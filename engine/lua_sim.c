@@ -163,83 +163,48 @@ static void add_col(lua_State *L, lsim *s, const char *name) {
 static const char *JOINT_KIND[3] = {"ankle", "knee", "hip"};
 static const char *SIDE[2] = {"l", "r"};
 
-static void std_columns(lua_State *L, lsim *s) {
-  const nms_model *m = nms_sim_model(s->sim);
-  char n[96];
-  add_col(L, s, "t_s");
-  add_col(L, s, "hat_x_m");
-  add_col(L, s, "hat_y_m");
-  add_col(L, s, "hat_vx_mps");
-  add_col(L, s, "hat_vy_mps");
-  add_col(L, s, "hat_angle_deg");
-  add_col(L, s, "com_x_m");
-  add_col(L, s, "com_y_m");
-  add_col(L, s, "com_vx_mps");
-  add_col(L, s, "com_vy_mps");
-  for (int l = 0; l < 2; l++)
-    for (int k = 0; k < 3; k++) {
-      if (m->leg_joint[l][k] < 0) continue;
-      const char *j = JOINT_KIND[k], *sd = SIDE[l];
-      snprintf(n, sizeof n, "%s_angle_%s_deg", j, sd), add_col(L, s, n);
-      snprintf(n, sizeof n, "%s_vel_%s_radps", j, sd), add_col(L, s, n);
-      snprintf(n, sizeof n, "%s_torque_%s_Nm", j, sd), add_col(L, s, n);
-      snprintf(n, sizeof n, "%s_power_%s_W", j, sd), add_col(L, s, n);
-      snprintf(n, sizeof n, "%s_limit_torque_%s_Nm", j, sd), add_col(L, s, n);
-    }
-  for (int l = 0; l < 2; l++) {
-    snprintf(n, sizeof n, "grf_x_%s_N", SIDE[l]), add_col(L, s, n);
-    snprintf(n, sizeof n, "grf_y_%s_N", SIDE[l]), add_col(L, s, n);
-    snprintf(n, sizeof n, "contact_%s", SIDE[l]), add_col(L, s, n);
-  }
-  for (int c = 0; c < m->ncontact; c++) {
-    const nms_contact_def *cd = &m->contact[c];
-    if (cd->leg < 0) continue;
-    snprintf(n, sizeof n, "contact_%s_%s", m->seg[cd->segment].points[cd->point].name,
-             SIDE[cd->leg]);
-    add_col(L, s, n);
-  }
-  for (int l = 0; l < 2; l++) {
-    if (m->leg_sheet[l] < 0) continue;
-    snprintf(n, sizeof n, "sheet_x_%s_m", SIDE[l]), add_col(L, s, n);
-    snprintf(n, sizeof n, "sheet_v_%s_mps", SIDE[l]), add_col(L, s, n);
-    snprintf(n, sizeof n, "sheet_F_%s_N", SIDE[l]), add_col(L, s, n);
-  }
-  /* perturbations (sum of the pushes acting, world frame), terrain, centre of pressure */
-  add_col(L, s, "push_fx_N");
-  add_col(L, s, "push_fy_N");
-  add_col(L, s, "push_torque_Nm");
-  add_col(L, s, "belt_speed_mps");
-  add_col(L, s, "com_height_m");
-  add_col(L, s, "cop_x_l_m");
-  add_col(L, s, "cop_x_r_m");
-  s->nstd = s->rec.ncol;
-}
+/* The standard columns, each declared once beside its value: STD_COL(value,
+ * printf format of the name, ...). std_walk either adds the names (row
+ * NULL: at sim:record; L raises the recorder's errors) or writes the values
+ * of the current step into row (then nothing else is touched). */
+#define STD_COL(value, ...)              \
+  do {                                   \
+    if (row) {                           \
+      row[i] = (value);                  \
+    } else {                             \
+      snprintf(n, sizeof n, __VA_ARGS__); \
+      add_col(L, s, n);                  \
+    }                                    \
+    i++;                                 \
+  } while (0)
 
-static void std_sample(lsim *s, double *row) {
+static int std_walk(lua_State *L, lsim *s, double *row) {
   const nms_sim *sim = s->sim;
   const nms_model *m = nms_sim_model(sim);
   const nms_kin *k = nms_sim_kin(sim);
+  char n[96];
   int i = 0, h = m->fall.hat_segment >= 0 ? m->fall.hat_segment : 0;
-  row[i++] = nms_sim_time(sim);
-  row[i++] = k->seg_pos[h][0];
-  row[i++] = k->seg_pos[h][1];
-  row[i++] = k->seg_vel[h][0];
-  row[i++] = k->seg_vel[h][1];
-  row[i++] = k->seg_angle[h] * RAD2DEG;
-  row[i++] = k->com[0];
-  row[i++] = k->com[1];
-  row[i++] = k->com_vel[0];
-  row[i++] = k->com_vel[1];
+  STD_COL(nms_sim_time(sim), "t_s");
+  STD_COL(k->seg_pos[h][0], "hat_x_m");
+  STD_COL(k->seg_pos[h][1], "hat_y_m");
+  STD_COL(k->seg_vel[h][0], "hat_vx_mps");
+  STD_COL(k->seg_vel[h][1], "hat_vy_mps");
+  STD_COL(k->seg_angle[h] * RAD2DEG, "hat_angle_deg");
+  STD_COL(k->com[0], "com_x_m");
+  STD_COL(k->com[1], "com_y_m");
+  STD_COL(k->com_vel[0], "com_vx_mps");
+  STD_COL(k->com_vel[1], "com_vy_mps");
   for (int l = 0; l < 2; l++)
     for (int kk = 0; kk < 3; kk++) {
       int j = m->leg_joint[l][kk];
       if (j < 0) continue;
-      double tq = nms_sim_joint_torque(sim, j);
-      row[i++] = k->joint_angle[j] * RAD2DEG;
-      row[i++] = k->joint_rate[j];
-      row[i++] = tq;
-      row[i++] = tq * k->joint_rate[j];
-      row[i++] = nms_sim_limit_torque(sim, j);
+      const char *jn = JOINT_KIND[kk], *sd = SIDE[l];
+      double tq = row ? nms_sim_joint_torque(sim, j) : 0;
+      STD_COL(k->joint_angle[j] * RAD2DEG, "%s_angle_%s_deg", jn, sd);
+      STD_COL(k->joint_rate[j], "%s_vel_%s_radps", jn, sd);
+      STD_COL(tq, "%s_torque_%s_Nm", jn, sd);
+      STD_COL(tq * k->joint_rate[j], "%s_power_%s_W", jn, sd);
+      STD_COL(nms_sim_limit_torque(sim, j), "%s_limit_torque_%s_Nm", jn, sd);
     }
   double grf[2][2] = {{0}}, touch[2] = {0};
   for (int c = 0; c < m->ncontact; c++) {
@@ -252,24 +217,26 @@ static void std_sample(lsim *s, double *row) {
     if (t) touch[l] = 1;
   }
   for (int l = 0; l < 2; l++) {
-    row[i++] = grf[l][0];
-    row[i++] = grf[l][1];
-    row[i++] = touch[l];
+    STD_COL(grf[l][0], "grf_x_%s_N", SIDE[l]);
+    STD_COL(grf[l][1], "grf_y_%s_N", SIDE[l]);
+    STD_COL(touch[l], "contact_%s", SIDE[l]);
   }
   for (int c = 0; c < m->ncontact; c++) {
-    if (m->contact[c].leg < 0) continue;
+    const nms_contact_def *cd = &m->contact[c];
+    if (cd->leg < 0) continue;
     double f[2];
     int t;
     nms_sim_contact_force(sim, c, f, &t);
-    row[i++] = t;
+    STD_COL(t, "contact_%s_%s", m->seg[cd->segment].points[cd->point].name, SIDE[cd->leg]);
   }
   for (int l = 0; l < 2; l++) {
     int j = m->leg_sheet[l];
     if (j < 0) continue;
-    row[i++] = k->sheet_x[j];
-    row[i++] = k->sheet_rate[j];
-    row[i++] = nms_sim_state(sim)->sheet_force[j];
+    STD_COL(k->sheet_x[j], "sheet_x_%s_m", SIDE[l]);
+    STD_COL(k->sheet_rate[j], "sheet_v_%s_mps", SIDE[l]);
+    STD_COL(nms_sim_state(sim)->sheet_force[j], "sheet_F_%s_N", SIDE[l]);
   }
+  /* perturbations (sum of the pushes acting, world frame), terrain, centre of pressure */
   const nms_perturb_state *pt = nms_sim_perturb(sim);
   double pf[3] = {0, 0, 0};
   for (int p = 0; pt->used && p < NMS_MAX_PUSHES; p++) {
@@ -277,11 +244,11 @@ static void std_sample(lsim *s, double *row) {
     pf[1] += pt->push[p].applied_force[1];
     pf[2] += pt->push[p].applied_torque;
   }
-  row[i++] = pf[0];
-  row[i++] = pf[1];
-  row[i++] = pf[2];
-  row[i++] = m->ground.belt_speed;
-  row[i++] = k->com[1] - nms_sim_ground_height(sim, k->com[0]);
+  STD_COL(pf[0], "push_fx_N");
+  STD_COL(pf[1], "push_fy_N");
+  STD_COL(pf[2], "push_torque_Nm");
+  STD_COL(m->ground.belt_speed, "belt_speed_mps");
+  STD_COL(k->com[1] - nms_sim_ground_height(sim, k->com[0]), "com_height_m");
   /* centre of pressure along x: the vertical-force-weighted contact x (0 in the air) */
   double sx[2] = {0, 0}, sy[2] = {0, 0};
   for (int c = 0; c < m->ncontact; c++) {
@@ -291,13 +258,20 @@ static void std_sample(lsim *s, double *row) {
     nms_sim_contact_force(sim, c, f, &t);
     if (f[1] > 0) sx[l] += f[1] * k->contact_pos[c][0], sy[l] += f[1];
   }
-  for (int l = 0; l < 2; l++) row[i++] = sy[l] > 1e-6 ? sx[l] / sy[l] : 0;
+  for (int l = 0; l < 2; l++) STD_COL(sy[l] > 1e-6 ? sx[l] / sy[l] : 0, "cop_x_%s_m", SIDE[l]);
+  return i;
+}
+#undef STD_COL
+
+static void std_columns(lua_State *L, lsim *s) {
+  std_walk(L, s, NULL);
+  s->nstd = s->rec.ncol;
 }
 
 static void sample(lua_State *L, int idx, lsim *s) {
   double *row = nms_rec_push(&s->rec);
   if (!row) luaL_error(L, "%s", s->rec.err[0] ? s->rec.err : "recording failed");
-  std_sample(s, row);
+  std_walk(L, s, row);
   nms_actuation *a = nms_sim_actuation(s->sim);
   if (a && s->nact) nms_actuation_sample(a, nms_sim_state(s->sim), row + s->nstd);
   if (s->nchan) {
