@@ -161,7 +161,7 @@ void nms_actuation_init_state(const nms_actuation *a, const nms_model *m, const 
                               nms_state *st) {
   nms_act_state *as = &st->act;
   memset(as, 0, sizeof *as);
-  nmn_reflex_init(&as->reflex, &a->gains, m->dt);
+  nmn_reflex_init(&as->reflex);
   for (int l = 0; l < 2; l++) {
     double phi[3];
     leg_angles(a, k, l, phi);

@@ -11,7 +11,10 @@
  * when asked to prefill (nmn_gains.delay_prefill).
  *
  * The struct is plain old data (no pointers, no allocation) so a state that
- * holds it can be copied, hashed and restored with memcpy. */
+ * holds it can be copied, hashed and restored with memcpy. It holds only
+ * what pushes change: the line's length n is a constant of the model (the
+ * reflexes' nmn_reflex_params), passed to every call, the same n each time
+ * (0 ... NMN_DELAY_MAX, as nmn_delay_init clamps it). */
 #ifndef NMN_DELAY_H
 #define NMN_DELAY_H
 
@@ -22,8 +25,8 @@
 
 typedef struct nmn_delay {
   double buf[NMN_DELAY_MAX]; /* only the first n entries are used */
-  int n;                     /* delay in samples, 0 ... NMN_DELAY_MAX */
   int head;                  /* index of the oldest sample, 0 ... n-1 */
+  int unused_;               /* 0: no padding bytes in a hashed state */
 } nmn_delay;
 
 /* Number of samples for a delay of `delay` seconds at step `dt` seconds:
@@ -31,17 +34,20 @@ typedef struct nmn_delay {
  * or the result exceeds NMN_DELAY_MAX. */
 int nmn_delay_samples(double delay, double dt);
 
-/* Sets the line to n_samples of delay, every slot holding `initial`.
- * Returns 0, or -1 if n_samples is outside 0 ... NMN_DELAY_MAX (the line is
- * then clamped to that range, so it is still safe to use). */
+/* n_samples clamped to 0 ... NMN_DELAY_MAX: the n to pass to the calls. */
+int nmn_delay_clamp(int n_samples);
+
+/* Clears the line and sets its first n_samples slots to `initial`.
+ * Returns 0, or -1 if n_samples is outside 0 ... NMN_DELAY_MAX (it is then
+ * clamped to that range, nmn_delay_clamp, so the line is still safe). */
 int nmn_delay_init(nmn_delay *d, int n_samples, double initial);
 
-/* Fills every slot with x (keeps n). Used to prefill with a first sample. */
-void nmn_delay_fill(nmn_delay *d, double x);
+/* Fills the n slots with x. Used to prefill with a first sample. */
+void nmn_delay_fill(nmn_delay *d, int n, double x);
 
-/* Pushes x and returns the value pushed n calls ago (or the initial value
- * during the first n calls). */
-double nmn_delay_push(nmn_delay *d, double x);
+/* Pushes x into a line of n samples and returns the value pushed n calls
+ * ago (or the initial value during the first n calls). */
+double nmn_delay_push(nmn_delay *d, int n, double x);
 
 /* As nmn_delay_push, but returns the mean of the two oldest samples (for
  * n = 1: of the oldest and x): the signal half a step later than the oldest.
@@ -49,6 +55,6 @@ double nmn_delay_push(nmn_delay *d, double x);
  * middle is half a step after t_k; taking the sensor half a step later too
  * keeps the transport delay at n dt to second order in dt instead of
  * lagging it by dt/2. */
-double nmn_delay_push_mid(nmn_delay *d, double x);
+double nmn_delay_push_mid(nmn_delay *d, int n, double x);
 
 #endif

@@ -165,24 +165,22 @@ void nmn_reflex_params_init(nmn_reflex_params *p, const nmn_gains *g, const doub
   p->hat_weight = hat_weight;
   /* exact discretisation of tau dy/dt = x - y for x constant over a step */
   p->load_alpha = g->load_tau > 0.0 ? 1.0 - exp(-dt / g->load_tau) : 1.0;
-}
-
-void nmn_reflex_init(nmn_reflex *r, const nmn_gains *g, double dt) {
-  memset(r, 0, sizeof *r);
   /* delay of each line, in line order (see NMN_LINE_*) */
   const double delay[NMN_LINES_PER_LEG] = {
       g->t_l, g->t_l, g->t_l, g->t_m, g->t_m, g->t_s,
       g->t_s, g->t_s, g->t_s, g->t_s, g->stance_delay,
   };
-  for (int leg = 0; leg < 2; leg++)
-    for (int k = 0; k < NMN_LINES_PER_LEG; k++) {
-      int n = samples(delay[k], dt);
-      /* the fraction of step j decides stance over step j + n - 1 (see contact_frac) */
-      if (k == NMN_LINE_CONTACT && g->contact_frac && n > 0) n--;
-      nmn_delay_init(&r->leg[leg][k], n, 0.0);
-    }
-  nmn_delay_init(&r->theta, samples(g->t_s, dt), 0.0);
-  nmn_delay_init(&r->dtheta, samples(g->t_s, dt), 0.0);
+  for (int k = 0; k < NMN_LINES_PER_LEG; k++) {
+    int n = samples(delay[k], dt);
+    /* the fraction of step j decides stance over step j + n - 1 (see contact_frac) */
+    if (k == NMN_LINE_CONTACT && g->contact_frac && n > 0) n--;
+    p->line_n[k] = nmn_delay_clamp(n);
+  }
+  p->trunk_n = nmn_delay_clamp(samples(g->t_s, dt));
+}
+
+void nmn_reflex_init(nmn_reflex *r) {
+  memset(r, 0, sizeof *r); /* every line empty (0), as nmn_delay_init(line, n, 0) */
 }
 
 /* the undelayed value of every line of one leg (normalised and rectified
@@ -268,20 +266,22 @@ void nmn_reflex_step(nmn_reflex *r, const nmn_reflex_params *p, const nmn_gains 
     double in[NMN_LINES_PER_LEG];
     leg_inputs(p, g, s, leg, r->load_filt[leg], in);
     for (int k = 0; k < NMN_LINES_PER_LEG; k++) {
-      if (first && g->delay_prefill) nmn_delay_fill(&r->leg[leg][k], in[k]);
+      int n = p->line_n[k];
+      if (first && g->delay_prefill) nmn_delay_fill(&r->leg[leg][k], n, in[k]);
       int mid = g->delay_mid == 2 || (g->delay_mid == 1 && k != NMN_LINE_CONTACT);
-      d[leg][k] = mid ? nmn_delay_push_mid(&r->leg[leg][k], in[k])
-                      : nmn_delay_push(&r->leg[leg][k], in[k]);
+      d[leg][k] = mid ? nmn_delay_push_mid(&r->leg[leg][k], n, in[k])
+                      : nmn_delay_push(&r->leg[leg][k], n, in[k]);
     }
   }
   if (first && g->delay_prefill) {
-    nmn_delay_fill(&r->theta, s->theta);
-    nmn_delay_fill(&r->dtheta, s->dtheta);
+    nmn_delay_fill(&r->theta, p->trunk_n, s->theta);
+    nmn_delay_fill(&r->dtheta, p->trunk_n, s->dtheta);
   }
-  double theta = g->delay_mid ? nmn_delay_push_mid(&r->theta, s->theta)
-                              : nmn_delay_push(&r->theta, s->theta);
-  double dtheta = g->delay_mid ? nmn_delay_push_mid(&r->dtheta, s->dtheta)
-                               : nmn_delay_push(&r->dtheta, s->dtheta);
+  int tn = p->trunk_n;
+  double theta = g->delay_mid ? nmn_delay_push_mid(&r->theta, tn, s->theta)
+                              : nmn_delay_push(&r->theta, tn, s->theta);
+  double dtheta = g->delay_mid ? nmn_delay_push_mid(&r->dtheta, tn, s->dtheta)
+                               : nmn_delay_push(&r->dtheta, tn, s->dtheta);
   double dth = theta - g->theta_ref;
 
   /* §7.4 stance = delayed contact (r->stance still holds the previous step); DSup of leg i is set when the other leg

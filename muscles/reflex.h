@@ -59,8 +59,8 @@ enum {
 
 /* One double per Table I parameter plus the delays and the load filter.
  * Force gains multiply F/F_max, length gains multiply l_ce/l_opt minus the
- * offset; angles in rad, times in s. Delays and load_tau are read by
- * nmn_reflex_init only; every other field is read at each step.
+ * offset; angles in rad, times in s. Delays, contact_frac and load_tau are
+ * read by nmn_reflex_params_init only; every other field at each step.
  *
  * Defaults (nmn_gains_default): Table I values; hip_wiring = SIMULINK and
  * load_norm = HAT: Geyer's Simulink model [SL], the one the seed paper ran
@@ -181,6 +181,8 @@ typedef struct nmn_reflex_params {
   double F_max[7], l_opt[7];      /* N, m (same for both legs) */
   double body_weight, hat_weight; /* N */
   double load_alpha;              /* 1 - exp(-dt/load_tau), 1 if load_tau = 0 */
+  int line_n[NMN_LINES_PER_LEG];  /* samples of each leg line's delay (both legs) */
+  int trunk_n;                    /* samples of the trunk lines' delay (t_s) */
 } nmn_reflex_params;
 
 /* Controller state: plain old data (memcpy-able), 393 kB: 24 delay lines
@@ -201,17 +203,17 @@ typedef struct nmn_reflex {
 
 /* The constants of a model: the muscle constants F_max (N) and l_opt (m)
  * of the 7 muscles in nmn order, the body weight and the HAT weight (N,
- * > 0), and the load filter of gains g (load_tau) at control step dt (s,
- * > 0). */
+ * > 0), and the delay lengths and load filter of gains g (delays,
+ * contact_frac, load_tau: read here only) at control step dt (s, > 0).
+ * Delays too long for NMN_DELAY_MAX are clamped: call nmn_gains_check
+ * first to report them. */
 void nmn_reflex_params_init(nmn_reflex_params *p, const nmn_gains *g, const double F_max[7],
                             const double l_opt[7], double body_weight, double hat_weight,
                             double dt);
 
-/* Sets up the state: the delay lines for gains g at control step dt (s,
- * > 0; delays and delay_prefill are read here only), every flag and filter
- * at 0. Delays too long for NMN_DELAY_MAX are clamped: call nmn_gains_check
- * first to report them. */
-void nmn_reflex_init(nmn_reflex *r, const nmn_gains *g, double dt);
+/* Sets up the state: every delay line, flag and filter at 0 (the lines
+ * output 0 until filled, [SL]; delay_prefill fills them at the first step). */
+void nmn_reflex_init(nmn_reflex *r);
 
 /* One control step: pushes the sensors into the delay lines, updates the
  * stance/swing and double-support flags (§7.4), evaluates the stance laws

@@ -9,10 +9,10 @@ NMT_TEST(delay_impulse_after_n) {
   for (unsigned t = 0; t < sizeof ns / sizeof ns[0]; t++) {
     int n = ns[t];
     CHECK(nmn_delay_init(&d, n, 0.0) == 0);
-    CHECK(nmn_delay_push(&d, 1.0) == 0.0); /* push 0: the impulse goes in */
+    CHECK(nmn_delay_push(&d, n, 1.0) == 0.0); /* push 0: the impulse goes in */
     int out_at = -1;
     for (int k = 1; k <= n + 2; k++)
-      if (nmn_delay_push(&d, 0.0) == 1.0) out_at = k;
+      if (nmn_delay_push(&d, n, 0.0) == 1.0) out_at = k;
     CHECK(out_at == n);
   }
 }
@@ -21,21 +21,21 @@ NMT_TEST(delay_impulse_after_n) {
 NMT_TEST(delay_zero_is_identity) {
   static nmn_delay d;
   CHECK(nmn_delay_init(&d, 0, 5.0) == 0);
-  CHECK(nmn_delay_push(&d, 3.25) == 3.25);
-  CHECK(nmn_delay_push(&d, -1.0) == -1.0);
+  CHECK(nmn_delay_push(&d, 0, 3.25) == 3.25);
+  CHECK(nmn_delay_push(&d, 0, -1.0) == -1.0);
 }
 
 /* the initial value fills the first n outputs ([SL] uses 0) */
 NMT_TEST(delay_initial_value) {
   static nmn_delay d;
   nmn_delay_init(&d, 3, 0.5);
-  CHECK(nmn_delay_push(&d, 1.0) == 0.5);
-  CHECK(nmn_delay_push(&d, 2.0) == 0.5);
-  CHECK(nmn_delay_push(&d, 3.0) == 0.5);
-  CHECK(nmn_delay_push(&d, 4.0) == 1.0);
-  CHECK(nmn_delay_push(&d, 5.0) == 2.0);
-  nmn_delay_fill(&d, 9.0);
-  CHECK(nmn_delay_push(&d, 0.0) == 9.0);
+  CHECK(nmn_delay_push(&d, 3, 1.0) == 0.5);
+  CHECK(nmn_delay_push(&d, 3, 2.0) == 0.5);
+  CHECK(nmn_delay_push(&d, 3, 3.0) == 0.5);
+  CHECK(nmn_delay_push(&d, 3, 4.0) == 1.0);
+  CHECK(nmn_delay_push(&d, 3, 5.0) == 2.0);
+  nmn_delay_fill(&d, 3, 9.0);
+  CHECK(nmn_delay_push(&d, 3, 0.0) == 9.0);
 }
 
 /* a ramp comes out shifted by n over many wraps of the ring */
@@ -44,7 +44,7 @@ NMT_TEST(delay_ramp_shift) {
   nmn_delay_init(&d, 5, 0.0);
   int bad = 0;
   for (int k = 0; k < 100; k++) {
-    double y = nmn_delay_push(&d, (double)k);
+    double y = nmn_delay_push(&d, 5, (double)k);
     if (y != (k < 5 ? 0.0 : (double)(k - 5))) bad++;
   }
   CHECK(bad == 0);
@@ -67,9 +67,10 @@ NMT_TEST(delay_samples_rounding) {
 NMT_TEST(delay_init_clamps) {
   static nmn_delay d;
   CHECK(nmn_delay_init(&d, -3, 0.0) == -1);
-  CHECK(d.n == 0);
-  CHECK(nmn_delay_init(&d, NMN_DELAY_MAX + 1, 0.0) == -1);
-  CHECK(d.n == NMN_DELAY_MAX);
+  CHECK(nmn_delay_clamp(-3) == 0);
+  CHECK(nmn_delay_init(&d, NMN_DELAY_MAX + 1, 1.0) == -1);
+  CHECK(nmn_delay_clamp(NMN_DELAY_MAX + 1) == NMN_DELAY_MAX);
+  CHECK(d.buf[NMN_DELAY_MAX - 1] == 1.0 && d.head == 0);
 }
 
 NMT_TEST(delay_mid_is_half_a_step_later) {
@@ -80,7 +81,7 @@ NMT_TEST(delay_mid_is_half_a_step_later) {
     nmn_delay_init(&d, n, 0.0);
     nmn_delay_init(&e, n, 0.0);
     for (int k = 0; k < 20; k++) {
-      double a = nmn_delay_push(&d, (double)k), b = nmn_delay_push_mid(&e, (double)k);
+      double a = nmn_delay_push(&d, n, (double)k), b = nmn_delay_push_mid(&e, n, (double)k);
       if (k >= n) {
         CHECK(a == (double)(k - n));
         CHECK(b == (double)k - n + 0.5);
@@ -90,5 +91,5 @@ NMT_TEST(delay_mid_is_half_a_step_later) {
   /* zero samples: no delay either way */
   nmn_delay z;
   nmn_delay_init(&z, 0, 0.0);
-  CHECK(nmn_delay_push_mid(&z, 3.0) == 3.0);
+  CHECK(nmn_delay_push_mid(&z, 0, 3.0) == 3.0);
 }

@@ -36,7 +36,7 @@ static void neutral(nmn_sensors *s, const nmn_gains *g) {
 
 static void start(nmn_reflex *r, const nmn_gains *g, double dt) {
   nmn_reflex_params_init(&P, g, FMAX, LOPT, BW, HATW, dt);
-  nmn_reflex_init(r, g, dt);
+  nmn_reflex_init(r);
 }
 
 /* n steps with constant sensors; stim holds the last step's output */

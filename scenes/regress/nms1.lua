@@ -23,7 +23,7 @@ return {
       toe_off_pct = { 60.58059587, 0.02 },
       v_hat_mps = { 1.135688691, 0.02 },
     },
-    state_hash = "cf8b84126a66c7d5",
+    state_hash = "a6491cd3054a45a5",
     walked = true,
   },
   name = "nms1",

@@ -23,7 +23,7 @@ return {
       toe_off_pct = { 61.19281046, 0.02 },
       v_hat_mps = { 1.102791971, 0.02 },
     },
-    state_hash = "1b988c33c267511e",
+    state_hash = "7a5b7a609b5df36e",
     walked = true,
   },
   name = "nms1_robust",

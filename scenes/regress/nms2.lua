@@ -23,7 +23,7 @@ return {
       toe_off_pct = { 64.48839209, 0.02 },
       v_hat_mps = { 1.264567028, 0.02 },
     },
-    state_hash = "425322e526ddf758",
+    state_hash = "f0e7f93a7b9b80a8",
     walked = true,
   },
   name = "nms2",

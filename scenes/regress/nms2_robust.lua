@@ -23,7 +23,7 @@ return {
       toe_off_pct = { 60.65705128, 0.02 },
       v_hat_mps = { 1.230172662, 0.02 },
     },
-    state_hash = "12c936101eb5c906",
+    state_hash = "0b16fc87ca2d26d6",
     walked = true,
   },
   name = "nms2_robust",

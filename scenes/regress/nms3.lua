@@ -23,7 +23,7 @@ return {
       toe_off_pct = { 67.36434109, 0.02 },
       v_hat_mps = { 1.030540052, 0.02 },
     },
-    state_hash = "e33ca8e81f4793b3",
+    state_hash = "dc71aa502539e473",
     walked = true,
   },
   name = "nms3",

@@ -23,7 +23,7 @@ return {
       toe_off_pct = { 66.07407407, 0.02 },
       v_hat_mps = { 0.994111712, 0.02 },
     },
-    state_hash = "9c492d79e2503921",
+    state_hash = "8b3a9be258efe351",
     walked = true,
   },
   name = "nms3_robust",

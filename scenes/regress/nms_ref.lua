@@ -23,7 +23,7 @@ return {
       toe_off_pct = { 59.86394558, 0.02 },
       v_hat_mps = { 1.248075482, 0.02 },
     },
-    state_hash = "f390e2e6438afd87",
+    state_hash = "00bfa781083aa0d7",
     walked = true,
   },
   name = "nms_ref",

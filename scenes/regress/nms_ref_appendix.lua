@@ -24,7 +24,7 @@ return {
       toe_off_pct = { 76.24810893, 0.02 },
       v_hat_mps = { 1.827332769, 0.02 },
     },
-    state_hash = "c9f80569b854f141",
+    state_hash = "d2969b7078e98a41",
     walked = false,
   },
   name = "nms_ref_appendix",

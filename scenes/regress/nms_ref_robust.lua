@@ -23,7 +23,7 @@ return {
       toe_off_pct = { 63.06555863, 0.02 },
       v_hat_mps = { 1.274995897, 0.02 },
     },
-    state_hash = "416587df1cfe8520",
+    state_hash = "0e543e2a160b6d90",
     walked = true,
   },
   name = "nms_ref_robust",

@@ -16,7 +16,7 @@ return {
       speed_mps = { 0.5507936785, 0.02 },
       stride_time_s = { 1, 0.02 },
     },
-    state_hash = "d6355ebe8cd6c671",
+    state_hash = "780ed43bff4d42b1",
     walked = true,
   },
   name = "robot",

@@ -84,13 +84,16 @@ do
 end
 
 -- no constants in the state: models that differ only in constants start
--- from the same state bytes (and their runs then part)
+-- from the same state bytes (and their runs then part): nothing of a
+-- model (muscle constants, gains, delay lengths, dt, masses) is in the state
 do
   local base = human()
   local variants = {
     ["muscle F_max of GAS, HAM, GLU, HFL"] = { muscles = { GAS = { F_max = 1800 }, HAM = { F_max = 3500 },
                                              GLU = { F_max = 1700 }, HFL = { F_max = 2500 } } },
-    ["reflex gains (not the delays)"] = { gains = { G_SOL = 1.5, k_p = 3.0, S0 = 0.02, G_VAS = 2.0 } },
+    ["reflex gains"] = { gains = { G_SOL = 1.5, k_p = 3.0, S0 = 0.02, G_VAS = 2.0 } },
+    ["reflex delays and load filter"] = { gains = { t_l = 0.025, t_m = 0.012, t_s = 0.004, load_tau = 0.01 } },
+    ["the step (dt 0.1 ms: every delay line longer)"] = { scene = { dt = 0.0001 } },
     ["gravity and the trunk's mass (body and HAT weight)"] = { scene = "heavy" },
   }
   local vn = {}

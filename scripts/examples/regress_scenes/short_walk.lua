@@ -10,7 +10,7 @@ return {
       distance_m = { 1.632750027, 0.02 },
       hat_vx_end_mps = { 1.315953854, 0.02 },
     },
-    state_hash = "2e2a273b31ed3c3a",
+    state_hash = "1bae582f7cd3e90a",
     walked = true,
   },
   name = "short_walk",
