@@ -29,8 +29,8 @@ typedef struct lsim {
   uint64_t scene_id; /* what a snapshot of this sim must match */
 } lsim;
 
-/* A snapshot remembers the scene it came from (model_id): restoring it into
- * a sim of another scene is refused. */
+/* A snapshot remembers the model it came from (scene_id: the model_id
+ * hash): restoring it into a sim of another model is refused. */
 typedef struct lsnap {
   nms_snapshot snap;
   uint64_t scene_id;
@@ -533,7 +533,9 @@ static void check_interrupt(lua_State *L, lsim *s) {
   luaL_error(L, "interrupted (Ctrl-C) at t = %f s; the sim is as it was after that step", nms_sim_time(s->sim));
 }
 
-/* one step with callbacks and recording; returns 1 when the run has ended */
+/* one step with callbacks and recording: 0 while the run goes on, 1 once it
+ * has ended (fall, divergence), 2 when a callback returned "stop" (no step
+ * was taken) */
 static int step_once(lua_State *L, lsim *s) {
   if (s->sampling) luaL_error(L, "sim: a recording channel may not step the sim");
   nms_host_check_budget(L);
@@ -914,7 +916,7 @@ static int l_model(lua_State *L) {
   return 1;
 }
 
-/* nms.core.geyer_contact{...}: the pure contact laws, for tests and users */
+/* sim:ground_height(x) -> the current ground's height under x, m */
 static int l_ground_height(lua_State *L) {
   lsim *s = check_lsim(L, 1);
   lua_pushnumber(L, nms_sim_ground_height(s->sim, luaL_checknumber(L, 2)));
@@ -1003,7 +1005,7 @@ int nms_open_sim(lua_State *L) {
   lua_pushcfunction(L, l_load);
   lua_setfield(L, -2, "load");
   nms_lua_sys_functions(L); /* write_file, mkdir, maxrss_mb, cpu_time, wall_time */
-  /* the sim's methods, so Lua can extend them (nms.sim_methods) */
+  /* the sim's methods, so Lua can extend them (nms.core.sim_methods) */
   luaL_getmetatable(L, SIM_MT);
   lua_getfield(L, -1, "__index");
   lua_setfield(L, -3, "sim_methods");
