@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "actuation.h"
 #include "scene.h"
 #include "sim.h"
 #include "test.h"
@@ -267,6 +268,130 @@ NMT_TEST(engine_two_sims_same_hash) {
   nms_sim_step(s1);
   nms_sim_step(s2);
   CHECK(nms_sim_hash(s1) != nms_sim_hash(s2));
+  nms_sim_destroy(s1);
+  nms_sim_destroy(s2);
+}
+
+/* ---- the actuation layer as a stage: const model, mutable state, a status ---- */
+
+/* a C engagement hook (no Lua): engaged on the left only; fails once asked
+ * to (user: the call counter, negative = fail) */
+static int engage_left(void *user, int leg, int muscle, int *on, char *why, int whylen) {
+  long *calls = user;
+  (void)muscle;
+  if (*calls < 0) {
+    snprintf(why, (size_t)whylen, "the test's hook failed");
+    return -1;
+  }
+  ++*calls;
+  *on = leg == 0;
+  return 0;
+}
+
+/* GAS replaced by a spring from the first step, engaged by the C hook */
+static void spring_gas(nms_actuation *a, long *calls) {
+  nms_actuation_default(a);
+  for (int l = 0; l < 2; l++) {
+    nms_mtu_def *d = &a->mtu[l][NMM_GAS];
+    d->mode = NMS_MTU_SPRING;
+    d->engage = NMS_ENGAGE_PREDICATE;
+    d->after_steps = 0;
+  }
+  a->engage = engage_left;
+  a->engage_user = calls;
+}
+
+NMT_TEST(engine_actuation_stage_is_a_function_of_its_inputs) {
+  nms_sim *s = human_sim(NULL);
+  if (!s) return;
+  static nms_actuation a;
+  long calls = 0;
+  spring_gas(&a, &calls);
+  nms_sim_set_actuation(s, &a);
+  step_n(s, 100);
+  /* the hook ran once per leg and step, and decided the springs */
+  CHECK(calls == 200);
+  CHECK(nms_sim_state(s)->act.spring_on[0][NMM_GAS] == 1);
+  CHECK(nms_sim_state(s)->act.spring_on[1][NMM_GAS] == 0);
+  CHECK(nms_sim_law_evals(s) > 0);
+  /* the stage on two copies of the state: the same torques and the same
+   * new state, and the sim's own state untouched */
+  static nms_state st1, st2, before;
+  before = *nms_sim_state(s);
+  st1 = before;
+  st2 = before;
+  nms_act_work w1, w2;
+  memset(&w1, 0, sizeof w1);
+  memset(&w2, 0, sizeof w2);
+  double t1[NMS_MAX_JOINTS] = {0}, t2[NMS_MAX_JOINTS] = {0};
+  char why[96];
+  CHECK(nms_actuation_torques(&a, nms_sim_model(s), nms_sim_kin(s), &st1, &w1, t1, why, sizeof why) == 0);
+  CHECK(nms_actuation_torques(&a, nms_sim_model(s), nms_sim_kin(s), &st2, &w2, t2, why, sizeof why) == 0);
+  CHECK(memcmp(t1, t2, sizeof t1) == 0);
+  CHECK(memcmp(&st1, &st2, sizeof st1) == 0);
+  CHECK(memcmp(&st1.act, &before.act, sizeof st1.act) != 0); /* it advanced the copy */
+  CHECK(memcmp(nms_sim_state(s), &before, sizeof before) == 0);
+  CHECK(w1.law_evals == w2.law_evals && w1.law_evals > 0);
+  int some = 0;
+  for (int j = 0; j < NMS_MAX_JOINTS; j++) some |= t1[j] != 0;
+  CHECK(some);
+  /* a failing hook: the stage reports it, the sim ends the run before the
+   * physics of that step, with the hook's message */
+  calls = -1;
+  int64_t step = nms_sim_state(s)->step;
+  CHECK(nms_sim_step(s) == 1);
+  CHECK(nms_sim_state(s)->status == NMS_DIVERGED);
+  CHECK(nms_sim_state(s)->step == step);
+  CHECK(strcmp(nms_sim_state(s)->fall_reason, "spring engagement predicate: the test's hook failed") == 0);
+  nms_sim_destroy(s);
+}
+
+/* set_stim is state: saved, hashed, restored */
+NMT_TEST(engine_set_stim_is_state) {
+  nms_sim *s = human_sim(NULL);
+  if (!s) return;
+  static nms_actuation a;
+  nms_actuation_default(&a);
+  nms_sim_set_actuation(s, &a);
+  step_n(s, 50);
+  static nms_snapshot snap;
+  nms_sim_save(s, &snap);
+  uint64_t h0 = nms_sim_hash(s);
+  nms_sim_set_stim(s, 1, NMM_VAS, 1, 0.7);
+  CHECK(nms_sim_hash(s) != h0);
+  step_n(s, 5);
+  CHECK(nms_sim_state(s)->act.stim[1][NMM_VAS] == 0.7);
+  nms_sim_restore(s, &snap);
+  CHECK(nms_sim_hash(s) == h0);
+  CHECK(nms_sim_state(s)->act.stim_fixed[1][NMM_VAS] == 0);
+  nms_sim_destroy(s);
+}
+
+/* no model constant in the state: muscle constants, gains, delay lengths,
+ * weights and dt change nothing of a freshly attached layer's state bytes */
+NMT_TEST(engine_state_holds_no_model_constant) {
+  static nms_actuation a, b;
+  nms_actuation_default(&a);
+  nms_actuation_default(&b);
+  for (int l = 0; l < 2; l++) {
+    b.mtu[l][NMM_HAM].p.F_max *= 1.5; /* HAM, GLU, HFL: not the length of any initial state */
+    b.mtu[l][NMM_GLU].p.F_max *= 0.7;
+  }
+  b.gains.G_SOL *= 2;
+  b.gains.k_p *= 3;
+  b.gains.t_l = 0.03;
+  b.gains.t_s = 0.002;
+  b.gains.load_tau = 0.05;
+  nms_sim *s1 = human_sim(NULL);
+  nms_sim *s2 = human_sim("s.dt = 0.0001; s.gravity = 9.7; s.segments[1].mass = 60");
+  if (!s1 || !s2) return;
+  nms_sim_set_actuation(s1, &a);
+  nms_sim_set_actuation(s2, &b);
+  CHECK(a.reflex_params.line_n[NMN_LINE_F_SOL] != b.reflex_params.line_n[NMN_LINE_F_SOL]);
+  CHECK(a.reflex_params.F_max[NMM_HAM] != b.reflex_params.F_max[NMM_HAM]);
+  CHECK(a.reflex_params.body_weight != b.reflex_params.body_weight);
+  CHECK(memcmp(nms_sim_state(s1), nms_sim_state(s2), sizeof(nms_state)) == 0);
+  CHECK(nms_sim_hash(s1) == nms_sim_hash(s2));
   nms_sim_destroy(s1);
   nms_sim_destroy(s2);
 }
