@@ -14,8 +14,8 @@
 
 #include <stddef.h>
 
+#include "kin.h"
 #include "model.h"
-#include "sim.h"
 #include "state.h"
 
 /* The bounds (SI units). */
