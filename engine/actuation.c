@@ -42,12 +42,13 @@ static void leg_angles(const nms_actuation *a, const nms_kin *k, int leg, double
  * arrived less than a step ago (depth / |v_n| < dt) counts for that part, one
  * that left less than a step ago (height / v_n < dt) for the part before it
  * left; the leg takes its largest point. */
-static double leg_contact_frac(const nms_model *m, const nms_state *st, const nms_kin *k, int leg) {
+static double leg_contact_frac(const nms_model *m, const nms_ground_def *ground, const nms_state *st,
+                               const nms_kin *k, int leg) {
   double f = 0;
   for (int c = 0; c < m->ncontact; c++) {
     if (m->contact[c].leg != leg) continue;
     double depth, n[2], t[2], sc;
-    nms_ground_probe(&m->ground, k->contact_pos[c], &depth, n, t, &sc);
+    nms_ground_probe(ground, k->contact_pos[c], &depth, n, t, &sc);
     const double *v = k->contact_vel[c];
     double vn = v[0] * n[0] + v[1] * n[1], fc;
     if (st->contact[c].in_contact) {
@@ -201,7 +202,8 @@ static int call_engage(const nms_actuation *a, int leg, int muscle, int *out, ch
 
 /* the human: reflexes -> MTUs/springs -> torques, over a (sub-)step of h s;
  * the reflexes run only on a step's first call (first = 1) */
-static int muscle_torques(const nms_actuation *a, const nms_model *m, const nms_kin *k,
+static int muscle_torques(const nms_actuation *a, const nms_model *m, const nms_ground_def *ground,
+                          const nms_kin *k,
                           nms_state *st, nms_act_work *w, double tau[NMS_MAX_JOINTS], double h,
                           int first, char *why, int whylen) {
   nms_act_state *as = &st->act;
@@ -225,7 +227,7 @@ static int muscle_torques(const nms_actuation *a, const nms_model *m, const nms_
       else
         sn.load[l] = fy[l] > 0 ? fy[l] : 0;
       sn.contact[l] = any[l];
-      sn.contact_frac[l] = a->gains.contact_frac ? leg_contact_frac(m, st, k, l) : any[l];
+      sn.contact_frac[l] = a->gains.contact_frac ? leg_contact_frac(m, ground, st, k, l) : any[l];
       for (int mu = 0; mu < 7; mu++) {
         sn.F[l][mu] = as->force[l][mu];
         sn.lce[l][mu] = as->mtu[l][mu].lce;
@@ -326,18 +328,20 @@ static void robot_torques(const nms_actuation *a, const nms_model *m, const nms_
   }
 }
 
-int nms_actuation_torques(const nms_actuation *a, const nms_model *m, const nms_kin *k,
+int nms_actuation_torques(const nms_actuation *a, const nms_model *m, const nms_ground_def *ground,
+                          const nms_kin *k,
                           nms_state *st, nms_act_work *w, double tau[NMS_MAX_JOINTS], char *why,
                           int whylen) {
-  if (a->muscles && muscle_torques(a, m, k, st, w, tau, m->dt, 1, why, whylen)) return -1;
+  if (a->muscles && muscle_torques(a, m, ground, k, st, w, tau, m->dt, 1, why, whylen)) return -1;
   if (a->nservo || a->ncable) robot_torques(a, m, k, &st->act, tau);
   return 0;
 }
 
-int nms_actuation_torques_sub(const nms_actuation *a, const nms_model *m, const nms_kin *k,
+int nms_actuation_torques_sub(const nms_actuation *a, const nms_model *m,
+                              const nms_ground_def *ground, const nms_kin *k,
                               nms_state *st, nms_act_work *w, double tau[NMS_MAX_JOINTS], double h,
                               int first, char *why, int whylen) {
-  if (a->muscles && muscle_torques(a, m, k, st, w, tau, h, first, why, whylen)) return -1;
+  if (a->muscles && muscle_torques(a, m, ground, k, st, w, tau, h, first, why, whylen)) return -1;
   if (a->nservo || a->ncable) {
     /* the robot's CPG and servos run once per step; later sub-steps hold them */
     if (first) {

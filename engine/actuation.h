@@ -107,15 +107,19 @@ void nms_actuation_bind(nms_actuation *a, const nms_model *m);
 void nms_actuation_init_state(const nms_actuation *a, const nms_model *m, const nms_kin *k,
                               nms_state *st);
 /* The stage: adds the layer's joint torques (N m, increase the angle) for
- * this step to tau, advancing st->act. Returns 0, or -1 with the reason in
- * why (a hook failed): the caller ends the run. */
-int nms_actuation_torques(const nms_actuation *a, const nms_model *m, const nms_kin *k,
+ * this step to tau, advancing st->act, from the step's kinematics k and the
+ * ground in use (the model's, or the profile and belt a script set: part of
+ * the state, engine/perturb.h). Returns 0, or -1 with the reason in why (a
+ * hook failed): the caller ends the run. */
+int nms_actuation_torques(const nms_actuation *a, const nms_model *m, const nms_ground_def *ground,
+                          const nms_kin *k,
                           nms_state *st, nms_act_work *w, double tau[NMS_MAX_JOINTS],
                           char *why, int whylen);
 /* The same for a sub-step of h s of a refined step (numerics.refine_muscles):
  * the reflexes (and the robot's CPG and servos) run on the step's first
  * sub-step only (first = 1), the MTUs on every one. */
-int nms_actuation_torques_sub(const nms_actuation *a, const nms_model *m, const nms_kin *k,
+int nms_actuation_torques_sub(const nms_actuation *a, const nms_model *m,
+                              const nms_ground_def *ground, const nms_kin *k,
                               nms_state *st, nms_act_work *w, double tau[NMS_MAX_JOINTS],
                               double h, int first, char *why, int whylen);
 /* After each step, with the new contacts: energy, touch-downs. */

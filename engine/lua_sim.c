@@ -247,7 +247,7 @@ static int std_walk(lua_State *L, lsim *s, double *row) {
   STD_COL(pf[0], "push_fx_N");
   STD_COL(pf[1], "push_fy_N");
   STD_COL(pf[2], "push_torque_Nm");
-  STD_COL(m->ground.belt_speed, "belt_speed_mps");
+  STD_COL(nms_sim_ground(sim)->belt_speed, "belt_speed_mps");
   STD_COL(k->com[1] - nms_sim_ground_height(sim, k->com[0]), "com_height_m");
   /* centre of pressure along x: the vertical-force-weighted contact x (0 in the air) */
   double sx[2] = {0, 0}, sy[2] = {0, 0};
@@ -900,7 +900,7 @@ static int l_model(lua_State *L) {
   setnum(L, "dt", m->dt);
   setnum(L, "mass", m->total_mass);
   setnum(L, "gravity", m->gravity);
-  setnum(L, "belt_speed", m->ground.belt_speed);
+  setnum(L, "belt_speed", nms_sim_ground(s->sim)->belt_speed); /* the belt in use */
   lua_createtable(L, m->nseg, 0);
   for (int i = 0; i < m->nseg; i++) {
     lua_pushstring(L, m->seg[i].name);

@@ -41,7 +41,9 @@ struct nms_sim {
   nms_act_work act_work;          /* the layer's counter and scratch (not state) */
   int broken; /* ODE raised an error inside a guard: the world is never stepped again */
   nms_perturb_state pt;           /* pushes, belt and ground changes (perturb.h) */
-  nms_ground_def ground0;         /* the scene's ground, put back by restoring an unperturbed state */
+  /* the ground in use: the model's, or the belt speed and profile a script
+   * set (state: s->pt, which restore puts back); the model is never written */
+  nms_ground_def ground;
   long refined_steps; /* steps made of sub-steps (a diagnostic, not state) */
   /* update_kin's scratch: each body's angle 2 atan2(q_z, q_w) and its cos, sin */
   double raw_angle[NMS_MAX_SEGMENTS], cos_a[NMS_MAX_SEGMENTS], sin_a[NMS_MAX_SEGMENTS];
@@ -297,7 +299,7 @@ static void add_ground_box(nms_sim *s, double x0, double y0, double x1, double y
 }
 
 static void build_ground_geoms(nms_sim *s) {
-  const nms_ground_def *g = &s->m.ground;
+  const nms_ground_def *g = &s->ground;
   s->space = dSimpleSpaceCreate(0);
   /* flat beyond the ends, as nms_ground_height */
   add_ground_box(s, g->vert[0][0] - 1000, g->vert[0][1], g->vert[0][0], g->vert[0][1]);
@@ -378,14 +380,14 @@ static void build_world(nms_sim *s, const double alpha[], double origin[][2]) {
     s->hinge[j] = h;
   }
   nms_geyer_ground_default(m->total_mass, m->gravity, &s->geyer);
-  s->geyer.k_y = m->ground.k_y;
-  s->geyer.v_y_max = m->ground.v_y_max;
-  s->geyer.k_x = m->ground.k_x;
-  s->geyer.v_x_max = m->ground.v_x_max;
-  s->geyer.mu_slide = m->ground.mu_slide;
-  s->geyer.mu_stick = m->ground.mu_stick;
-  s->geyer.v_lim = m->ground.v_lim;
-  if (m->ground.model == NMS_GROUND_ODE) build_ground_geoms(s);
+  s->geyer.k_y = s->ground.k_y;
+  s->geyer.v_y_max = s->ground.v_y_max;
+  s->geyer.k_x = s->ground.k_x;
+  s->geyer.v_x_max = s->ground.v_x_max;
+  s->geyer.mu_slide = s->ground.mu_slide;
+  s->geyer.mu_stick = s->ground.mu_stick;
+  s->geyer.v_lim = s->ground.v_lim;
+  if (s->ground.model == NMS_GROUND_ODE) build_ground_geoms(s);
 }
 
 /* every ODE call of the build runs under the guard (ode_fatal): 0, or -1
@@ -411,7 +413,7 @@ nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen) {
   }
   s->m = *m;
   m = &s->m;
-  s->ground0 = m->ground;
+  s->ground = m->ground;
   double alpha[NMS_MAX_SEGMENTS], origin[NMS_MAX_SEGMENTS][2];
   if (initial_angles(m, alpha, err, errlen)) {
     free(s);
@@ -428,7 +430,7 @@ nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen) {
   update_kin(s);
   for (int c = 0; c < m->ncontact; c++) {
     double n[2], t[2], depth, sc;
-    nms_ground_probe(&m->ground, s->kin.contact_pos[c], &depth, n, t, &sc);
+    nms_ground_probe(&s->ground, s->kin.contact_pos[c], &depth, n, t, &sc);
     s->st.contact[c].anchor = sc;
   }
   return s;
@@ -483,8 +485,9 @@ void nms_sim_contact_force(const nms_sim *s, int c, double f[2], int *touching) 
   f[1] = s->st.contact[c].f[1];
   if (touching) *touching = s->st.contact[c].in_contact;
 }
+const nms_ground_def *nms_sim_ground(const nms_sim *s) { return &s->ground; }
 double nms_sim_ground_height(const nms_sim *s, double x) {
-  return nms_ground_height(&s->m.ground, x);
+  return nms_ground_height(&s->ground, x);
 }
 
 /* ---- one step ---- */
@@ -605,16 +608,16 @@ static void apply_pushes(nms_sim *s) {
 static void geyer_contacts(nms_sim *s, double h) {
   const nms_model *m = &s->m;
   const nms_geyer_ground *g = &s->geyer;
-  double vb = m->ground.belt_speed;
+  double vb = s->ground.belt_speed;
   for (int c = 0; c < m->ncontact; c++) {
     nms_contact_state *cs = &s->st.contact[c];
     s->contact_joint[c] = 0;
     const double *p = s->kin.contact_pos[c], *v = s->kin.contact_vel[c];
     double depth, n[2], t[2], sc;
-    nms_ground_probe(&m->ground, p, &depth, n, t, &sc);
+    nms_ground_probe(&s->ground, p, &depth, n, t, &sc);
     double vn = v[0] * n[0] + v[1] * n[1];           /* + = leaving the ground */
-    int implicit = m->ground.integration != NMS_INTEGRATE_EXPLICIT;
-    int dragged = m->ground.friction == NMS_FRICTION_DRAGGED;
+    int implicit = s->ground.integration != NMS_INTEGRATE_EXPLICIT;
+    int dragged = s->ground.friction == NMS_FRICTION_DRAGGED;
     /* dragged friction: a point arriving this step is anchored where it is now */
     if (dragged && !cs->in_contact) cs->anchor = sc;
     /* explicit forces act only in contact; implicit rows also for points
@@ -625,7 +628,7 @@ static void geyer_contacts(nms_sim *s, double h) {
     double vt = v[0] * t[0] + v[1] * t[1] + vb;       /* relative to the belt (moving -x) */
     double dx = sc - cs->anchor;
     dBodyID body = s->body[m->contact[c].segment];
-    if (m->ground.integration == NMS_INTEGRATE_EXPLICIT) {
+    if (s->ground.integration == NMS_INTEGRATE_EXPLICIT) {
       double fn = nms_geyer_normal_force(g, depth, vn);
       double ft;
       if (dragged) {
@@ -687,7 +690,7 @@ static void geyer_contacts(nms_sim *s, double h) {
 static void ode_contacts(nms_sim *s, double h) {
   const nms_model *m = &s->m;
   double erp, cfm;
-  nms_soft_erp_cfm(m->ground.stiffness, m->ground.damping, h, &erp, &cfm);
+  nms_soft_erp_cfm(s->ground.stiffness, s->ground.damping, h, &erp, &cfm);
   for (int c = 0; c < m->ncontact; c++) {
     s->contact_joint[c] = 0;
     s->st.contact[c].f[0] = s->st.contact[c].f[1] = 0;
@@ -708,13 +711,13 @@ static void ode_contacts(nms_sim *s, double h) {
                       dContactMu2 | dContactMotion1;
     ct.surface.soft_erp = erp;
     ct.surface.soft_cfm = cfm;
-    ct.surface.mu = m->ground.mu;
+    ct.surface.mu = s->ground.mu;
     ct.surface.mu2 = 0;
     /* tangent in the plane, along +x of the surface */
     ct.fdir1[0] = best.normal[1];
     ct.fdir1[1] = -best.normal[0];
     if (ct.fdir1[0] < 0) ct.fdir1[0] = -ct.fdir1[0], ct.fdir1[1] = -ct.fdir1[1];
-    ct.surface.motion1 = -m->ground.belt_speed;
+    ct.surface.motion1 = -s->ground.belt_speed;
     dJointID jc = dJointCreateContact(s->world, s->contacts, &ct);
     /* dCollide's normal points from the second geom into the first (the foot) */
     dJointAttach(jc, dGeomGetBody(s->point_geom[c]), 0);
@@ -768,7 +771,7 @@ static void check_fall(nms_sim *s) {
     return;
   }
   if (!isnan(m->fall.com_min_height)) {
-    double h = s->kin.com[1] - nms_ground_height(&m->ground, s->kin.com[0]);
+    double h = s->kin.com[1] - nms_ground_height(&s->ground, s->kin.com[0]);
     if (h < m->fall.com_min_height) {
       snprintf(why, sizeof why, "centre of mass below %.2f m above the ground (%.3f m)",
                m->fall.com_min_height, h);
@@ -801,23 +804,23 @@ static int update_contacts_after_step(nms_sim *s, double h) {
     nms_contact_state *cs = &s->st.contact[c];
     int was = cs->in_contact;
     double depth, n[2], t[2], sc;
-    nms_ground_probe(&m->ground, s->kin.contact_pos[c], &depth, n, t, &sc);
+    nms_ground_probe(&s->ground, s->kin.contact_pos[c], &depth, n, t, &sc);
     double fn = 0, ft = 0;
     if (s->contact_joint[c]) {
       const dJointFeedback *fb = &s->contact_fb[c];
       cs->f[0] = fb->f1[0];
       cs->f[1] = fb->f1[1];
-    } else if (m->ground.integration != NMS_INTEGRATE_EXPLICIT ||
-               m->ground.model == NMS_GROUND_ODE || !cs->in_contact) {
+    } else if (s->ground.integration != NMS_INTEGRATE_EXPLICIT ||
+               s->ground.model == NMS_GROUND_ODE || !cs->in_contact) {
       cs->f[0] = cs->f[1] = 0;
     }
     fn = cs->f[0] * n[0] + cs->f[1] * n[1];
     ft = cs->f[0] * t[0] + cs->f[1] * t[1];
-    if (m->ground.model == NMS_GROUND_GEYER) {
+    if (s->ground.model == NMS_GROUND_GEYER) {
       const double *v = s->kin.contact_vel[c];
-      double vt = v[0] * t[0] + v[1] * t[1] + m->ground.belt_speed;
-      if (cs->in_contact) cs->anchor -= m->ground.belt_speed * h; /* anchor rides the belt */
-      if (m->ground.friction == NMS_FRICTION_DRAGGED)
+      double vt = v[0] * t[0] + v[1] * t[1] + s->ground.belt_speed;
+      if (cs->in_contact) cs->anchor -= s->ground.belt_speed * h; /* anchor rides the belt */
+      if (s->ground.friction == NMS_FRICTION_DRAGGED)
         nms_geyer_drag(&s->geyer, cs, depth >= 0, sc, vt, ft, fn);
       else
         nms_geyer_latch(&s->geyer, cs, depth >= 0, sc, vt, ft, fn);
@@ -837,12 +840,12 @@ static int refine_count(nms_sim *s) {
   int n = m->numerics.refine;
   if (n <= 1) return 1;
   if (s->st.refine_left > 0) return n;
-  if (m->ground.model != NMS_GROUND_GEYER) return 1;
+  if (s->ground.model != NMS_GROUND_GEYER) return 1;
   for (int c = 0; c < m->ncontact; c++) {
     if (s->st.contact[c].in_contact) continue;
     double depth, nn[2], t[2], sc;
     const double *v = s->kin.contact_vel[c];
-    nms_ground_probe(&m->ground, s->kin.contact_pos[c], &depth, nn, t, &sc);
+    nms_ground_probe(&s->ground, s->kin.contact_pos[c], &depth, nn, t, &sc);
     double vn = v[0] * nn[0] + v[1] * nn[1];
     if (depth >= -(2 * m->dt * (vn < 0 ? -vn : 0) + 1e-4)) return n;
   }
@@ -866,7 +869,8 @@ static int ode_step(nms_sim *s, int *n_out, int *arrived_out, char *act_why, int
   int sub_muscles = n > 1 && m->numerics.refine_muscles;
   double tau[NMS_MAX_JOINTS] = {0};
   if (s->act && !sub_muscles &&
-      nms_actuation_torques(s->act, m, &s->kin, &s->st, &s->act_work, tau, act_why, whylen)) {
+      nms_actuation_torques(s->act, m, &s->ground, &s->kin, &s->st, &s->act_work, tau, act_why,
+                            whylen)) {
     ode_jmp = NULL;
     return -2;
   }
@@ -875,15 +879,15 @@ static int ode_step(nms_sim *s, int *n_out, int *arrived_out, char *act_why, int
     if (s->act && sub_muscles) {
       /* refine_muscles: the MTUs follow the sub-steps too */
       memset(tau, 0, sizeof tau);
-      if (nms_actuation_torques_sub(s->act, m, &s->kin, &s->st, &s->act_work, tau, h, i == 0,
-                                    act_why, whylen)) {
+      if (nms_actuation_torques_sub(s->act, m, &s->ground, &s->kin, &s->st, &s->act_work, tau, h,
+                                    i == 0, act_why, whylen)) {
         ode_jmp = NULL;
         return -2;
       }
     }
     apply_joint_torques(s, tau, h);
     if (s->pt.used) apply_pushes(s);
-    if (m->ground.model == NMS_GROUND_GEYER)
+    if (s->ground.model == NMS_GROUND_GEYER)
       geyer_contacts(s, h);
     else
       ode_contacts(s, h);
@@ -927,7 +931,7 @@ int nms_sim_step(nms_sim *s) {
     return 1;
   }
   s->st.step++;
-  s->st.belt_pos += m->ground.belt_speed * m->dt;
+  s->st.belt_pos += s->ground.belt_speed * m->dt;
   if (m->numerics.refine > 1) {
     if (s->st.refine_left > 0) s->st.refine_left--;
     if (arrived) s->st.refine_left = (int)ceil(m->numerics.refine_window / m->dt);
@@ -971,11 +975,11 @@ void nms_sim_clear_push(nms_sim *s, int i) {
 void nms_sim_set_belt_speed(nms_sim *s, double v) {
   s->pt.used = s->pt.belt_changed = 1;
   s->pt.belt_speed = v;
-  s->m.ground.belt_speed = v;
+  s->ground.belt_speed = v;
 }
 
 int nms_sim_set_ground_profile(nms_sim *s, const double (*vert)[2], int n, char *err, int errlen) {
-  if (s->m.ground.model != NMS_GROUND_GEYER) {
+  if (s->ground.model != NMS_GROUND_GEYER) {
     snprintf(err, (size_t)errlen, "changing the ground during a run needs ground.model = \"geyer\"");
     return -1;
   }
@@ -993,10 +997,10 @@ int nms_sim_set_ground_profile(nms_sim *s, const double (*vert)[2], int n, char 
       return -1;
     }
   }
-  s->m.ground.nvert = n;
-  memcpy(s->m.ground.vert, vert, (size_t)n * sizeof vert[0]);
+  s->ground.nvert = n;
+  memcpy(s->ground.vert, vert, (size_t)n * sizeof vert[0]);
   s->pt.used = s->pt.ground_changed = 1;
-  s->pt.ground = s->m.ground;
+  s->pt.ground = s->ground;
   return 0;
 }
 
@@ -1081,8 +1085,8 @@ static void restore_bodies(nms_sim *s, const nms_snapshot *in) {
 void nms_sim_restore(nms_sim *s, const nms_snapshot *in) {
   s->st = in->state;
   s->pt = in->perturb;
-  s->m.ground = s->pt.ground_changed ? s->pt.ground : s->ground0;
-  s->m.ground.belt_speed = s->pt.belt_changed ? s->pt.belt_speed : s->ground0.belt_speed;
+  s->ground = s->pt.ground_changed ? s->pt.ground : s->m.ground;
+  s->ground.belt_speed = s->pt.belt_changed ? s->pt.belt_speed : s->m.ground.belt_speed;
   jmp_buf jb;
   ode_jmp = &jb;
   if (setjmp(jb)) {

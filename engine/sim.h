@@ -67,7 +67,11 @@ double nms_sim_joint_torque(const nms_sim *s, int joint);
 double nms_sim_limit_torque(const nms_sim *s, int joint);
 /* Ground force on a contact point at the last step (world, N) and whether it touches. */
 void nms_sim_contact_force(const nms_sim *s, int c, double f[2], int *touching);
-/* Ground height under x (m), for drawing and tests. */
+/* The ground in use: the model's, or the belt speed and profile a script
+ * set (nms_sim_set_belt_speed, _set_ground_profile; state, undone by
+ * restore). The model itself never changes during a run. */
+const nms_ground_def *nms_sim_ground(const nms_sim *s);
+/* Height of the ground in use under x (m), for drawing and tests. */
 double nms_sim_ground_height(const nms_sim *s, double x);
 
 /* ---- perturbations (engine/perturb.h); between steps ---- */

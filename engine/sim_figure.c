@@ -126,11 +126,12 @@ int nms_sim_fill_figure(const nms_sim *s, nmv_figure *f) {
       nmv_figure_add_push(f, p->applied_at[0], p->applied_at[1], p->applied_force[0], p->applied_force[1],
                           p->applied_torque);
   }
-  for (int i = 0; i < m->ground.nvert; i++)
-    nmv_figure_add_ground(f, m->ground.vert[i][0], m->ground.vert[i][1]);
-  if (m->ground.belt_speed != 0) {
+  const nms_ground_def *g = nms_sim_ground(s); /* the one in use */
+  for (int i = 0; i < g->nvert; i++)
+    nmv_figure_add_ground(f, g->vert[i][0], g->vert[i][1]);
+  if (g->belt_speed != 0) {
     f->treadmill = 1;
-    f->belt_speed = m->ground.belt_speed;
+    f->belt_speed = g->belt_speed;
     f->belt_phase = st->belt_pos;
   }
   /* camera on the trunk, at the body's scale: 1.6 body heights per image */

@@ -325,8 +325,10 @@ NMT_TEST(engine_actuation_stage_is_a_function_of_its_inputs) {
   memset(&w2, 0, sizeof w2);
   double t1[NMS_MAX_JOINTS] = {0}, t2[NMS_MAX_JOINTS] = {0};
   char why[96];
-  CHECK(nms_actuation_torques(&a, nms_sim_model(s), nms_sim_kin(s), &st1, &w1, t1, why, sizeof why) == 0);
-  CHECK(nms_actuation_torques(&a, nms_sim_model(s), nms_sim_kin(s), &st2, &w2, t2, why, sizeof why) == 0);
+  CHECK(nms_actuation_torques(&a, nms_sim_model(s), nms_sim_ground(s), nms_sim_kin(s), &st1, &w1,
+                              t1, why, sizeof why) == 0);
+  CHECK(nms_actuation_torques(&a, nms_sim_model(s), nms_sim_ground(s), nms_sim_kin(s), &st2, &w2,
+                              t2, why, sizeof why) == 0);
   CHECK(memcmp(t1, t2, sizeof t1) == 0);
   CHECK(memcmp(&st1, &st2, sizeof st1) == 0);
   CHECK(memcmp(&st1.act, &before.act, sizeof st1.act) != 0); /* it advanced the copy */
@@ -364,6 +366,34 @@ NMT_TEST(engine_set_stim_is_state) {
   nms_sim_restore(s, &snap);
   CHECK(nms_sim_hash(s) == h0);
   CHECK(nms_sim_state(s)->act.stim_fixed[1][NMM_VAS] == 0);
+  nms_sim_destroy(s);
+}
+
+/* the model is never written during a run: what a script changes (belt,
+ * ground, stimulations, torques) is state, the ground in use nms_sim_ground */
+NMT_TEST(engine_model_is_const_during_a_run) {
+  nms_sim *s = human_sim(NULL);
+  if (!s) return;
+  static nms_actuation a;
+  static nms_model before;
+  static nms_snapshot snap;
+  nms_actuation_default(&a);
+  nms_sim_set_actuation(s, &a);
+  before = *nms_sim_model(s);
+  nms_sim_save(s, &snap);
+  nms_sim_set_belt_speed(s, 0.7);
+  const double prof[3][2] = {{-10, 0}, {1, 0}, {10, 0.45}};
+  char err[128];
+  CHECK(nms_sim_set_ground_profile(s, prof, 3, err, sizeof err) == 0);
+  nms_sim_set_stim(s, 0, NMM_SOL, 1, 0.5);
+  nms_sim_set_torque(s, 0, 5);
+  step_n(s, 20);
+  CHECK(memcmp(nms_sim_model(s), &before, sizeof before) == 0);
+  CHECK(nms_sim_ground(s)->belt_speed == 0.7 && nms_sim_ground(s)->nvert == 3);
+  CHECK_NEAR(nms_sim_ground_height(s, 5.5), 0.225, 1e-12); /* the profile in use: 0.45 * 4.5 / 9 */
+  nms_sim_restore(s, &snap);
+  CHECK(memcmp(nms_sim_ground(s), &before.ground, sizeof before.ground) == 0);
+  CHECK(memcmp(nms_sim_model(s), &before, sizeof before) == 0);
   nms_sim_destroy(s);
 }
 
