@@ -38,9 +38,12 @@ struct nms_sim {
   double limit_spring[NMS_MAX_JOINTS];
   nms_geyer_ground geyer;
   struct nms_actuation *act;
+  nms_act_work act_work;          /* the layer's counter and scratch (not state) */
   int broken; /* ODE raised an error inside a guard: the world is never stepped again */
   nms_perturb_state pt;           /* pushes, belt and ground changes (perturb.h) */
-  nms_ground_def ground0;         /* the scene's ground, put back by restoring an unperturbed state */
+  /* the ground in use: the model's, or the belt speed and profile a script
+   * set (state: s->pt, which restore puts back); the model is never written */
+  nms_ground_def ground;
   long refined_steps; /* steps made of sub-steps (a diagnostic, not state) */
   /* update_kin's scratch: each body's angle 2 atan2(q_z, q_w) and its cos, sin */
   double raw_angle[NMS_MAX_SEGMENTS], cos_a[NMS_MAX_SEGMENTS], sin_a[NMS_MAX_SEGMENTS];
@@ -296,7 +299,7 @@ static void add_ground_box(nms_sim *s, double x0, double y0, double x1, double y
 }
 
 static void build_ground_geoms(nms_sim *s) {
-  const nms_ground_def *g = &s->m.ground;
+  const nms_ground_def *g = &s->ground;
   s->space = dSimpleSpaceCreate(0);
   /* flat beyond the ends, as nms_ground_height */
   add_ground_box(s, g->vert[0][0] - 1000, g->vert[0][1], g->vert[0][0], g->vert[0][1]);
@@ -377,14 +380,14 @@ static void build_world(nms_sim *s, const double alpha[], double origin[][2]) {
     s->hinge[j] = h;
   }
   nms_geyer_ground_default(m->total_mass, m->gravity, &s->geyer);
-  s->geyer.k_y = m->ground.k_y;
-  s->geyer.v_y_max = m->ground.v_y_max;
-  s->geyer.k_x = m->ground.k_x;
-  s->geyer.v_x_max = m->ground.v_x_max;
-  s->geyer.mu_slide = m->ground.mu_slide;
-  s->geyer.mu_stick = m->ground.mu_stick;
-  s->geyer.v_lim = m->ground.v_lim;
-  if (m->ground.model == NMS_GROUND_ODE) build_ground_geoms(s);
+  s->geyer.k_y = s->ground.k_y;
+  s->geyer.v_y_max = s->ground.v_y_max;
+  s->geyer.k_x = s->ground.k_x;
+  s->geyer.v_x_max = s->ground.v_x_max;
+  s->geyer.mu_slide = s->ground.mu_slide;
+  s->geyer.mu_stick = s->ground.mu_stick;
+  s->geyer.v_lim = s->ground.v_lim;
+  if (s->ground.model == NMS_GROUND_ODE) build_ground_geoms(s);
 }
 
 /* every ODE call of the build runs under the guard (ode_fatal): 0, or -1
@@ -410,7 +413,7 @@ nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen) {
   }
   s->m = *m;
   m = &s->m;
-  s->ground0 = m->ground;
+  s->ground = m->ground;
   double alpha[NMS_MAX_SEGMENTS], origin[NMS_MAX_SEGMENTS][2];
   if (initial_angles(m, alpha, err, errlen)) {
     free(s);
@@ -427,7 +430,7 @@ nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen) {
   update_kin(s);
   for (int c = 0; c < m->ncontact; c++) {
     double n[2], t[2], depth, sc;
-    nms_ground_probe(&m->ground, s->kin.contact_pos[c], &depth, n, t, &sc);
+    nms_ground_probe(&s->ground, s->kin.contact_pos[c], &depth, n, t, &sc);
     s->st.contact[c].anchor = sc;
   }
   return s;
@@ -457,7 +460,6 @@ const nms_model *nms_sim_model(const nms_sim *s) { return &s->m; }
 const nms_state *nms_sim_state(const nms_sim *s) { return &s->st; }
 const nms_kin *nms_sim_kin(const nms_sim *s) { return &s->kin; }
 long nms_sim_refined_steps(const nms_sim *s) { return s->refined_steps; }
-nms_state *nms_sim_state_mut(nms_sim *s) { return &s->st; }
 double nms_sim_time(const nms_sim *s) { return (double)s->st.step * s->m.dt; }
 void nms_sim_set_torque(nms_sim *s, int joint, double torque) {
   s->st.ext_torque[joint] = torque;
@@ -465,6 +467,15 @@ void nms_sim_set_torque(nms_sim *s, int joint, double torque) {
 void nms_sim_set_actuation(nms_sim *s, struct nms_actuation *a) {
   s->act = a;
   memset(&s->st.act, 0, sizeof s->st.act);
+  memset(&s->act_work, 0, sizeof s->act_work);
+  if (!a) return;
+  nms_actuation_bind(a, &s->m);
+  nms_actuation_init_state(a, &s->m, &s->kin, &s->st);
+}
+long nms_sim_law_evals(const nms_sim *s) { return s->act_work.law_evals; }
+void nms_sim_set_stim(nms_sim *s, int leg, int muscle, int fixed, double u) {
+  s->st.act.stim_fixed[leg][muscle] = fixed;
+  s->st.act.stim_value[leg][muscle] = fixed ? u : 0;
 }
 struct nms_actuation *nms_sim_actuation(const nms_sim *s) { return s->act; }
 double nms_sim_joint_torque(const nms_sim *s, int j) { return s->st.joint_torque[j]; }
@@ -474,8 +485,9 @@ void nms_sim_contact_force(const nms_sim *s, int c, double f[2], int *touching) 
   f[1] = s->st.contact[c].f[1];
   if (touching) *touching = s->st.contact[c].in_contact;
 }
+const nms_ground_def *nms_sim_ground(const nms_sim *s) { return &s->ground; }
 double nms_sim_ground_height(const nms_sim *s, double x) {
-  return nms_ground_height(&s->m.ground, x);
+  return nms_ground_height(&s->ground, x);
 }
 
 /* ---- one step ---- */
@@ -596,16 +608,16 @@ static void apply_pushes(nms_sim *s) {
 static void geyer_contacts(nms_sim *s, double h) {
   const nms_model *m = &s->m;
   const nms_geyer_ground *g = &s->geyer;
-  double vb = m->ground.belt_speed;
+  double vb = s->ground.belt_speed;
   for (int c = 0; c < m->ncontact; c++) {
     nms_contact_state *cs = &s->st.contact[c];
     s->contact_joint[c] = 0;
     const double *p = s->kin.contact_pos[c], *v = s->kin.contact_vel[c];
     double depth, n[2], t[2], sc;
-    nms_ground_probe(&m->ground, p, &depth, n, t, &sc);
+    nms_ground_probe(&s->ground, p, &depth, n, t, &sc);
     double vn = v[0] * n[0] + v[1] * n[1];           /* + = leaving the ground */
-    int implicit = m->ground.integration != NMS_INTEGRATE_EXPLICIT;
-    int dragged = m->ground.friction == NMS_FRICTION_DRAGGED;
+    int implicit = s->ground.integration != NMS_INTEGRATE_EXPLICIT;
+    int dragged = s->ground.friction == NMS_FRICTION_DRAGGED;
     /* dragged friction: a point arriving this step is anchored where it is now */
     if (dragged && !cs->in_contact) cs->anchor = sc;
     /* explicit forces act only in contact; implicit rows also for points
@@ -616,7 +628,7 @@ static void geyer_contacts(nms_sim *s, double h) {
     double vt = v[0] * t[0] + v[1] * t[1] + vb;       /* relative to the belt (moving -x) */
     double dx = sc - cs->anchor;
     dBodyID body = s->body[m->contact[c].segment];
-    if (m->ground.integration == NMS_INTEGRATE_EXPLICIT) {
+    if (s->ground.integration == NMS_INTEGRATE_EXPLICIT) {
       double fn = nms_geyer_normal_force(g, depth, vn);
       double ft;
       if (dragged) {
@@ -678,7 +690,7 @@ static void geyer_contacts(nms_sim *s, double h) {
 static void ode_contacts(nms_sim *s, double h) {
   const nms_model *m = &s->m;
   double erp, cfm;
-  nms_soft_erp_cfm(m->ground.stiffness, m->ground.damping, h, &erp, &cfm);
+  nms_soft_erp_cfm(s->ground.stiffness, s->ground.damping, h, &erp, &cfm);
   for (int c = 0; c < m->ncontact; c++) {
     s->contact_joint[c] = 0;
     s->st.contact[c].f[0] = s->st.contact[c].f[1] = 0;
@@ -699,13 +711,13 @@ static void ode_contacts(nms_sim *s, double h) {
                       dContactMu2 | dContactMotion1;
     ct.surface.soft_erp = erp;
     ct.surface.soft_cfm = cfm;
-    ct.surface.mu = m->ground.mu;
+    ct.surface.mu = s->ground.mu;
     ct.surface.mu2 = 0;
     /* tangent in the plane, along +x of the surface */
     ct.fdir1[0] = best.normal[1];
     ct.fdir1[1] = -best.normal[0];
     if (ct.fdir1[0] < 0) ct.fdir1[0] = -ct.fdir1[0], ct.fdir1[1] = -ct.fdir1[1];
-    ct.surface.motion1 = -m->ground.belt_speed;
+    ct.surface.motion1 = -s->ground.belt_speed;
     dJointID jc = dJointCreateContact(s->world, s->contacts, &ct);
     /* dCollide's normal points from the second geom into the first (the foot) */
     dJointAttach(jc, dGeomGetBody(s->point_geom[c]), 0);
@@ -737,10 +749,6 @@ static void end_run(nms_sim *s, int status, const char *why) {
   snprintf(s->st.fall_reason, sizeof s->st.fall_reason, "%s", why);
 }
 
-void nms_sim_abort(nms_sim *s, const char *why) {
-  if (s->st.status == NMS_RUNNING) end_run(s, NMS_DIVERGED, why);
-}
-
 static void check_fall(nms_sim *s) {
   const nms_model *m = &s->m;
   char why[96];
@@ -763,7 +771,7 @@ static void check_fall(nms_sim *s) {
     return;
   }
   if (!isnan(m->fall.com_min_height)) {
-    double h = s->kin.com[1] - nms_ground_height(&m->ground, s->kin.com[0]);
+    double h = s->kin.com[1] - nms_ground_height(&s->ground, s->kin.com[0]);
     if (h < m->fall.com_min_height) {
       snprintf(why, sizeof why, "centre of mass below %.2f m above the ground (%.3f m)",
                m->fall.com_min_height, h);
@@ -796,23 +804,23 @@ static int update_contacts_after_step(nms_sim *s, double h) {
     nms_contact_state *cs = &s->st.contact[c];
     int was = cs->in_contact;
     double depth, n[2], t[2], sc;
-    nms_ground_probe(&m->ground, s->kin.contact_pos[c], &depth, n, t, &sc);
+    nms_ground_probe(&s->ground, s->kin.contact_pos[c], &depth, n, t, &sc);
     double fn = 0, ft = 0;
     if (s->contact_joint[c]) {
       const dJointFeedback *fb = &s->contact_fb[c];
       cs->f[0] = fb->f1[0];
       cs->f[1] = fb->f1[1];
-    } else if (m->ground.integration != NMS_INTEGRATE_EXPLICIT ||
-               m->ground.model == NMS_GROUND_ODE || !cs->in_contact) {
+    } else if (s->ground.integration != NMS_INTEGRATE_EXPLICIT ||
+               s->ground.model == NMS_GROUND_ODE || !cs->in_contact) {
       cs->f[0] = cs->f[1] = 0;
     }
     fn = cs->f[0] * n[0] + cs->f[1] * n[1];
     ft = cs->f[0] * t[0] + cs->f[1] * t[1];
-    if (m->ground.model == NMS_GROUND_GEYER) {
+    if (s->ground.model == NMS_GROUND_GEYER) {
       const double *v = s->kin.contact_vel[c];
-      double vt = v[0] * t[0] + v[1] * t[1] + m->ground.belt_speed;
-      if (cs->in_contact) cs->anchor -= m->ground.belt_speed * h; /* anchor rides the belt */
-      if (m->ground.friction == NMS_FRICTION_DRAGGED)
+      double vt = v[0] * t[0] + v[1] * t[1] + s->ground.belt_speed;
+      if (cs->in_contact) cs->anchor -= s->ground.belt_speed * h; /* anchor rides the belt */
+      if (s->ground.friction == NMS_FRICTION_DRAGGED)
         nms_geyer_drag(&s->geyer, cs, depth >= 0, sc, vt, ft, fn);
       else
         nms_geyer_latch(&s->geyer, cs, depth >= 0, sc, vt, ft, fn);
@@ -832,22 +840,24 @@ static int refine_count(nms_sim *s) {
   int n = m->numerics.refine;
   if (n <= 1) return 1;
   if (s->st.refine_left > 0) return n;
-  if (m->ground.model != NMS_GROUND_GEYER) return 1;
+  if (s->ground.model != NMS_GROUND_GEYER) return 1;
   for (int c = 0; c < m->ncontact; c++) {
     if (s->st.contact[c].in_contact) continue;
     double depth, nn[2], t[2], sc;
     const double *v = s->kin.contact_vel[c];
-    nms_ground_probe(&m->ground, s->kin.contact_pos[c], &depth, nn, t, &sc);
+    nms_ground_probe(&s->ground, s->kin.contact_pos[c], &depth, nn, t, &sc);
     double vn = v[0] * nn[0] + v[1] * nn[1];
     if (depth >= -(2 * m->dt * (vn < 0 ? -vn : 0) + 1e-4)) return n;
   }
   return 1;
 }
 
-/* the ODE part of a step (every sub-step), under the guard: 1, 0 when ODE
- * ran out of memory, or -1 once ODE raised an error (message in ode_msg);
- * n_out: the sub-steps taken, arrived_out: contacts that touched down */
-static int ode_step(nms_sim *s, int *n_out, int *arrived_out) {
+/* the stages of a step (every sub-step), the ODE part under the guard: 1,
+ * 0 when ODE ran out of memory, -1 once ODE raised an error (message in
+ * ode_msg), or -2 when the actuation stage failed (message in act_why,
+ * before any physics of the step); n_out: the sub-steps taken,
+ * arrived_out: contacts that touched down */
+static int ode_step(nms_sim *s, int *n_out, int *arrived_out, char *act_why, int whylen) {
   const nms_model *m = &s->m;
   jmp_buf jb;
   ode_jmp = &jb;
@@ -858,17 +868,26 @@ static int ode_step(nms_sim *s, int *n_out, int *arrived_out) {
   double h = n > 1 ? m->dt / n : m->dt;
   int sub_muscles = n > 1 && m->numerics.refine_muscles;
   double tau[NMS_MAX_JOINTS] = {0};
-  if (s->act && !sub_muscles) nms_actuation_torques(s->act, s, tau);
+  if (s->act && !sub_muscles &&
+      nms_actuation_torques(s->act, m, &s->ground, &s->kin, &s->st, &s->act_work, tau, act_why,
+                            whylen)) {
+    ode_jmp = NULL;
+    return -2;
+  }
   int arrived = 0;
   for (int i = 0; i < n; i++) {
     if (s->act && sub_muscles) {
       /* refine_muscles: the MTUs follow the sub-steps too */
       memset(tau, 0, sizeof tau);
-      nms_actuation_torques_sub(s->act, s, tau, h, i == 0);
+      if (nms_actuation_torques_sub(s->act, m, &s->ground, &s->kin, &s->st, &s->act_work, tau, h,
+                                    i == 0, act_why, whylen)) {
+        ode_jmp = NULL;
+        return -2;
+      }
     }
     apply_joint_torques(s, tau, h);
     if (s->pt.used) apply_pushes(s);
-    if (m->ground.model == NMS_GROUND_GEYER)
+    if (s->ground.model == NMS_GROUND_GEYER)
       geyer_contacts(s, h);
     else
       ode_contacts(s, h);
@@ -894,7 +913,12 @@ int nms_sim_step(nms_sim *s) {
   if (s->st.status != NMS_RUNNING) return 1;
   const nms_model *m = &s->m;
   int n = 1, arrived = 0;
-  int r = ode_step(s, &n, &arrived);
+  char act_why[sizeof s->st.fall_reason];
+  int r = ode_step(s, &n, &arrived, act_why, (int)sizeof act_why);
+  if (r == -2) {
+    end_run(s, NMS_DIVERGED, act_why);
+    return 1;
+  }
   if (r < 0) {
     char why[sizeof s->st.fall_reason];
     snprintf(why, sizeof why, "ODE error: %.80s", ode_msg);
@@ -907,13 +931,13 @@ int nms_sim_step(nms_sim *s) {
     return 1;
   }
   s->st.step++;
-  s->st.belt_pos += m->ground.belt_speed * m->dt;
+  s->st.belt_pos += s->ground.belt_speed * m->dt;
   if (m->numerics.refine > 1) {
     if (s->st.refine_left > 0) s->st.refine_left--;
     if (arrived) s->st.refine_left = (int)ceil(m->numerics.refine_window / m->dt);
     s->refined_steps += n > 1;
   }
-  if (s->act) nms_actuation_after_step(s->act, s);
+  if (s->act) nms_actuation_after_step(s->act, m, &s->st);
   /* the whole state, before the fall checks: a blown-up state is a
    * divergence, not a joint that "left its range" */
   char why[sizeof s->st.fall_reason];
@@ -951,11 +975,11 @@ void nms_sim_clear_push(nms_sim *s, int i) {
 void nms_sim_set_belt_speed(nms_sim *s, double v) {
   s->pt.used = s->pt.belt_changed = 1;
   s->pt.belt_speed = v;
-  s->m.ground.belt_speed = v;
+  s->ground.belt_speed = v;
 }
 
 int nms_sim_set_ground_profile(nms_sim *s, const double (*vert)[2], int n, char *err, int errlen) {
-  if (s->m.ground.model != NMS_GROUND_GEYER) {
+  if (s->ground.model != NMS_GROUND_GEYER) {
     snprintf(err, (size_t)errlen, "changing the ground during a run needs ground.model = \"geyer\"");
     return -1;
   }
@@ -973,10 +997,10 @@ int nms_sim_set_ground_profile(nms_sim *s, const double (*vert)[2], int n, char 
       return -1;
     }
   }
-  s->m.ground.nvert = n;
-  memcpy(s->m.ground.vert, vert, (size_t)n * sizeof vert[0]);
+  s->ground.nvert = n;
+  memcpy(s->ground.vert, vert, (size_t)n * sizeof vert[0]);
   s->pt.used = s->pt.ground_changed = 1;
-  s->pt.ground = s->m.ground;
+  s->pt.ground = s->ground;
   return 0;
 }
 
@@ -1061,8 +1085,8 @@ static void restore_bodies(nms_sim *s, const nms_snapshot *in) {
 void nms_sim_restore(nms_sim *s, const nms_snapshot *in) {
   s->st = in->state;
   s->pt = in->perturb;
-  s->m.ground = s->pt.ground_changed ? s->pt.ground : s->ground0;
-  s->m.ground.belt_speed = s->pt.belt_changed ? s->pt.belt_speed : s->ground0.belt_speed;
+  s->ground = s->pt.ground_changed ? s->pt.ground : s->m.ground;
+  s->ground.belt_speed = s->pt.belt_changed ? s->pt.belt_speed : s->m.ground.belt_speed;
   jmp_buf jb;
   ode_jmp = &jb;
   if (setjmp(jb)) {
