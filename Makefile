@@ -10,14 +10,14 @@ VERSION := 0.1.0
 CFLAGS ?= -O2 -g
 ALL_CFLAGS := $(CFLAGS) -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Wshadow \
           -Wstrict-prototypes -Wmissing-prototypes -ffp-contract=off -fno-fast-math \
-          -MMD -MP -Iengine -Imuscles -Irender \
+          -MMD -MP -Iengine/sys -Imuscles -Iengine -Irender -Iengine/host \
           -DNMS_VERSION=\"$(VERSION)\" \
           $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 ALL_LDLIBS := $(LDLIBS) $(shell pkg-config --libs $(PKGS) 2>/dev/null) -lm
 
 BUILD ?= build
 
-# MPI is optional (the "mpi" backend of nms.parallel.map, engine/lua_mpi.c):
+# MPI is optional (the "mpi" backend of nms.parallel.map, engine/host/lua_mpi.c):
 # found through pkg-config's ompi or an mpicc wrapper; NMS_MPI=0 builds
 # without. Its headers are -isystem so the warning flags judge only our code.
 # $(BUILD)/mpi.flags records the choice, so finding or losing MPI rebuilds
@@ -39,9 +39,13 @@ ALL_LDLIBS += $(MPI_LIBS)
 MPI_STAMP := $(BUILD)/mpi.flags
 $(shell mkdir -p $(BUILD) && (echo '$(MPI_CFLAGS) $(MPI_LIBS)' | cmp -s - $(MPI_STAMP) || \
   echo '$(MPI_CFLAGS) $(MPI_LIBS)' > $(MPI_STAMP)))
-$(BUILD)/engine/lua_mpi.o: ALL_CFLAGS += $(MPI_CFLAGS)
-$(BUILD)/engine/lua_mpi.o: $(MPI_STAMP)
-LIB_SRC := $(filter-out engine/main.c,$(wildcard engine/*.c muscles/*.c render/*.c))
+$(BUILD)/engine/host/lua_mpi.o: ALL_CFLAGS += $(MPI_CFLAGS)
+$(BUILD)/engine/host/lua_mpi.o: $(MPI_STAMP)
+# The layers, lowest first (README "Layout"): engine/sys (POSIX helpers),
+# muscles (laws), engine (the sim), render (figure and GL), engine/host (CLI,
+# Lua host and the glue above sim and render). main.c is the program, the
+# rest is libnms.a.
+LIB_SRC := $(filter-out engine/host/main.c,$(wildcard engine/sys/*.c muscles/*.c engine/*.c render/*.c engine/host/*.c))
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
 TEST_SRC := $(wildcard tests/*.c)
 TEST_OBJ := $(TEST_SRC:%.c=$(BUILD)/%.o)
@@ -68,7 +72,7 @@ $(BUILD)/%.o: %.c
 $(BUILD)/libnms.a: $(LIB_OBJ)
 	$(Q)rm -f $@ && ar rcs $@ $^
 
-$(BUILD)/nms: $(BUILD)/engine/main.o $(BUILD)/libnms.a
+$(BUILD)/nms: $(BUILD)/engine/host/main.o $(BUILD)/libnms.a
 	@$(if $(Q),echo "  LD      $@")
 	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $^ $(ALL_LDLIBS)
 
@@ -156,4 +160,4 @@ clean:
 	rm -rf build
 
 .PHONY: all deps test demo bench paper check-asan fuzz install clean
--include $(LIB_OBJ:.o=.d) $(TEST_OBJ:.o=.d) $(BUILD)/engine/main.d
+-include $(LIB_OBJ:.o=.d) $(TEST_OBJ:.o=.d) $(BUILD)/engine/host/main.d

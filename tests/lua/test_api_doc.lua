@@ -1,7 +1,7 @@
 -- docs/API.md covers every registered function and module field: walks the
 -- global nms (modules two levels deep, the sim's methods as sim:name) and
 -- requires an entry "### `<name>" for each; help() at the prompt reads the
--- same file (engine/repl.c, scripts/nms/help.lua).
+-- same file (engine/host/repl.c, scripts/nms/help.lua).
 local T = require("nms.test")
 local f = assert(io.open(nms.home .. "/docs/API.md"))
 local doc = f:read("a")

@@ -1,4 +1,4 @@
--- The mpi backend (scripts/nms/mpi_map.lua, engine/lua_mpi.c) under
+-- The mpi backend (scripts/nms/mpi_map.lua, engine/host/lua_mpi.c) under
 -- `mpirun -n 3 --oversubscribe`: nms.parallel.map gives the fork backend's
 -- values and error words; optimize_ref.lua finds the fork backend's best cost
 -- and gains; killing a rank mid-run (SIGKILL) changes neither; a rank whose

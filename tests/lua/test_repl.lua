@@ -1,4 +1,4 @@
--- The prompt (nms -i, engine/repl.c): help and help(fn) from docs/API.md,
+-- The prompt (nms -i, engine/host/repl.c): help and help(fn) from docs/API.md,
 -- continuation lines for incomplete chunks, completion of names and fields
 -- (nms.complete, what Tab offers), and Ctrl-C: it interrupts sim:run (and a
 -- Lua loop) and returns to the prompt with the sim intact.

@@ -7,7 +7,7 @@
 #include <signal.h>
 #include <stddef.h>
 
-/* Set by Ctrl-C at the prompt (engine/repl.c); sim:run and sim:step check it
+/* Set by Ctrl-C at the prompt (engine/host/repl.c); sim:run and sim:step check it
  * between steps and stop with an error, leaving the sim intact. */
 extern volatile sig_atomic_t nms_interrupt_flag;
 
@@ -34,9 +34,9 @@ lua_State *nms_host_new(const nms_host_opts *o);
 int nms_host_run(lua_State *L, const nms_host_opts *o);
 /* Runs a chunk string with the traceback handler; returns 0 on success. */
 int nms_host_dostring(lua_State *L, const char *code, const char *name);
-/* The interactive prompt (engine/repl.c). */
+/* The interactive prompt (engine/host/repl.c). */
 int nms_repl(lua_State *L);
-/* nms.complete(text) -> sorted list of the prompt's completions (engine/repl.c). */
+/* nms.complete(text) -> sorted list of the prompt's completions (engine/host/repl.c). */
 int nms_lua_complete(lua_State *L);
 
 /* Binding modules (each pushes one table, put at nms.<name>). */
@@ -45,19 +45,19 @@ int nms_open_mtu(lua_State *L);
 int nms_open_reflex(lua_State *L);
 int nms_open_render(lua_State *L);
 int nms_open_parallel(lua_State *L);
-int nms_open_mpi(lua_State *L); /* engine/lua_mpi.h */
+int nms_open_mpi(lua_State *L); /* engine/host/lua_mpi.h */
 int nms_open_json(lua_State *L);
 int nms_open_actuation(lua_State *L);
 
-/* sim:figure() (engine/lua_sim_figure.c). */
+/* sim:figure() (engine/host/lua_sim_figure.c). */
 int nms_lua_sim_figure(lua_State *L);
-/* Adds nms.core's system helpers to the table on top (engine/lua_sys.c). */
+/* Adds nms.core's system helpers to the table on top (engine/host/lua_sys.c). */
 void nms_lua_sys_functions(lua_State *L);
 
 /* Raises a Lua error when the run was interrupted (SIGINT, SIGTERM) or is
  * over its wall-clock budget (-D max_wall_s=); cheap enough for every step. */
 void nms_host_check_budget(lua_State *L);
-/* engine/lua_guard.c: SIGINT/SIGTERM handlers, the wall-clock budget
+/* engine/host/lua_guard.c: SIGINT/SIGTERM handlers, the wall-clock budget
  * (0: none); finishing: the outputs are being closed, nothing is raised;
  * the exit code a signal asks for (128 + signal), or 0. */
 void nms_guard_install(lua_State *L, double max_wall_s, int signals);

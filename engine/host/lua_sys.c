@@ -12,7 +12,7 @@
 #include "outfile.h"
 
 /* nms.core.write_file(path, string [, sync = true]): the checked writer
- * (engine/outfile.h); sync = false for scratch files (no fsync) */
+ * (engine/sys/outfile.h); sync = false for scratch files (no fsync) */
 static int l_write_file(lua_State *L) {
   size_t len;
   const char *path = luaL_checkstring(L, 1);

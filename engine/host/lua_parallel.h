@@ -54,7 +54,7 @@
 /* Pushes the nms.parallel table; returns 1. */
 int nms_open_parallel(lua_State *L);
 
-/* Helpers shared with the MPI backend (engine/lua_mpi.c): */
+/* Helpers shared with the MPI backend (engine/host/lua_mpi.c): */
 /* monotonic wall clock, s */
 double nms_now_s(void);
 /* writes all n bytes to fd (retrying EINTR and short writes): 0, or -1 */

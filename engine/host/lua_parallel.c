@@ -399,7 +399,7 @@ static void slot_close(par_slot *s) {
 static int job_cleanup(lua_State *L) {
   par_job *job = luaL_checkudata(L, 1, PAR_JOB_META);
   /* interrupted (Ctrl-C reaches the children too): give them up to 5 s to
-   * close their outputs whole (engine/lua_guard.c) before SIGKILL */
+   * close their outputs whole (engine/host/lua_guard.c) before SIGKILL */
   for (int tries = 0; nms_host_interrupted()[0] && tries < 500; tries++) {
     int alive = 0;
     for (int k = 0; k < job->nslots && job->slots; k++) {
