@@ -23,6 +23,7 @@
 #include <string.h>
 
 #include "render.h"
+#include "sys.h"
 
 #include "lua_host.h" /* nms_lua_checksim */
 #include "sim.h"      /* nms_sim_fill_figure */
@@ -626,7 +627,7 @@ static int l_bench_fps(lua_State *L) {
 
 static int l_mkdirs(lua_State *L) {
   char err[512];
-  if (nmr_mkdirs(luaL_checkstring(L, 1), err, sizeof err)) return luaL_error(L, "%s", err);
+  if (nms_mkdirs(luaL_checkstring(L, 1), err, sizeof err)) return luaL_error(L, "%s", err);
   return 0;
 }
 

@@ -1,17 +1,15 @@
 /* PNG files through libpng's simplified API, image hashes and comparison,
  * and the render benchmark. */
-#include <errno.h>
 #include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <time.h>
 
 #include "outfile.h"
 #include "render.h"
+#include "sys.h"
 
-/* encoded in memory, then the checked writer (engine/outfile.h); frames are
+/* encoded in memory, then the checked writer (engine/sys/outfile.h); frames are
  * scratch files for a video: no fsync */
 int nmr_write_png(const char *path, const unsigned char *rgba, int w, int h, char *err,
                   size_t errlen) {
@@ -75,27 +73,6 @@ void nmr_hash_hex(const unsigned char *p, size_t n, char hex[17]) {
   snprintf(hex, 17, "%016llx", (unsigned long long)nmr_hash_bytes(p, n));
 }
 
-int nmr_mkdirs(const char *path, char *err, size_t errlen) {
-  char buf[4096];
-  size_t n = strlen(path);
-  if (n == 0 || n >= sizeof buf) {
-    if (err) snprintf(err, errlen, "mkdir: bad path '%s'", path);
-    return -1;
-  }
-  memcpy(buf, path, n + 1);
-  for (size_t i = 1; i <= n; i++) {
-    if (buf[i] != '/' && buf[i] != '\0') continue;
-    char c = buf[i];
-    buf[i] = '\0';
-    if (mkdir(buf, 0777) && errno != EEXIST) {
-      if (err) snprintf(err, errlen, "mkdir: cannot create %s: %s", buf, strerror(errno));
-      return -1;
-    }
-    buf[i] = c;
-  }
-  return 0;
-}
-
 long nmr_compare_images(const unsigned char *e, const unsigned char *a, int w, int h, int tol,
                         const char *dir, const char *name) {
   size_t n = (size_t)w * h;
@@ -114,7 +91,7 @@ long nmr_compare_images(const unsigned char *e, const unsigned char *a, int w, i
       diff[4 * i + 3] = 255;
     }
   }
-  if (bad && dir && diff && nmr_mkdirs(dir, NULL, 0) == 0) {
+  if (bad && dir && diff && nms_mkdirs(dir, NULL, 0) == 0) {
     char p[4096];
     snprintf(p, sizeof p, "%s/%s_expected.png", dir, name);
     nmr_write_png(p, e, w, h, NULL, 0);
@@ -125,12 +102,6 @@ long nmr_compare_images(const unsigned char *e, const unsigned char *a, int w, i
   }
   free(diff);
   return bad;
-}
-
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 double nmr_bench_fps(int w, int h, int frames) {
@@ -151,7 +122,7 @@ double nmr_bench_fps(int w, int h, int frames) {
   /* one warm-up frame (shader compile, glyph atlas), then the timed loop;
    * each frame moves the figure a little so nothing can be cached */
   for (int i = -1; i < frames; i++) {
-    if (i == 0) fps = now_s();
+    if (i == 0) fps = nms_now_s();
     fig.time = 1.5 + 0.01 * i;
     fig.belt_phase = 0.42 + 0.013 * i;
     nmv_drawlist_reset(dl, w, h);
@@ -162,7 +133,7 @@ double nmr_bench_fps(int w, int h, int frames) {
       goto done;
     }
   }
-  fps = frames > 0 ? frames / (now_s() - fps) : 0.0;
+  fps = frames > 0 ? frames / (nms_now_s() - fps) : 0.0;
 done:
   free(px);
   free(dl);

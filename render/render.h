@@ -68,9 +68,6 @@ void nmr_hash_hex(const unsigned char *p, size_t n, char hex[17]);
 long nmr_compare_images(const unsigned char *expected, const unsigned char *actual, int w, int h,
                         int tol, const char *dir, const char *name);
 
-/* Creates a directory and its parents (mode 0777 & umask); 0 if it exists. */
-int nmr_mkdirs(const char *path, char *err, size_t errlen);
-
 /* Renders the example figure (nmv_figure_example) `frames` times at w x h,
  * each time rebuilding the draw list, drawing and reading the pixels back, and
  * returns frames per second of wall-clock time. PNG encoding is excluded.

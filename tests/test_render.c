@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "render.h"
+#include "sys.h"
 #include "test.h"
 
 #define OUTDIR "out/tests/render"
@@ -339,7 +340,7 @@ NMT_TEST(render_png_round_trip) {
   unsigned char img[W * H * 4], *back = NULL;
   char err[512];
   for (int i = 0; i < W * H * 4; i++) img[i] = (unsigned char)(i * 7 + (i >> 8));
-  CHECK(nmr_mkdirs(OUTDIR, err, sizeof err) == 0);
+  CHECK(nms_mkdirs(OUTDIR, err, sizeof err) == 0);
   CHECK(nmr_write_png(OUTDIR "/round_trip.png", img, W, H, err, sizeof err) == 0);
   CHECK(access(OUTDIR "/round_trip.png.tmp", F_OK) != 0); /* renamed into place */
   int w = 0, h = 0;

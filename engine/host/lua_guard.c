@@ -16,9 +16,9 @@
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
-#include <time.h>
 
 #include "lua_host.h"
+#include "sys.h"
 
 static volatile sig_atomic_t got_signal;
 static lua_State *guard_L;
@@ -28,12 +28,6 @@ static int finishing;
 static int held; /* nms_guard_hold depth */
 static char why[160];
 static int nstep_checks;
-
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 const char *nms_host_interrupted(void) {
   if (got_signal && !why[0])
@@ -48,7 +42,7 @@ static int over(void) {
     nms_host_interrupted();
     return 1;
   }
-  if (deadline > 0 && now_s() > deadline) {
+  if (deadline > 0 && nms_now_s() > deadline) {
     snprintf(why, sizeof why, "stopped: the wall-clock budget of %g s (-D max_wall_s) is used up",
              budget_s);
     deadline = 0; /* said once; the error unwinds the script */
@@ -121,7 +115,7 @@ void nms_guard_install(lua_State *L, double max_wall_s, int signals) {
   signal(SIGXFSZ, SIG_IGN);
   if (max_wall_s > 0) {
     budget_s = max_wall_s;
-    deadline = now_s() + max_wall_s;
+    deadline = nms_now_s() + max_wall_s;
     install_hook(L, 100000);
   }
 }

@@ -1,5 +1,10 @@
 /* The Lua host (see lua_host.h). */
 #include "lua_host.h"
+#include "lua_mpi.h"
+#include "lua_mtu.h"
+#include "lua_parallel.h"
+#include "lua_reflex.h"
+#include "lua_render.h"
 
 #include <lauxlib.h>
 #include <limits.h>
@@ -59,7 +64,7 @@ static void push_where(lua_State *L) {
 
 void nms_host_home(char *buf, size_t n) { find_home(buf, n); }
 
-static int traceback(lua_State *L) {
+int nms_lua_msg_handler(lua_State *L) {
   const char *msg = lua_tostring(L, 1);
   if (!msg) {
     /* error({}), error(nil): no message and no position of its own */
@@ -79,7 +84,7 @@ static char last_error[512];
 
 static int docall(lua_State *L, int narg, int nres) {
   int base = lua_gettop(L) - narg;
-  lua_pushcfunction(L, traceback);
+  lua_pushcfunction(L, nms_lua_msg_handler);
   lua_insert(L, base);
   int st = lua_pcall(L, narg, nres, base);
   lua_remove(L, base);

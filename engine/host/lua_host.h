@@ -1,17 +1,15 @@
 /* The Lua host: a Lua 5.4 state with the `nms` module (C bindings plus the
- * Lua library in scripts/nms/), script running with tracebacks, -D params. */
+ * Lua library in scripts/nms/), script running with tracebacks, -D params,
+ * the prompt and the guard (signals, wall-clock budget). For the host's own
+ * files (engine/host/); a binding file needs only lua_bind.h, which this
+ * header includes for the files that still include it. */
 #ifndef NMS_LUA_HOST_H
 #define NMS_LUA_HOST_H
 
 #include <lua.h>
-#include <signal.h>
 #include <stddef.h>
 
-/* Set by Ctrl-C at the prompt (engine/host/repl.c); sim:run and sim:step check it
- * between steps and stop with an error, leaving the sim intact. */
-extern volatile sig_atomic_t nms_interrupt_flag;
-
-struct nms_sim;
+#include "lua_bind.h"
 
 typedef struct nms_host_opts {
   const char *script;   /* NULL for a bare interactive prompt */
@@ -34,29 +32,17 @@ lua_State *nms_host_new(const nms_host_opts *o);
 int nms_host_run(lua_State *L, const nms_host_opts *o);
 /* Runs a chunk string with the traceback handler; returns 0 on success. */
 int nms_host_dostring(lua_State *L, const char *code, const char *name);
+/* The one lua_pcall message handler (the host's scripts, nms.parallel's and
+ * nms.mpi's evaluations): the message and a traceback. A string message
+ * carries its own "file:line: "; an error object that is not a string gets
+ * the position of the level that raised it and its __tostring or its type
+ * ("file:line: (error object is a table value)"). */
+int nms_lua_msg_handler(lua_State *L);
 /* The interactive prompt (engine/host/repl.c). */
 int nms_repl(lua_State *L);
 /* nms.complete(text) -> sorted list of the prompt's completions (engine/host/repl.c). */
 int nms_lua_complete(lua_State *L);
 
-/* Binding modules (each pushes one table, put at nms.<name>). */
-int nms_open_sim(lua_State *L);
-int nms_open_mtu(lua_State *L);
-int nms_open_reflex(lua_State *L);
-int nms_open_render(lua_State *L);
-int nms_open_parallel(lua_State *L);
-int nms_open_mpi(lua_State *L); /* engine/host/lua_mpi.h */
-int nms_open_json(lua_State *L);
-int nms_open_actuation(lua_State *L);
-
-/* sim:figure() (engine/host/lua_sim_figure.c). */
-int nms_lua_sim_figure(lua_State *L);
-/* Adds nms.core's system helpers to the table on top (engine/host/lua_sys.c). */
-void nms_lua_sys_functions(lua_State *L);
-
-/* Raises a Lua error when the run was interrupted (SIGINT, SIGTERM) or is
- * over its wall-clock budget (-D max_wall_s=); cheap enough for every step. */
-void nms_host_check_budget(lua_State *L);
 /* engine/host/lua_guard.c: SIGINT/SIGTERM handlers, the wall-clock budget
  * (0: none); finishing: the outputs are being closed, nothing is raised;
  * the exit code a signal asks for (128 + signal), or 0. */
@@ -68,16 +54,5 @@ void nms_guard_hold(lua_State *L, int on);
 int nms_guard_exit_code(void);
 /* "" while not interrupted, else why ("SIGINT", "wall-clock budget ...") */
 const char *nms_host_interrupted(void);
-/* Adds the perturbation methods to the sim method table on top (engine/lua_perturb.c);
- * the host calls it on nms.core.sim_methods after nms_open_sim. */
-void nms_lua_perturb_methods(lua_State *L);
-struct nms_model;
-/* "a, b, c": the model's segment (joints = 0) or joint names, pushed on the stack. */
-const char *nms_lua_names(lua_State *L, const struct nms_model *m, int joints);
-/* A segment's index by name; raises "<what>unknown segment 'x' (segments: ...)". */
-int nms_lua_segment_index(lua_State *L, const struct nms_model *m, const char *name, const char *what);
-
-/* Checks that argument idx is a sim; raises a Lua error otherwise. */
-struct nms_sim *nms_lua_checksim(lua_State *L, int idx);
 
 #endif

@@ -12,7 +12,8 @@
  * ompi pkg-config) the module still loads, says available = false, and every
  * call raises a message that says how to get MPI. */
 #include "lua_mpi.h"
-#include "lua_parallel.h"
+#include "lua_host.h"
+#include "sys.h"
 
 #include <lauxlib.h>
 

@@ -19,6 +19,7 @@
 #define _GNU_SOURCE /* sched_getaffinity, CPU_COUNT */
 #include "lua_parallel.h"
 #include "lua_host.h"
+#include "sys.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -278,25 +279,6 @@ static int dec_value(lua_State *L, par_reader *r, int depth) {
 
 /* ---- small helpers ----------------------------------------------------- */
 
-double nms_now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-int nms_write_all(int fd, const char *p, size_t n) {
-  while (n > 0) {
-    ssize_t w = write(fd, p, n);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      return -1;
-    }
-    p += w;
-    n -= (size_t)w;
-  }
-  return 0;
-}
-
 static pid_t wait_pid(pid_t pid, int *status, int flags) {
   pid_t r;
   do r = waitpid(pid, status, flags);
@@ -314,17 +296,6 @@ static int cpu_count_raw(void) {
 #endif
   long n = sysconf(_SC_NPROCESSORS_ONLN);
   return n > 0 ? (int)n : 1;
-}
-
-/* message handler: the error message with a traceback (like lua.c) */
-int nms_lua_msg_handler(lua_State *L) {
-  const char *msg = lua_tostring(L, 1);
-  if (msg == NULL) {
-    if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) return 1;
-    msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
-  }
-  luaL_traceback(L, L, msg, 1);
-  return 1;
 }
 
 /* ---- one evaluation: fn(items[i]) encoded into a buffer ---------------- */

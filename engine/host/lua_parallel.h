@@ -54,12 +54,7 @@
 /* Pushes the nms.parallel table; returns 1. */
 int nms_open_parallel(lua_State *L);
 
-/* Helpers shared with the MPI backend (engine/host/lua_mpi.c): */
-/* monotonic wall clock, s */
-double nms_now_s(void);
-/* writes all n bytes to fd (retrying EINTR and short writes): 0, or -1 */
-int nms_write_all(int fd, const char *p, size_t n);
-/* lua_pcall message handler: the message (or __tostring) with a traceback */
-int nms_lua_msg_handler(lua_State *L);
+/* The MPI backend (engine/host/lua_mpi.c) shares the clock and the write
+ * loop (sys.h) and the message handler (nms_lua_msg_handler, lua_host.h). */
 
 #endif

@@ -1,18 +1,15 @@
-/* Small system helpers of nms.core: atomic file writes, mkdir -p, CPU and
- * wall clocks, peak memory. */
-#include <errno.h>
+/* nms.core's system functions: the Lua face of engine/sys (atomic file
+ * writes, mkdir -p, CPU and wall clocks), peak memory, the guard's hold and
+ * interruption state. */
 #include <lauxlib.h>
-#include <stdio.h>
-#include <string.h>
 #include <sys/resource.h>
-#include <sys/stat.h>
-#include <time.h>
 
 #include "lua_host.h"
 #include "outfile.h"
+#include "sys.h"
 
 /* nms.core.write_file(path, string [, sync = true]): the checked writer
- * (engine/sys/outfile.h); sync = false for scratch files (no fsync) */
+ * (outfile.h); sync = false for scratch files (no fsync) */
 static int l_write_file(lua_State *L) {
   size_t len;
   const char *path = luaL_checkstring(L, 1);
@@ -23,21 +20,10 @@ static int l_write_file(lua_State *L) {
   return 0;
 }
 
-/* nms.core.mkdir(path): mkdir -p */
+/* nms.core.mkdir(path): mkdir -p (sys.h) */
 static int l_mkdir(lua_State *L) {
-  const char *path = luaL_checkstring(L, 1);
-  char buf[4096];
-  snprintf(buf, sizeof buf, "%s", path);
-  for (char *p = buf + 1;; p++) {
-    if (*p == '/' || *p == 0) {
-      char c = *p;
-      *p = 0;
-      if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-        return luaL_error(L, "cannot create folder %s: %s", buf, strerror(errno));
-      *p = c;
-      if (!c) break;
-    }
-  }
+  char err[4200];
+  if (nms_mkdirs(luaL_checkstring(L, 1), err, sizeof err)) return luaL_error(L, "%s", err);
   return 0;
 }
 
@@ -51,17 +37,13 @@ static int l_maxrss(lua_State *L) {
 
 /* nms.core.cpu_time() -> process CPU seconds (one core's work, not wall time) */
 static int l_cpu_time(lua_State *L) {
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  lua_pushnumber(L, (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec);
+  lua_pushnumber(L, nms_cpu_s());
   return 1;
 }
 
 /* nms.core.wall_time() -> monotonic seconds */
 static int l_wall_time(lua_State *L) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  lua_pushnumber(L, (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec);
+  lua_pushnumber(L, nms_now_s());
   return 1;
 }
 
