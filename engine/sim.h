@@ -11,7 +11,6 @@
 #include "state.h"
 
 typedef struct nms_sim nms_sim;
-struct nmv_figure;
 struct nms_actuation;
 
 /* Kinematics derived from the bodies after every step (world frame). */
@@ -95,8 +94,5 @@ void nms_sim_set_segment_velocity(nms_sim *s, int seg, double vx, double vy, dou
 void nms_sim_set_joint_rate(nms_sim *s, int joint, double rate);
 /* Ends the run as a fall with the given reason (script-defined rules). */
 void nms_sim_fall(nms_sim *s, const char *why);
-
-/* The current pose as a GL-free figure (render/figure.h). */
-int nms_sim_fill_figure(const nms_sim *s, struct nmv_figure *fig);
 
 #endif

@@ -1,6 +1,8 @@
-/* nms.render: snapshots, figure PNGs, filmstrips, draw lists and hashes.
+/* nms.render: figure PNGs, filmstrips, draw lists and hashes. It reads
+ * figures only (render/figure.h) and knows nothing of the sim: the host adds
+ * snapshot(sim, path [, opts]) to the table (engine/host/lua_sim_figure.c,
+ * the sim's figure through nms_render_figure_png).
  *
- *   snapshot(sim, path [, opts])        PNG of the sim's current state -> path, hash
  *   figure_png(fig, path [, opts])      PNG of a figure table -> path, hash
  *   filmstrip(figs, path [, opts])      overlaid or side-by-side figures -> path, hash
  *   drawlist(fig [, opts])              the null-backend draw list as a table
@@ -22,11 +24,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "filmstrip.h"
 #include "render.h"
 #include "sys.h"
-
-#include "lua_host.h" /* nms_lua_checksim */
-#include "sim.h"      /* nms_sim_fill_figure */
 
 /* The metatable name and the registry slot holding the one state must differ:
  * luaL_newmetatable stores the metatable in the registry under its name, and
@@ -285,6 +285,89 @@ int nmv_figure_from_lua(lua_State *L, int idx, nmv_figure *f) {
   return 0;
 }
 
+static void set_num(lua_State *L, const char *k, double v) {
+  lua_pushnumber(L, v);
+  lua_setfield(L, -2, k);
+}
+
+static void push_xy(lua_State *L, const double p[2]) {
+  lua_createtable(L, 2, 0);
+  lua_pushnumber(L, p[0]);
+  lua_rawseti(L, -2, 1);
+  lua_pushnumber(L, p[1]);
+  lua_rawseti(L, -2, 2);
+}
+
+/* the figure as a table (the inverse of nmv_figure_from_lua for the fields
+ * it sets: segments without thickness, joints without r, muscles' kind as a
+ * number) */
+void nmv_figure_to_lua(lua_State *L, const nmv_figure *f) {
+  lua_createtable(L, 0, 10);
+  set_num(L, "time", f->time);
+  lua_pushstring(L, f->title);
+  lua_setfield(L, -2, "title");
+  lua_createtable(L, f->nsegments, 0);
+  for (int i = 0; i < f->nsegments; i++) {
+    lua_createtable(L, 0, 4);
+    push_xy(L, f->segments[i].a), lua_setfield(L, -2, "a");
+    push_xy(L, f->segments[i].b), lua_setfield(L, -2, "b");
+    set_num(L, "side", f->segments[i].side);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "segments");
+  lua_createtable(L, f->njoints, 0);
+  for (int i = 0; i < f->njoints; i++) {
+    lua_createtable(L, 0, 2);
+    push_xy(L, f->joints[i].p), lua_setfield(L, -2, "p");
+    set_num(L, "side", f->joints[i].side);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "joints");
+  lua_createtable(L, f->nmuscles, 0);
+  for (int i = 0; i < f->nmuscles; i++) {
+    lua_createtable(L, 0, 4);
+    lua_createtable(L, f->muscles[i].npoints, 0);
+    for (int k = 0; k < f->muscles[i].npoints; k++) push_xy(L, f->muscles[i].p[k]), lua_rawseti(L, -2, k + 1);
+    lua_setfield(L, -2, "points");
+    set_num(L, "act", f->muscles[i].activation);
+    set_num(L, "kind", f->muscles[i].kind);
+    set_num(L, "side", f->muscles[i].side);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "muscles");
+  lua_createtable(L, f->ncontacts, 0);
+  for (int i = 0; i < f->ncontacts; i++) {
+    lua_createtable(L, 0, 2);
+    push_xy(L, f->contacts[i].p), lua_setfield(L, -2, "p");
+    push_xy(L, f->contacts[i].force), lua_setfield(L, -2, "f");
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "contacts");
+  lua_createtable(L, f->npushes, 0);
+  for (int i = 0; i < f->npushes; i++) {
+    lua_createtable(L, 0, 3);
+    push_xy(L, f->pushes[i].p), lua_setfield(L, -2, "p");
+    push_xy(L, f->pushes[i].force), lua_setfield(L, -2, "f");
+    set_num(L, "torque", f->pushes[i].torque);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "pushes");
+  lua_createtable(L, f->nground, 0);
+  for (int i = 0; i < f->nground; i++) push_xy(L, f->ground[i]), lua_rawseti(L, -2, i + 1);
+  lua_setfield(L, -2, "ground");
+  if (f->treadmill) {
+    lua_createtable(L, 0, 2);
+    set_num(L, "speed", f->belt_speed);
+    set_num(L, "phase", f->belt_phase);
+    lua_setfield(L, -2, "treadmill");
+  }
+  lua_createtable(L, 0, 2);
+  push_xy(L, f->camera.center), lua_setfield(L, -2, "center");
+  set_num(L, "scale", f->camera.m_per_height);
+  lua_setfield(L, -2, "camera");
+}
+
+
 /* ---- options ---- */
 
 typedef struct opts {
@@ -384,15 +467,11 @@ static void build_one(lua_State *L, render_state *st, nmv_figure *f, const opts 
   (void)L;
 }
 
-static int l_snapshot(lua_State *L) {
+int nms_render_figure_png(lua_State *L, nmv_figure *f, const char *path, int opts_idx) {
   render_state *st = get_state(L);
-  struct nms_sim *sim = nms_lua_checksim(L, 1);
-  const char *path = luaL_checkstring(L, 2);
   opts o;
-  read_opts(L, 3, &o, 640, 480);
-  if (nms_sim_fill_figure(sim, &st->figs[0]))
-    return luaL_error(L, "render.snapshot: the sim could not describe its figure");
-  build_one(L, st, &st->figs[0], &o);
+  read_opts(L, opts_idx, &o, 640, 480);
+  build_one(L, st, f, &o);
   return finish(L, st, &o, path);
 }
 
@@ -413,11 +492,6 @@ static int l_render_hash(lua_State *L) {
   read_opts(L, 2, &o, 640, 480);
   build_one(L, st, &st->figs[0], &o);
   return finish(L, st, &o, NULL);
-}
-
-static void set_num(lua_State *L, const char *k, double v) {
-  lua_pushnumber(L, v);
-  lua_setfield(L, -2, k);
 }
 
 static int l_drawlist(lua_State *L) {
@@ -462,25 +536,9 @@ static int l_drawlist(lua_State *L) {
   return 1;
 }
 
-/* bounding box of segments and joints of figures f[0..n-1], shifted by i*spread */
-static void bbox(const nmv_figure *f, int n, double spread, double lo[2], double hi[2]) {
-  lo[0] = lo[1] = 1e30, hi[0] = hi[1] = -1e30;
-  for (int i = 0; i < n; i++)
-    for (int s = 0; s < f[i].nsegments; s++)
-      for (int e = 0; e < 2; e++) {
-        const double *p = e ? f[i].segments[s].b : f[i].segments[s].a;
-        double x = p[0] + i * spread;
-        if (x < lo[0]) lo[0] = x;
-        if (x > hi[0]) hi[0] = x;
-        if (p[1] < lo[1]) lo[1] = p[1];
-        if (p[1] > hi[1]) hi[1] = p[1];
-      }
-  if (lo[0] > hi[0]) lo[0] = lo[1] = 0, hi[0] = hi[1] = 1;
-  if (lo[1] > 0) lo[1] = 0; /* keep the ground in view */
-}
-
 static int l_filmstrip(lua_State *L) {
   render_state *st = get_state(L);
+  lua_settop(L, 3); /* the figures' userdata below goes above the (maybe absent) opts */
   luaL_checktype(L, 1, LUA_TTABLE);
   const char *path = luaL_checkstring(L, 2);
   int n = (int)luaL_len(L, 1);
@@ -508,69 +566,11 @@ static int l_filmstrip(lua_State *L) {
   if (o.title) nmv_figure_set_title(&figs[0], o.title);
   nmv_drawlist_reset(&st->dl, o.w, o.h);
 
-  double lo[2], hi[2];
-  bbox(figs, n, side ? 0.0 : o.spread, lo, hi);
-  /* side by side: a title band across the top (the title no longer runs into
-   * the first panel's clock), and a scale at which every panel holds its
-   * whole figure (swing legs included) around the figure's own centre */
-  int band = 0;
-  double side_mh = 0;
-  if (side) {
-    static nmv_figure title_fig; /* text only */
-    if (figs[0].title[0]) {
-      band = o.h / 14 > 18 ? o.h / 14 : 18;
-      nmv_figure_clear(&title_fig);
-      nmv_figure_set_title(&title_fig, figs[0].title);
-      nmv_view tv = make_view(&o, &title_fig);
-      tv.rect = (nmv_rect){0, 0, o.w, band};
-      tv.draw_ground = 0;
-      tv.draw_text = NMV_TEXT_TITLE;
-      if (nmv_build(&st->dl, &title_fig, &tv)) fprintf(stderr, "nms: render: filmstrip draw list full\n");
-    }
-    double wmax = 0;
-    for (int i = 0; i < n; i++) {
-      double flo[2], fhi[2];
-      bbox(&figs[i], 1, 0.0, flo, fhi);
-      if (fhi[0] - flo[0] > wmax) wmax = fhi[0] - flo[0];
-    }
-    double pw = (double)o.w / n, ph = (double)(o.h - band);
-    double mh = (hi[1] - lo[1]) * 1.15 + 0.1, mw = (wmax * 1.15 + 0.1) * ph / pw;
-    side_mh = mh > mw ? mh : mw;
-  }
-  for (int i = 0; i < n; i++) {
-    nmv_view v = make_view(&o, &figs[i]);
-    v.draw_muscles = o.muscles, v.draw_grf = o.grf;
-    if (side) {
-      /* panel i: its own camera x (the figure's centre), shared scale */
-      int x0 = (int)((long)o.w * i / n), x1 = (int)((long)o.w * (i + 1) / n);
-      v.rect = (nmv_rect){x0, band, x1 - x0, o.h - band};
-      if (!o.has_scale) v.camera.m_per_height = side_mh;
-      if (!o.has_center) {
-        double flo[2], fhi[2];
-        bbox(&figs[i], 1, 0.0, flo, fhi);
-        v.camera.center[0] = 0.5 * (flo[0] + fhi[0]);
-        v.camera.center[1] = 0.5 * (lo[1] + hi[1]);
-      }
-      v.draw_text = NMV_TEXT_CLOCK;
-    } else {
-      /* one view over all figures; earlier ones paler, ground and text once */
-      if (!o.has_scale) {
-        double mh = (hi[1] - lo[1]) * 1.15 + 0.1, mw = ((hi[0] - lo[0]) * 1.1 + 0.3) * o.h / o.w;
-        v.camera.m_per_height = mh > mw ? mh : mw;
-      }
-      if (!o.has_center) {
-        v.camera.center[0] = 0.5 * (lo[0] + hi[0]);
-        v.camera.center[1] = 0.5 * (lo[1] + hi[1]);
-      }
-      v.camera.center[0] -= i * o.spread;
-      v.draw_ground = i == 0;
-      v.draw_text = i == n - 1 ? NMV_TEXT_TITLE : 0;
-      if (i == n - 1) nmv_figure_set_title(&figs[i], figs[0].title);
-      v.tint = n > 1 ? 0.65f * (float)(n - 1 - i) / (float)(n - 1) : 0.0f;
-    }
-    if (nmv_build(&st->dl, &figs[i], &v))
-      fprintf(stderr, "nms: render: filmstrip draw list full\n");
-  }
+  nmv_strip strip = {.side = side, .spread = o.spread, .has_center = o.has_center,
+                     .center = {o.center[0], o.center[1]}, .scale = o.has_scale ? o.scale : 0.0,
+                     .draw_muscles = o.muscles, .draw_grf = o.grf, .draw_legend = o.legend};
+  if (nmv_build_filmstrip(&st->dl, figs, n, &strip))
+    fprintf(stderr, "nms: render: filmstrip draw list full\n");
   return finish(L, st, &o, path);
 }
 
@@ -632,8 +632,7 @@ static int l_mkdirs(lua_State *L) {
 }
 
 int nms_open_render(lua_State *L) {
-  static const luaL_Reg fns[] = {{"snapshot", l_snapshot},
-                                 {"figure_png", l_figure_png},
+  static const luaL_Reg fns[] = {{"figure_png", l_figure_png},
                                  {"filmstrip", l_filmstrip},
                                  {"drawlist", l_drawlist},
                                  {"render_hash", l_render_hash},

@@ -16,5 +16,15 @@ int nms_open_render(lua_State *L);
  * longer than the fixed capacity are cut. Returns 0. Leaves the stack as it
  * found it. */
 int nmv_figure_from_lua(lua_State *L, int idx, nmv_figure *fig);
+/* Pushes fig as a figure table (what sim:figure() returns); the one writer of
+ * the format, as nmv_figure_from_lua is its one reader. */
+void nmv_figure_to_lua(lua_State *L, const nmv_figure *fig);
+
+/* Renders fig (after the options table at stack index opts_idx, none or nil:
+ * 640 x 480) as nms.render.figure_png does, writes path and pushes path and
+ * the pixels' hash; returns 2. fig is the caller's and may be changed (its
+ * title, by opts.title). For bindings whose figure comes from elsewhere
+ * (nms.render.snapshot: the sim's). */
+int nms_render_figure_png(lua_State *L, nmv_figure *fig, const char *path, int opts_idx);
 
 #endif

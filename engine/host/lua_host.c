@@ -5,6 +5,7 @@
 #include "lua_parallel.h"
 #include "lua_reflex.h"
 #include "lua_render.h"
+#include "sim_figure.h"
 
 #include <lauxlib.h>
 #include <limits.h>
@@ -200,6 +201,10 @@ lua_State *nms_host_new(const nms_host_opts *o) {
   open_module(L, nms, "mtu", nms_open_mtu);
   open_module(L, nms, "reflex", nms_open_reflex);
   open_module(L, nms, "render", nms_open_render);
+  /* render knows figures only; the sim's snapshot joins it from here */
+  lua_getfield(L, nms, "render");
+  nms_lua_render_sim_functions(L);
+  lua_pop(L, 1);
   open_module(L, nms, "parallel", nms_open_parallel);
   open_module(L, nms, "mpi", nms_open_mpi);
   open_module(L, nms, "actuation", nms_open_actuation);

@@ -6,9 +6,9 @@
 #include <math.h>
 #include <string.h>
 
+#include "sim_figure.h"
+
 #include "actuation.h"
-#include "figure.h"
-#include "sim.h"
 
 /* local point at fraction fx of the segment's length along its axis and fy
  * of its length towards its left normal (posterior for upright limbs) */

@@ -87,6 +87,10 @@ local p2 = render.filmstrip_from_samples(figs, OUT .. "/strip_side.png", { mode 
 T.check("side filmstrip 4 x 160 px wide", png_size(p2) == 640)
 ok, err = pcall(C.filmstrip, figs, OUT .. "/x.png", { mode = "sideways" })
 T.check("bad mode named", not ok and tostring(err):find("opts.mode", 1, true), err)
+-- without an options table: the default 640 x 480 overlay, the same pixels as with {}
+local p0, h0 = C.filmstrip(figs, OUT .. "/strip_noopts.png")
+local _, h1 = C.filmstrip(figs, OUT .. "/strip_emptyopts.png", {})
+T.check("filmstrip without opts: 640 px wide, as with {}", png_size(p0) == 640 and h0 == h1, h0)
 
 -- record() with a stand-in sim (the engine's sim has the same methods)
 local fake = { t = 0, cbs = {} }
