@@ -1,8 +1,8 @@
 /* nmv_figure: the GL-free description of one picture of the walker, filled by
  * the host from the sim (nms_sim_fill_figure, engine/host/sim_figure.c) or by
- * hand in tests, and turned into a draw
- * list by drawlist.c. Plain old data: fixed-capacity arrays, no pointers, so it
- * can be copied with memcpy and kept in arrays (filmstrips).
+ * hand in tests, and turned into a draw list by drawlist.c. Plain old data:
+ * fixed-capacity arrays, no pointers, so it can be copied with memcpy and
+ * kept in arrays (filmstrips).
  *
  * Units: world coordinates in m (x forward, y up), forces in N, time in s.
  *
