@@ -50,8 +50,10 @@ int nmr_draw(nmr_context *ctx, const nmv_drawlist *dl, char *err, size_t errlen)
  * row first: glReadPixels with GL_PACK_ALIGNMENT 1, then an explicit flip. */
 int nmr_read_pixels(nmr_context *ctx, unsigned char *rgba, char *err, size_t errlen);
 
-/* Writes an 8-bit RGBA PNG (rows top first, stride w*4) to "<path>.tmp" and
- * renames it onto path, so a crash never leaves a half-written PNG. */
+/* Writes an 8-bit RGBA PNG (rows top first, stride w*4): encoded in memory,
+ * then the checked writer (engine/sys/outfile.h: a temporary name beside
+ * path, renamed onto it), so a failed or interrupted write never leaves a
+ * half-written PNG under path. No fsync: frames are scratch files. */
 int nmr_write_png(const char *path, const unsigned char *rgba, int w, int h, char *err,
                   size_t errlen);
 /* Reads a PNG as 8-bit RGBA into *rgba (malloc'd, caller frees). */

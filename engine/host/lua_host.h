@@ -52,7 +52,8 @@ void nms_guard_finishing(lua_State *L);
  * in the middle of a run, e.g. in a forked worker); nestable */
 void nms_guard_hold(lua_State *L, int on);
 int nms_guard_exit_code(void);
-/* "" while not interrupted, else why ("SIGINT", "wall-clock budget ...") */
+/* "" while not interrupted, else why ("interrupted by SIGINT", "stopped: the
+ * wall-clock budget of 5 s (-D max_wall_s) is used up") */
 const char *nms_host_interrupted(void);
 
 #endif
