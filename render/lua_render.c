@@ -367,7 +367,6 @@ void nmv_figure_to_lua(lua_State *L, const nmv_figure *f) {
   lua_setfield(L, -2, "camera");
 }
 
-
 /* ---- options ---- */
 
 typedef struct opts {
