@@ -91,10 +91,10 @@ void nmv_filmstrip_layout(const nmv_figure *figs, int n, int w, int h, const nmv
 }
 
 int nmv_build_filmstrip(nmv_drawlist *dl, nmv_figure *figs, int n, const nmv_strip *s) {
-  nmv_view views[64], title;
+  nmv_view views[NMV_STRIP_MAX], title;
   int rc = 0;
   if (n < 1) return 0;
-  if (n > 64) n = 64;
+  if (n > NMV_STRIP_MAX) n = NMV_STRIP_MAX;
   nmv_filmstrip_layout(figs, n, dl->width, dl->height, s, views, &title);
   if (title.rect.h > 0) {
     static nmv_figure title_fig; /* text only */

@@ -12,6 +12,8 @@
 
 #include "drawlist.h"
 
+#define NMV_STRIP_MAX 64 /* figures in one filmstrip */
+
 typedef struct nmv_strip {
   int side;         /* 1: side by side; 0: overlay */
   double spread;    /* overlay: m between successive figures (side: unused) */
@@ -21,8 +23,8 @@ typedef struct nmv_strip {
   int draw_muscles, draw_grf, draw_legend;
 } nmv_strip;
 
-/* The layout of n (>= 1) figures in a w x h px image: views[i] draws
- * figs[i]; *title is the view of the title band (side mode with a title;
+/* The layout of n (1..NMV_STRIP_MAX) figures in a w x h px image: views[i]
+ * draws figs[i]; *title is the view of the title band (side mode with a title;
  * its rect is 0 px tall otherwise). Fitted scale (s->scale <= 0), from the
  * bounding box of the figures' segment ends, its y range widened to hold
  * y = 0 (the ground):
@@ -37,9 +39,10 @@ typedef struct nmv_strip {
 void nmv_filmstrip_layout(const nmv_figure *figs, int n, int w, int h, const nmv_strip *s,
                           nmv_view *views, nmv_view *title);
 
-/* Appends the filmstrip of figs[0..n-1] to dl (reset to the image size by
- * the caller). In overlay mode the last figure takes figs[0]'s title (it
- * draws the text). Returns 0, or -1 if dl overflowed. */
+/* Appends the filmstrip of figs[0..n-1] (n <= NMV_STRIP_MAX; more are cut)
+ * to dl (reset to the image size by the caller). In overlay mode the last
+ * figure takes figs[0]'s title (it draws the text). Returns 0, or -1 if dl
+ * overflowed. */
 int nmv_build_filmstrip(nmv_drawlist *dl, nmv_figure *figs, int n, const nmv_strip *s);
 
 #endif

@@ -34,7 +34,7 @@
  * so the context (EGL, FreeType, buffers) was never released. */
 #define STATE_MT "nms.render.state_mt"
 #define STATE_KEY "nms.render.state"
-#define MAX_STRIP 64
+#define MAX_STRIP NMV_STRIP_MAX
 
 /* the per-Lua-state renderer, a userdata in the registry */
 typedef struct render_state {
