@@ -6,7 +6,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "lua_bind.h"
+#include "lua_host.h"
 #include "sim.h"
 
 static int joint_index(lua_State *L, const nms_model *m, const char *name, const char *what) {
