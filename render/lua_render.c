@@ -24,8 +24,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "filmstrip.h"
 #include "render.h"
+#include "filmstrip.h"
 #include "sys.h"
 
 /* The metatable name and the registry slot holding the one state must differ:
