@@ -1,5 +1,5 @@
 /* Scene table parser and validator (see scene.h). The plain fields of each
- * table are rows of a field table (engine/fields.h): type, default, range,
+ * table are rows of a field table (engine/sys/fields.h): type, default, range,
  * unit, doc, read and checked by one reader and printed into docs/SCENES.md
  * by the same rows; lists and references by name are read here. */
 #include "scene.h"

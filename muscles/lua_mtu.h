@@ -50,7 +50,7 @@ int nms_lua_check_muscle(lua_State *L, int idx);
  * the stack as it found it. */
 void nms_lua_read_mtu_params(lua_State *L, int table_idx, nmm_mtu_params *p);
 /* the same, errors naming the fields under `path` ("muscles.SOL"): the rows of
- * nms_mtu_fields(), read by the field reader (engine/fields.h); no key check */
+ * nms_mtu_fields(), read by the field reader (engine/sys/fields.h); no key check */
 void nms_lua_read_mtu_params_at(lua_State *L, int table_idx, const char *path, nmm_mtu_params *p);
 
 /* A cable spring table {name, leg = "l"|"r", k = N/m, joints = {{joint =

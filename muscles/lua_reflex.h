@@ -30,7 +30,7 @@ int nms_open_reflex(lua_State *L);
  * that field; absent keys keep *g. nil/none at idx leaves *g alone.
  * Keys: the rows of nms_gain_fields() (nmn_gain_table's names, numbers;
  * hip_wiring = "paper" | "simulink", load_norm = "bodyweight" | "hat",
- * delay_prefill = boolean), read by the field reader (engine/fields.h).
+ * delay_prefill = boolean), read by the field reader (engine/sys/fields.h).
  * Raises "<where>: gains...: <problem>" (where: a file or context name) on a
  * non-table, a non-string key, unknown keys (all named, sorted), a
  * non-number or non-finite value, a bad option string, or a negative delay.

@@ -1,4 +1,4 @@
-/* Tests of the one field reader (engine/fields.h) on hand-made tables: the
+/* Tests of the one field reader (engine/sys/fields.h) on hand-made tables: the
  * defaults, each type, the one error format with path, range and unit,
  * unknown keys sorted whatever the table's traversal order, enums by name. */
 #include <lauxlib.h>

@@ -182,7 +182,7 @@ function nms.param(name, default)
 end
 
 function nms.mkdir(path) core.mkdir(path) end
--- The one writer of output files (engine/outfile.c): temp name, checked
+-- The one writer of output files (engine/sys/outfile.c): temp name, checked
 -- writes, fsync, rename; a failure (a full disk) raises naming the file and
 -- leaves nothing under its name. Every library writer goes through here.
 function nms.write_file(path, text) core.write_file(path, text) end

@@ -1,5 +1,5 @@
 -- nms.mpi_map: the "mpi" backend of nms.parallel.map (and so of
--- nms.optimize), on the primitives of nms.mpi (engine/lua_mpi.c).
+-- nms.optimize), on the primitives of nms.mpi (engine/host/lua_mpi.c).
 --
 --   mpirun -n N build/nms run SCRIPT.lua -D backend=mpi ...
 --   (as root: mpirun --allow-run-as-root; to survive a lost rank OpenMPI 4

@@ -155,7 +155,7 @@ end
 -- half-written file under the real name
 function M.write_file(path, v)
   local text = "-- nms checkpoint (nms.serialize)\n" .. M.encode(v)
-  -- the checked writer (engine/outfile.c): fsync'd, so a checkpoint that
+  -- the checked writer (engine/sys/outfile.c): fsync'd, so a checkpoint that
   -- was written survives a crash of the machine, not only of the process
   local ok, err = pcall(nms.core.write_file, path, text)
   if not ok then error("serialize: " .. tostring(err), 2) end

@@ -1,4 +1,4 @@
--- One error format for every config reader (engine/fields.h): "<file>:
+-- One error format for every config reader (engine/sys/fields.h): "<file>:
 -- <path>: <problem>" with the range and unit, through the real loaders.
 -- NaN, a negative stiffness and the like are refused by each reader, and the
 -- unknown keys of a table are named sorted, the same message every time.

@@ -1,5 +1,11 @@
 /* The Lua host (see lua_host.h). */
 #include "lua_host.h"
+#include "lua_mpi.h"
+#include "lua_mtu.h"
+#include "lua_parallel.h"
+#include "lua_reflex.h"
+#include "lua_render.h"
+#include "sim_figure.h"
 
 #include <lauxlib.h>
 #include <limits.h>
@@ -61,7 +67,7 @@ static void push_where(lua_State *L) {
 
 void nms_host_home(char *buf, size_t n) { find_home(buf, n); }
 
-static int traceback(lua_State *L) {
+int nms_lua_msg_handler(lua_State *L) {
   const char *msg = lua_tostring(L, 1);
   if (!msg) {
     /* error({}), error(nil): no message and no position of its own */
@@ -81,7 +87,7 @@ static char last_error[512];
 
 static int docall(lua_State *L, int narg, int nres) {
   int base = lua_gettop(L) - narg;
-  lua_pushcfunction(L, traceback);
+  lua_pushcfunction(L, nms_lua_msg_handler);
   lua_insert(L, base);
   int st = lua_pcall(L, narg, nres, base);
   lua_remove(L, base);
@@ -197,6 +203,10 @@ lua_State *nms_host_new(const nms_host_opts *o) {
   open_module(L, nms, "mtu", nms_open_mtu);
   open_module(L, nms, "reflex", nms_open_reflex);
   open_module(L, nms, "render", nms_open_render);
+  /* render knows figures only; the sim's snapshot joins it from here */
+  lua_getfield(L, nms, "render");
+  nms_lua_render_sim_functions(L);
+  lua_pop(L, 1);
   open_module(L, nms, "parallel", nms_open_parallel);
   open_module(L, nms, "mpi", nms_open_mpi);
   open_module(L, nms, "actuation", nms_open_actuation);
