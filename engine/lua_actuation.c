@@ -10,7 +10,7 @@
 
 #include "actuation.h"
 #include "lua_actuation.h"
-#include "lua_host.h"
+#include "lua_bind.h"
 #include "lua_mtu.h"
 #include "lua_reflex.h"
 #include "scene.h"
@@ -279,7 +279,7 @@ static void read_servos(lua_State *L, int cfg, const nms_model *m, nms_actuation
 }
 
 /* cables = {{name = "SOL", leg = "l", k = N/m, joints = {{joint = "ankle", r = m,
- *            theta0_deg = x}, ...}}, ...}: nms_lua_read_cable (muscles/lua_mtu.c) */
+ *            theta0_deg = x}, ...}}, ...}: nms_lua_read_cable (engine/lua_mtu.c) */
 static void read_cables(lua_State *L, int cfg, nms_actuation *a) {
   lua_getfield(L, cfg, "cables");
   if (lua_istable(L, -1)) {

@@ -8,7 +8,7 @@
 
 #include "fields.h"
 #include "scene.h"
-#include "lua_host.h"
+#include "lua_bind.h"
 #include "sim.h"
 
 /* a joint by name: the scene's one resolver (scene.h), at the script's line */

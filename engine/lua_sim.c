@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "actuation.h"
-#include "lua_host.h"
+#include "lua_bind.h"
 #include "recorder.h"
 #include "scene.h"
 #include "sim.h"

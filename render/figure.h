@@ -131,7 +131,7 @@ void nmv_figure_set_title(nmv_figure *f, const char *title);
 /* A fixed walker-like pose (7 segments, joints, 14 muscles, a spring, two
  * contacts with GRF, a treadmill, title "example", t = 1.5 s, camera at
  * (0, 0.9) with 2 m per image height): the figure used by tests and by
- * nmr_bench_fps. */
+ * nms_render_bench_fps (engine/host/render_io.h). */
 void nmv_figure_example(nmv_figure *f);
 
 #endif

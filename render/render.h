@@ -50,12 +50,11 @@ int nmr_draw(nmr_context *ctx, const nmv_drawlist *dl, char *err, size_t errlen)
  * row first: glReadPixels with GL_PACK_ALIGNMENT 1, then an explicit flip. */
 int nmr_read_pixels(nmr_context *ctx, unsigned char *rgba, char *err, size_t errlen);
 
-/* Writes an 8-bit RGBA PNG (rows top first, stride w*4): encoded in memory,
- * then the checked writer (engine/sys/outfile.h: a temporary name beside
- * path, renamed onto it), so a failed or interrupted write never leaves a
- * half-written PNG under path. No fsync: frames are scratch files. */
-int nmr_write_png(const char *path, const unsigned char *rgba, int w, int h, char *err,
-                  size_t errlen);
+/* Encodes an 8-bit RGBA image (rows top first, stride w*4) as PNG into
+ * *out (malloc'd, caller frees), *outlen bytes. Writing it to a file is the
+ * host's (engine/host/render_io.h: nms_write_png). err gets libpng's reason. */
+int nmr_encode_png(const unsigned char *rgba, int w, int h, unsigned char **out, size_t *outlen,
+                   char *err, size_t errlen);
 /* Reads a PNG as 8-bit RGBA into *rgba (malloc'd, caller frees). */
 int nmr_read_png(const char *path, unsigned char **rgba, int *w, int *h, char *err, size_t errlen);
 
@@ -64,17 +63,10 @@ uint64_t nmr_hash_bytes(const unsigned char *p, size_t n);
 void nmr_hash_hex(const unsigned char *p, size_t n, char hex[17]);
 
 /* Compares two w x h RGBA images channel by channel with tolerance tol (0 =
- * exact). Returns the number of differing pixels. If any differ and dir is not
- * NULL, writes dir/<name>_expected.png, _actual.png and _diff.png (red where
- * they differ, the expected image faded elsewhere), creating dir. */
+ * exact). Returns the number of differing pixels. If diff is not NULL (w*h*4
+ * bytes) it receives a picture of the difference: red where they differ, the
+ * expected image faded elsewhere. */
 long nmr_compare_images(const unsigned char *expected, const unsigned char *actual, int w, int h,
-                        int tol, const char *dir, const char *name);
-
-/* Renders the example figure (nmv_figure_example) `frames` times at w x h,
- * each time rebuilding the draw list, drawing and reading the pixels back, and
- * returns frames per second of wall-clock time. PNG encoding is excluded.
- * Opens and closes its own context; returns -1 if EGL cannot open (reason on
- * stderr). */
-double nmr_bench_fps(int w, int h, int frames);
+                        int tol, unsigned char *diff);
 
 #endif

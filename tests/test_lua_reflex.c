@@ -1,4 +1,4 @@
-/* Tests of the nms.reflex Lua binding (muscles/lua_reflex.c): the tables
+/* Tests of the nms.reflex Lua binding (engine/lua_reflex.c): the tables
  * it pushes and the errors of nms_lua_read_gains. */
 #include <lauxlib.h>
 #include <lualib.h>

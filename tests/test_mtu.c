@@ -300,7 +300,7 @@ NMT_TEST(mtu_step_eccentric_ramp) {
   CHECK_NEAR(v[0], v[1], 0.02);
 }
 
-/* ---- Lua binding (muscles/lua_mtu.c) ---------------------------------- */
+/* ---- Lua binding (engine/lua_mtu.c) ---------------------------------- */
 #include <lauxlib.h>
 #include <lualib.h>
 

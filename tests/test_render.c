@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "render.h"
+#include "render_io.h"
 #include "sys.h"
 #include "test.h"
 
@@ -255,11 +256,11 @@ NMT_TEST(render_egl_same_hash_twice) {
   nmv_figure_example(&f);
   nmr_context *c = open_or_fail(W, H);
   if (c && render(c, &f, &v, W, H, a) == 0 && render(c, &f, &v, W, H, b) == 0) {
-    CHECK(nmr_compare_images(a, b, W, H, 0, OUTDIR, "same_hash_twice") == 0);
+    CHECK(nms_compare_images(a, b, W, H, 0, OUTDIR, "same_hash_twice") == 0);
     nmr_close(c);
     c = open_or_fail(W, H);
     if (c && render(c, &f, &v, W, H, b) == 0)
-      CHECK(nmr_compare_images(a, b, W, H, 0, OUTDIR, "same_hash_fresh") == 0);
+      CHECK(nms_compare_images(a, b, W, H, 0, OUTDIR, "same_hash_fresh") == 0);
     char ha[17], hb[17];
     nmr_hash_hex(a, W * H * 4, ha);
     nmr_hash_hex(b, W * H * 4, hb);
@@ -341,14 +342,14 @@ NMT_TEST(render_png_round_trip) {
   char err[512];
   for (int i = 0; i < W * H * 4; i++) img[i] = (unsigned char)(i * 7 + (i >> 8));
   CHECK(nms_mkdirs(OUTDIR, err, sizeof err) == 0);
-  CHECK(nmr_write_png(OUTDIR "/round_trip.png", img, W, H, err, sizeof err) == 0);
+  CHECK(nms_write_png(OUTDIR "/round_trip.png", img, W, H, err, sizeof err) == 0);
   CHECK(access(OUTDIR "/round_trip.png.tmp", F_OK) != 0); /* renamed into place */
   int w = 0, h = 0;
   CHECK(nmr_read_png(OUTDIR "/round_trip.png", &back, &w, &h, err, sizeof err) == 0);
   CHECK(w == W && h == H && back && !memcmp(back, img, sizeof img));
   free(back);
   /* an unwritable path fails with a message naming it */
-  CHECK(nmr_write_png("/nonexistent-dir/x.png", img, W, H, err, sizeof err) == -1);
+  CHECK(nms_write_png("/nonexistent-dir/x.png", img, W, H, err, sizeof err) == -1);
   CHECK(strstr(err, "/nonexistent-dir/x.png") != NULL);
 }
 
@@ -365,7 +366,7 @@ NMT_TEST(render_failed_compare_writes_images) {
   if (c && render(c, &f, &v, W, H, a) == 0) {
     f.segments[1].b[0] += 0.1;
     if (render(c, &f, &v, W, H, b) == 0) {
-      long bad = nmr_compare_images(a, b, W, H, 2, OUTDIR, "moved_knee");
+      long bad = nms_compare_images(a, b, W, H, 2, OUTDIR, "moved_knee");
       CHECK(bad > 100);
       CHECK(access(OUTDIR "/moved_knee_expected.png", F_OK) == 0);
       CHECK(access(OUTDIR "/moved_knee_actual.png", F_OK) == 0);
@@ -379,7 +380,7 @@ NMT_TEST(render_failed_compare_writes_images) {
 
 NMT_TEST(render_egl_bench) {
   /* not a pass/fail speed gate (CI machines vary): it must run and be positive */
-  double fps = nmr_bench_fps(640, 480, 60);
+  double fps = nms_render_bench_fps(640, 480, 60);
   CHECK(fps > 0.0);
   printf("  render_fps: %.0f (640x480, draw + readback, no PNG)\n", fps);
 }

@@ -152,6 +152,10 @@ void nms_field_read_value(lua_State *L, int vidx, const char *p, const nms_field
       break;
     }
     case NMS_FT_INT: {
+      if (ty == LUA_TBOOLEAN && (f->flags & NMS_FF_BOOL_OK)) { /* a switch: true = 1 */
+        if (f->offset != NMS_NO_OFFSET) *(int *)member(base, f) = lua_toboolean(L, -1);
+        break;
+      }
       double v = check_number(L, f, p);
       if (!(v > -2147483649.0 && v < 2147483648.0))
         nms_field_error(L, p, "must be an integer in int range (got %g)", v);
@@ -441,7 +445,7 @@ int nms_field_enum(lua_State *L, int tidx, const char *key, const char *path,
 static const char *type_name(const nms_field *f) {
   switch (f->type) {
     case NMS_FT_NUMBER: return "number";
-    case NMS_FT_INT: return "integer";
+    case NMS_FT_INT: return (f->flags & NMS_FF_BOOL_OK) ? "integer or boolean" : "integer";
     case NMS_FT_BOOL: return "boolean";
     case NMS_FT_ENUM: return "name";
     case NMS_FT_STRING: return "string";

@@ -38,7 +38,8 @@ enum {
   NMS_FF_HI_OPEN = 4,  /* hi itself excluded */
   NMS_FF_DOC_RANGE = 8, /* the range is documented, not enforced (checked elsewhere) */
   NMS_FF_WHOLE = 16,   /* NMS_FT_INT: the number must be whole */
-  NMS_FF_NO_DEFAULT = 32 /* nms_fields_default leaves the member alone (computed by the caller) */
+  NMS_FF_NO_DEFAULT = 32, /* nms_fields_default leaves the member alone (computed by the caller) */
+  NMS_FF_BOOL_OK = 64     /* NMS_FT_INT: a boolean reads as 1 / 0 (a switch with levels) */
 };
 
 #define NMS_NO_OFFSET ((size_t)-1)

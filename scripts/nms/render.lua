@@ -1,5 +1,5 @@
 -- nms.render = require("nms.render"): the C module nms.render
--- (render/lua_render.c: figure_png, snapshot, filmstrip, info, ...) with the
+-- (engine/host/lua_render.c: figure_png, snapshot, filmstrip, info, ...) with the
 -- Lua functions of this file added to it, one table under one name:
 -- recording, video and filmstrips.
 --
@@ -23,7 +23,7 @@ local logged = false
 
 local function C()
   if not M.figure_png then
-    error("nms.render: this build has no renderer (render/lua_render.c)", 3)
+    error("nms.render: this build has no renderer (engine/host/lua_render.c)", 3)
   end
   return M
 end

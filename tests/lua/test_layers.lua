@@ -1,13 +1,15 @@
 -- The layers of the C code (README "Layout") have no arrow back up: every
 -- #include "x.h" of a source file names a header of its own layer or of one
 -- below it. Lowest first:
---   sys      engine/sys            POSIX helpers (clock, mkdir -p, writer)
---   muscles  muscles/              the laws (and their Lua bindings)
---   render   render/               figure, draw list, GL (and its binding)
+--   muscles  muscles/              the laws (plain C: no Lua, nothing of the engine)
+--   render   render/               figure, draw list, filmstrip layout, GL, PNG
+--                                  encoding (plain C: no Lua, nothing of the engine)
+--   sys      engine/sys            system helpers (clock, mkdir -p, writer, field reader)
 --   engine   engine/ (not lua_*)   the sim
---   bind     engine/lua_*          the sim's Lua bindings
---   host     engine/host/          CLI, Lua host, pool, the sim->figure glue
--- muscles and engine may not see render, render may see neither.
+--   bind     engine/lua_*          the sim's and the laws' Lua bindings
+--   host     engine/host/          CLI, Lua host, pool, nms.render, the sim->figure glue
+-- muscles and engine may not see render, render may see nothing outside
+-- itself, and no folder below engine/ includes anything of engine/.
 local T = require("nms.test")
 local home = nms.home
 
@@ -21,11 +23,11 @@ local function layer_of(path)
 end
 
 local may = {
+  muscles = { muscles = true },
+  render = { render = true },
   sys = { sys = true },
-  muscles = { sys = true, muscles = true },
-  render = { sys = true, render = true },
   engine = { sys = true, muscles = true, engine = true },
-  bind = { sys = true, muscles = true, engine = true, render = true, bind = true, host = true },
+  bind = { sys = true, muscles = true, engine = true, bind = true },
   host = { sys = true, muscles = true, engine = true, render = true, bind = true, host = true },
 }
 
@@ -59,7 +61,23 @@ end
 T.check("includes were read", arrows > 100, arrows)
 T.check("no include points up a layer or across (render <-> muscles/engine)", #bad == 0, table.concat(bad, "; "))
 
+-- the laws and the drawing are plain C: their Lua bindings live in engine/
+local lua_in = {}
+for _, f in ipairs(files) do
+  if f:find("^muscles/") or f:find("^render/") then
+    local fh = assert(io.open(home .. "/" .. f))
+    for line in fh:lines() do
+      if line:match('^%s*#%s*include%s+<l[a-z]*%.h>') and line:match("<lua") or line:match("<lauxlib") or line:match("<lualib") then
+        lua_in[#lua_in + 1] = f
+        break
+      end
+    end
+    fh:close()
+  end
+end
+T.check("muscles/ and render/ include no Lua header", #lua_in == 0, table.concat(lua_in, ", "))
+
 -- the checker sees a wrong arrow: render including the sim would be one
 T.check("the rule refuses render -> engine", not may.render.engine and not may.engine.render
-  and not may.engine.host and not may.sys.muscles)
+  and not may.engine.host and not may.bind.host and not may.muscles.sys and not may.render.sys)
 T.finish()

@@ -64,6 +64,12 @@ T.check("render_hash is deterministic",
   C.render_hash(shank, { width = 320, height = 240 }) == hash)
 local moved = { segments = { { a = { 0.1, 0 }, b = { 0.1, 0.5 }, side = 1 } }, camera = shank.camera }
 T.check("a different pose hashes differently", C.render_hash(moved, { width = 320, height = 240 }) ~= hash)
+-- muscles / grf are switches with levels: true draws as 1 does, false as 0
+T.check("opts.muscles = true draws as muscles = 1",
+  C.render_hash(shank, { width = 320, height = 240, muscles = true, grf = true })
+    == C.render_hash(shank, { width = 320, height = 240, muscles = 1, grf = 1 }))
+T.check("opts.muscles = false draws as the default",
+  C.render_hash(shank, { width = 320, height = 240, muscles = false, grf = false }) == hash)
 
 -- filmstrips: a stride of figures walking forward
 local figs = {}

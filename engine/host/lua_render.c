@@ -9,7 +9,7 @@
  *   render_hash(fig [, opts])           hex hash of the rendered RGBA pixels
  *   pixels_hash(path)                   hex hash of a PNG's RGBA pixels, w, h
  *   info()                              {vendor=, renderer=, platform=}
- *   bench_fps([w, h, frames])           nmr_bench_fps (PNG encoding excluded)
+ *   bench_fps([w, h, frames])           nms_render_bench_fps (PNG encoding excluded)
  *   mkdirs(path)                        mkdir -p
  *
  * opts: width (640), height (480), follow (true: camera on the figure's
@@ -28,6 +28,7 @@
 #include "fields.h"
 #include "render.h"
 #include "filmstrip.h"
+#include "render_io.h"
 #include "sys.h"
 
 /* The metatable name and the registry slot holding the one state must differ:
@@ -397,8 +398,10 @@ static const nms_field OPTS_FIELDS[] = {
     {.key = "mode", .type = NMS_FT_STRING, .offset = offsetof(opts, mode), .def_doc = "`\"overlay\"`",
      .doc = "filmstrip: `\"overlay\"` (figures over each other, shifted by spread) or `\"side\"` (side by side)"},
     NMS_F_NUM("spread", opts, spread, 0, -INFINITY, INFINITY, "m", "filmstrip overlay: shift of figure i by i spread"),
-    NMS_F_INT("muscles", opts, muscles, 0, -INFINITY, INFINITY, "", "draw the muscles (non-zero)"),
-    NMS_F_INT("grf", opts, grf, 0, -INFINITY, INFINITY, "", "draw the ground reaction forces (non-zero)"),
+    {.key = "muscles", .type = NMS_FT_INT, .offset = offsetof(opts, muscles), .def = 0, .lo = -INFINITY, .hi = INFINITY,
+     .flags = NMS_FF_BOOL_OK, .doc = "draw the muscles (non-zero or true)"},
+    {.key = "grf", .type = NMS_FT_INT, .offset = offsetof(opts, grf), .def = 0, .lo = -INFINITY, .hi = INFINITY,
+     .flags = NMS_FF_BOOL_OK, .doc = "draw the ground reaction forces (non-zero or true)"},
     NMS_F_BOOL("legend", opts, legend, 0, "a legend of the colours"),
     NMS_F_END};
 
@@ -458,7 +461,7 @@ static int finish(lua_State *L, render_state *st, const opts *o, const char *pat
     lua_pushstring(L, hex);
     return 1;
   }
-  if (nmr_write_png(path, px, st->dl.width, st->dl.height, err, sizeof err))
+  if (nms_write_png(path, px, st->dl.width, st->dl.height, err, sizeof err))
     luaL_error(L, "%s", err);
   lua_pushstring(L, path);
   lua_pushstring(L, hex);
@@ -628,7 +631,7 @@ static int l_info(lua_State *L) {
 static int l_bench_fps(lua_State *L) {
   int w = (int)luaL_optinteger(L, 1, 640), h = (int)luaL_optinteger(L, 2, 480);
   int frames = (int)luaL_optinteger(L, 3, 200);
-  lua_pushnumber(L, nmr_bench_fps(w, h, frames));
+  lua_pushnumber(L, nms_render_bench_fps(w, h, frames));
   return 1;
 }
 
