@@ -13,6 +13,7 @@
  * call raises a message that says how to get MPI. */
 #include "lua_mpi.h"
 #include "lua_host.h"
+#include "lua_parallel.h"
 #include "sys.h"
 
 #include <lauxlib.h>
@@ -369,20 +370,10 @@ static int l_eval(lua_State *L) {
   luaL_pushresult(&b); /* [fn, arg, out] */
   size_t n;
   const char *out = lua_tolstring(L, -1, &n);
-  if (timed_out) {
-    char g[64]; /* "%g" as nms.parallel.map words it */
-    snprintf(g, sizeof g, "timeout after %g s", timeout_s);
+  char why[64];
+  if (nms_child_failure(status, timed_out, timeout_s, n, why, sizeof why)) {
     lua_pushboolean(L, 0);
-    lua_pushstring(L, g);
-  } else if (WIFSIGNALED(status)) {
-    lua_pushboolean(L, 0);
-    lua_pushfstring(L, "crashed: signal %d", WTERMSIG(status));
-  } else if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
-    lua_pushboolean(L, 0);
-    lua_pushfstring(L, "exited with status %d", WEXITSTATUS(status));
-  } else if (n == 0) {
-    lua_pushboolean(L, 0);
-    lua_pushliteral(L, "exited without a result");
+    lua_pushstring(L, why);
   } else {
     lua_pushboolean(L, out[0] == 'R');
     lua_pushlstring(L, out + 1, n - 1);

@@ -420,6 +420,17 @@ static int slot_drain(par_slot *s) {
 
 /* decodes a finished message at the top of the stack: pushes value, reason
  * (reason nil on success, value false on failure) */
+const char *nms_child_failure(int status, int timed_out, double timeout_s, size_t outlen, char *why,
+                              size_t n) {
+  if (timed_out) snprintf(why, n, "timeout after %g s", timeout_s);
+  else if (WIFSIGNALED(status)) snprintf(why, n, "crashed: signal %d", WTERMSIG(status));
+  else if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
+    snprintf(why, n, "exited with status %d", WEXITSTATUS(status));
+  else if (outlen == 0) snprintf(why, n, "exited without a result");
+  else return NULL;
+  return why;
+}
+
 static void push_outcome(lua_State *L, const par_buf *b) {
   par_reader r = {b->p, b->len, 1};
   int top = lua_gettop(L);
@@ -443,20 +454,10 @@ static void push_outcome(lua_State *L, const par_buf *b) {
 /* stores the outcome of a reaped child into results/errors and frees its
  * buffer; the caller has already cleared s->pid */
 static void slot_finish(lua_State *L, par_slot *s, int status, double timeout_s, int res, int err) {
-  if (s->timed_out) {
-    char tmp[64];
-    snprintf(tmp, sizeof tmp, "timeout after %g s", timeout_s);
+  char why[64];
+  if (nms_child_failure(status, s->timed_out, timeout_s, s->buf.len, why, sizeof why)) {
     lua_pushboolean(L, 0);
-    lua_pushstring(L, tmp);
-  } else if (WIFSIGNALED(status)) {
-    lua_pushboolean(L, 0);
-    lua_pushfstring(L, "crashed: signal %d", WTERMSIG(status));
-  } else if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
-    lua_pushboolean(L, 0);
-    lua_pushfstring(L, "exited with status %d", WEXITSTATUS(status));
-  } else if (s->buf.len == 0) {
-    lua_pushboolean(L, 0);
-    lua_pushliteral(L, "exited without a result");
+    lua_pushstring(L, why);
   } else {
     push_outcome(L, &s->buf);
   }

@@ -54,6 +54,13 @@
 /* Pushes the nms.parallel table; returns 1. */
 int nms_open_parallel(lua_State *L);
 
+/* Why a finished child gave no result, in nms.parallel.map's words
+ * ("timeout after 5 s", "crashed: signal 9", "exited with status 3",
+ * "exited without a result"), written to why[n]; NULL when it exited 0 and
+ * wrote outlen > 0 bytes. Shared by the fork and the MPI backend. */
+const char *nms_child_failure(int status, int timed_out, double timeout_s, size_t outlen, char *why,
+                              size_t n);
+
 /* The MPI backend (engine/host/lua_mpi.c) shares the clock and the write
  * loop (sys.h) and the message handler (nms_lua_msg_handler, lua_host.h). */
 

@@ -485,31 +485,32 @@ int nms_render_figure_png(lua_State *L, nmv_figure *f, const char *path, int opt
   return finish(L, st, &o, path);
 }
 
+/* the figure table at fig and the options at optidx, built into st->dl */
+static void build_from_lua(lua_State *L, render_state *st, int fig, int optidx, opts *o) {
+  nmv_figure_from_lua(L, fig, &st->figs[0]);
+  read_opts(L, optidx, o, 640, 480);
+  build_one(L, st, &st->figs[0], o);
+}
+
 static int l_figure_png(lua_State *L) {
   render_state *st = get_state(L);
   const char *path = luaL_checkstring(L, 2);
   opts o;
-  nmv_figure_from_lua(L, 1, &st->figs[0]);
-  read_opts(L, 3, &o, 640, 480);
-  build_one(L, st, &st->figs[0], &o);
+  build_from_lua(L, st, 1, 3, &o);
   return finish(L, st, &o, path);
 }
 
 static int l_render_hash(lua_State *L) {
   render_state *st = get_state(L);
   opts o;
-  nmv_figure_from_lua(L, 1, &st->figs[0]);
-  read_opts(L, 2, &o, 640, 480);
-  build_one(L, st, &st->figs[0], &o);
+  build_from_lua(L, st, 1, 2, &o);
   return finish(L, st, &o, NULL);
 }
 
 static int l_drawlist(lua_State *L) {
   render_state *st = get_state(L);
   opts o;
-  nmv_figure_from_lua(L, 1, &st->figs[0]);
-  read_opts(L, 2, &o, 640, 480);
-  build_one(L, st, &st->figs[0], &o);
+  build_from_lua(L, st, 1, 2, &o);
   const nmv_drawlist *dl = &st->dl;
   lua_createtable(L, 0, 4); /* [dl] */
   set_num(L, "width", dl->width);

@@ -79,13 +79,9 @@ local function read_all(p)
   return s
 end
 
+-- the one checked writer (temporary name, renamed onto path)
 local function write_atomic(path, text)
-  local tmp = path .. ".tmp"
-  local f, err = io.open(tmp, "wb")
-  if not f then error("report: cannot write " .. path .. ": " .. tostring(err), 3) end
-  f:write(text)
-  f:close()
-  assert(os.rename(tmp, path))
+  nms.write_file(path, text)
   return path
 end
 
