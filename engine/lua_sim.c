@@ -10,6 +10,7 @@
 #include "actuation.h"
 #include "lua_bind.h"
 #include "recorder.h"
+#include "fields.h"
 #include "scene.h"
 #include "sim.h"
 
@@ -92,18 +93,14 @@ int nms_lua_segment_index(lua_State *L, const nms_model *m, const char *name, co
 }
 
 
+/* a joint by name through the scene's one resolver; the error names the
+ * calling line: "<script>:<line>: joint: unknown joint 'x' (joints: ...)" */
 static int find_joint(lua_State *L, const nms_model *m, int idx) {
   const char *name = luaL_checkstring(L, idx);
   int j = nms_model_find_joint(m, name);
   if (j >= 0) return j;
-  luaL_Buffer b;
-  luaL_buffinit(L, &b);
-  for (int k = 0; k < m->njoint; k++) {
-    if (k) luaL_addstring(&b, ", ");
-    luaL_addstring(&b, m->joint[k].name);
-  }
-  luaL_pushresult(&b);
-  return luaL_error(L, "unknown joint '%s' (joints: %s)", name, lua_tostring(L, -1));
+  nms_field_set_source_here(L, m->source);
+  return nms_scene_joint_index(L, m, name, "joint");
 }
 
 static int find_segment(lua_State *L, const nms_model *m, int idx) {

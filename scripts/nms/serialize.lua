@@ -6,7 +6,7 @@
 --   local text = ser.encode(value)            -- "return { ... }\n"-free body
 --   local text = ser.encode(value, {pretty = true, number = "%.17g"})
 --   local value = ser.decode(text)            -- loads in an empty env
---   ser.write_file(path, value)               -- temp name + os.rename
+--   ser.write_file(path, value)               -- the checked writer: temp name, renamed onto path
 --   local value, err = ser.read_file(path)    -- nil, err when missing/bad
 --
 -- Numbers go through string.format("%q"): integers as decimal, floats as

@@ -238,12 +238,17 @@ end
 -- in nms.parallel workers): each closes its own recording whole. setsid: the
 -- child is its own process group, which the script signals like a terminal.
 local SCALE = tonumber(os.getenv("NMS_TIMEOUT_SCALE") or "") or (os.getenv("ASAN_OPTIONS") and 10 or 1)
+-- The signal comes once both workers have started writing (their folders have
+-- a file), then 0.5 s (x SCALE) later: on a loaded machine a fixed delay could fire
+-- before a worker began, and there would be nothing of it to close.
 rc, out, o = run("stop_workers", ([[
 local fh = io.open("/proc/self/stat"); local pid = fh:read("n"); fh:close()
-os.execute("(sleep %g; kill -INT -" .. pid .. ") &")
+local d = nms.out_dir
+os.execute(("(for i in $(seq 1200); do [ -n \"$(ls %%s/w1 2>/dev/null)\" ] && [ -n \"$(ls %%s/w2 2>/dev/null)\" ] && break; "
+  .. "sleep 0.05; done; sleep %g; kill -INT -%%d) &"):format(d, d, pid))
 nms.parallel.map(function(i) return nms.walker.run({ duration = 60, out = nms.out_dir .. "/w" .. i }) end,
   { 1, 2 }, { workers = 2 })
-]]):format(1.5 * SCALE), nil, "setsid")
+]]):format(0.5 * SCALE), nil, "setsid")
 T.check("SIGINT to workers: exit 130", rc == 130, "exit " .. tostring(rc) .. "\n" .. out)
 for i = 1, 2 do
   local w = o .. "/w" .. i

@@ -16,6 +16,16 @@ end
 local src = nms.home .. "/scenes/human.lua"
 local robot_src = nms.home .. "/scenes/robot.lua"
 
+-- a joint named at run time: the same resolver and words as the scene's, the
+-- calling line as the file
+do
+  local sim = nms.load("human")
+  local line = debug.getinfo(1, "l").currentline + 1
+  local e = err_of(function() return sim:joint("elbow") end)
+  says("sim:joint unknown joint", e, ("test_field_errors.lua:%d: joint: unknown joint 'elbow' (joints: hip_l, sheet_l, knee_l"):format(line))
+  says("sim:joint_id unknown joint", err_of(function() return sim:joint_id("kne_l") end), ": joint: unknown joint 'kne_l' (joints: ")
+end
+
 -- scene fields: NaN, a negative stiffness, a nested path, an enum, a pair
 local s = nms.scene("human")
 for _, j in ipairs(s.joints) do if j.type == "sheet" then j.sheet.k = 0 / 0 end end
