@@ -32,23 +32,9 @@ local workers = nms.param("workers", P.cpu_count())
 local dir = nms.out_dir
 nms.mkdir(dir)
 
-local NAMES = { "k_phi", "G_HAMHFL", "G_GAS", "G_TA", "G_VAS", "G_SOLTA", "G_SOL", "G_HFL", "G_HAM", "G_GLU" }
-local info = {}
-for _, g in ipairs(nms.reflex.info()) do info[g.name] = g end
 local start_name = nms.param("start", "seed_ref")
-local start = nms.reflex.resolve((nms.muscles.gains(start_name)))
-local params = {}
-for _, n in ipairs(NAMES) do
-  local g = assert(info[n], "unknown gain " .. n)
-  params[#params + 1] = { name = n, lo = g.lo, hi = g.hi, x0 = math.min(g.hi, math.max(g.lo, start[n])) }
-end
+local params, start, full_gains = W.gain_problem(start_name)
 local terms = W.cost_terms(nms.param("weights", "tuned"))
-local function full_gains(x)
-  local g = {}
-  for key, v in pairs(start) do g[key] = v end
-  for key, v in pairs(x or {}) do g[key] = v end
-  return g
-end
 
 -- 1. the optimisations, one per seed, in lockstep
 local specs = {}

@@ -13,28 +13,15 @@ local duration = nms.param("duration", 10)
 local dir = nms.out_dir
 nms.mkdir(dir)
 
--- the ten gains of the seed, bounded by Table I (finite caps where it is open)
-local NAMES = { "k_phi", "G_HAMHFL", "G_GAS", "G_TA", "G_VAS", "G_SOLTA", "G_SOL", "G_HFL", "G_HAM", "G_GLU" }
-local info = {}
-for _, g in ipairs(nms.reflex.info()) do info[g.name] = g end
--- Table I is where the seed started; -D start=seed_ref starts from the seed's result
--- (or any gain set: -D start=<name in scenes/gains or path>)
-local start_name = nms.param("start", "table1")
-local start = start_name == "table1" and nms.reflex.defaults()
-  or nms.reflex.resolve((nms.muscles.gains(start_name)))
-local params = {}
-for _, n in ipairs(NAMES) do
-  local g = assert(info[n], "unknown gain " .. n)
-  params[#params + 1] = { name = n, lo = g.lo, hi = g.hi, x0 = start[n] }
-end
+-- the ten gains of the seed (W.OPT_GAINS), bounded by Table I (finite caps where
+-- it is open). Table I is where the seed started; -D start=seed_ref starts from
+-- the seed's result (or any gain set: -D start=<name in scenes/gains or path>)
+local params, start, full_gains = W.gain_problem(nms.param("start", "table1"))
 
 local robust = nms.param("robust", false)
 local terms = W.cost_terms(nms.param("weights", "tuned"))
 local function evaluate(x)
-  local gains = {}
-  for k, v in pairs(start) do gains[k] = v end
-  for k, v in pairs(x) do gains[k] = v end
-  return W.evaluate(gains, { duration = duration, dt = nms.params.dt, robust = robust, terms = terms,
+  return W.evaluate(full_gains(x), { duration = duration, dt = nms.params.dt, robust = robust, terms = terms,
     robust_duration = nms.param("robust_duration", duration) })
 end
 

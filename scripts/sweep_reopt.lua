@@ -40,16 +40,8 @@ local seed = nms.param("seed", 1)
 local dir = nms.out_dir
 nms.mkdir(dir)
 
-local NAMES = { "k_phi", "G_HAMHFL", "G_GAS", "G_TA", "G_VAS", "G_SOLTA", "G_SOL", "G_HFL", "G_HAM", "G_GLU" }
-local info = {}
-for _, g in ipairs(nms.reflex.info()) do info[g.name] = g end
 local start_name = nms.param("start", W.DEFAULT_GAINS)
-local start = nms.reflex.resolve((nms.muscles.gains(start_name)))
-local params = {}
-for _, n in ipairs(NAMES) do
-  local g = assert(info[n], "unknown gain " .. n)
-  params[#params + 1] = { name = n, lo = g.lo, hi = g.hi, x0 = math.min(g.hi, math.max(g.lo, start[n])) }
-end
+local params, start, full_gains = W.gain_problem(start_name)
 local terms = W.cost_terms(nms.param("weights", "tuned"))
 local SP = nms.muscles.spring
 local base = gait.paper_springs
@@ -65,12 +57,6 @@ for i = 1, npts do
   points[i] = { factor = factors[i], k = k, muscles = muscles }
 end
 
-local function full_gains(x)
-  local g = {}
-  for key, v in pairs(start) do g[key] = v end
-  for key, v in pairs(x or {}) do g[key] = v end
-  return g
-end
 
 -- the seed's J for one walk of this point's configuration (as W.evaluate
 -- does for NMS-ref: the seed's early stops, fall penalty in J)

@@ -193,4 +193,30 @@ function W.evaluate(gains, opts)
   return J, info
 end
 
+-- The ten reflex gains the seed re-optimised (Table I names, its order).
+W.OPT_GAINS = { "k_phi", "G_HAMHFL", "G_GAS", "G_TA", "G_VAS", "G_SOLTA", "G_SOL", "G_HFL", "G_HAM", "G_GLU" }
+
+-- The optimisation problem over W.OPT_GAINS from a start gain set:
+-- params (name, Table I bounds, x0 = the start's value clamped into them),
+-- the start's complete gain table, and full(x): the start with x over it
+-- (a fresh table). start: "table1" (Table I), a name in scenes/gains or a path.
+function W.gain_problem(start_name)
+  local info = {}
+  for _, g in ipairs(nms.reflex.info()) do info[g.name] = g end
+  local start = start_name == "table1" and nms.reflex.defaults()
+    or nms.reflex.resolve((nms.muscles.gains(start_name)))
+  local params = {}
+  for _, n in ipairs(W.OPT_GAINS) do
+    local g = assert(info[n], "unknown gain " .. n)
+    params[#params + 1] = { name = n, lo = g.lo, hi = g.hi, x0 = math.min(g.hi, math.max(g.lo, start[n])) }
+  end
+  local function full(x)
+    local g = {}
+    for k, v in pairs(start) do g[k] = v end
+    for k, v in pairs(x or {}) do g[k] = v end
+    return g
+  end
+  return params, start, full
+end
+
 return W
