@@ -56,11 +56,9 @@ local t0 = P.now()
 local results, rounds = many.run(specs, { workers = workers, timeout_s = nms.param("timeout_s", 60 + 20 * duration) })
 local t_opt = P.now() - t0
 for s = 1, nseeds do
-  local fg = {}
-  for k, v in pairs(full_gains(results[s].best_x)) do if type(v) == "number" then fg[k] = v end end
-  nms.write_file(("%s/seed%d/best_gains.lua"):format(dir, s),
-    ("-- Reflex gains found by scripts/findings_seeds.lua\n-- %s, seed %d, %d evaluations, J = %.6g\nreturn %s\n"):format(
-      method, s, results[s].evals, results[s].best_cost, nms.serialize.encode(fg, { pretty = true, number = "%.17g" })))
+  W.write_gains(("%s/seed%d/best_gains.lua"):format(dir, s), full_gains(results[s].best_x),
+    ("Reflex gains found by scripts/findings_seeds.lua\n%s, seed %d, %d evaluations, J = %.6g"):format(
+      method, s, results[s].evals, results[s].best_cost))
 end
 
 -- 2. NMS-ref/1/2/3 with every gain set, in one map

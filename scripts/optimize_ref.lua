@@ -42,13 +42,9 @@ local result = optimize({
 })
 
 -- best_gains.lua: a gain-set file scenario scripts load
-local full = {}
-for k, v in pairs(start) do if type(v) == "number" then full[k] = v end end
-for k, v in pairs(result.best_x) do if type(v) == "number" then full[k] = v end end
-nms.write_file(dir .. "/best_gains.lua", ("-- Reflex gains found by scripts/optimize_ref.lua\n" ..
-  "-- method %s, seed %d, %d generations, %d evaluations, best J = %.6g\nreturn %s\n"):format(
-    method, nms.param("seed", 1), result.generations, result.evals, result.best_cost,
-    nms.serialize.encode(full, { pretty = true, number = "%.17g" })))
+W.write_gains(dir .. "/best_gains.lua", full_gains(result.best_x), ("Reflex gains found by scripts/optimize_ref.lua\n" ..
+  "method %s, seed %d, %d generations, %d evaluations, best J = %.6g"):format(
+    method, nms.param("seed", 1), result.generations, result.evals, result.best_cost))
 optimize.write_history_csv(dir .. "/history.csv", result.history)
 if nms.plot and nms.plot.lines then
   pcall(nms.plot.lines, { csv = dir .. "/history.csv", out = dir .. "/convergence.png",

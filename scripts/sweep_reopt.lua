@@ -123,11 +123,8 @@ for i, pt in ipairs(points) do
     num(pt.k.SOL and pt.k.SOL / 1000 or base.SOL.k_N_per_m / 1000), num(s.J), s.walked and 1 or 0, num(s.t_end),
     num(s.metabolic_w_per_kg), num(s.ankle_p_max_W), num(r.J), r.walked and 1 or 0, num(r.t_end),
     num(r.metabolic_w_per_kg), num(r.ankle_p_max_W), res.evals, res.generations }, ",")
-  local fg = {}
-  for k, v in pairs(full_gains(res.best_x)) do if type(v) == "number" then fg[k] = v end end
-  nms.write_file(("%s/points/%d/best_gains.lua"):format(dir, i),
-    ("-- Reflex gains re-optimised by scripts/sweep_reopt.lua\n-- %s x%.3f, J = %.6g\nreturn %s\n"):format(config,
-      pt.factor, res.best_cost, nms.serialize.encode(fg, { pretty = true, number = "%.17g" })))
+  W.write_gains(("%s/points/%d/best_gains.lua"):format(dir, i), full_gains(res.best_x),
+    ("Reflex gains re-optimised by scripts/sweep_reopt.lua\n%s x%.3f, J = %.6g"):format(config, pt.factor, res.best_cost))
 end
 nms.write_file(dir .. "/sweep_reopt.csv", table.concat(lines, "\n") .. "\n")
 nms.write_json(dir .. "/sweep_reopt.json", { config = config, springs = MUS, start = start_name, method = method,

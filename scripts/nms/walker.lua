@@ -219,4 +219,15 @@ function W.gain_problem(start_name)
   return params, start, full
 end
 
+-- Writes a gain-set file (what -D gains=<path> loads): the comment lines of
+-- `header`, then the number-valued entries of `gains` at full precision.
+function W.write_gains(path, gains, header)
+  local nums = {}
+  for k, v in pairs(gains) do if type(v) == "number" then nums[k] = v end end
+  local lines = {}
+  for line in (header .. "\n"):gmatch("(.-)\n") do lines[#lines + 1] = "-- " .. line end
+  nms.write_file(path, table.concat(lines, "\n") .. "\nreturn "
+    .. nms.serialize.encode(nums, { pretty = true, number = "%.17g" }) .. "\n")
+end
+
 return W
