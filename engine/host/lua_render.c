@@ -156,14 +156,21 @@ static int open_list(lua_State *L, int t, const char *key, int cap) {
   return n < cap ? n : cap;
 }
 
+/* pushes entry i (0-based) of the list at the top as a table and names it in
+ * w ("figure.<key>[i+1]"); returns its stack index */
+static int list_entry(lua_State *L, const char *key, int i, char *w, size_t wn) {
+  snprintf(w, wn, "figure.%s[%d]", key, i + 1);
+  if (lua_geti(L, -1, i + 1) != LUA_TTABLE) luaL_error(L, "%s: expected a table", w);
+  return lua_gettop(L);
+}
+
 static int kind_of(lua_State *L, int t, const char *where) {
   static const char *const names[] = {"muscle", "spring", "cable", NULL};
   int ty = lua_getfield(L, t, "kind"), k = NMV_MUSCLE;
   if (ty == LUA_TSTRING) {
     const char *s = lua_tostring(L, -1);
-    for (k = 0; names[k] && strcmp(names[k], s); k++) {
-    }
-    if (!names[k]) luaL_error(L, "%s.kind: '%s' is not muscle, spring or cable", where, s);
+    k = nms_field_name_index(names, s);
+    if (k < 0) luaL_error(L, "%s.kind: '%s' is not muscle, spring or cable", where, s);
   } else if (ty == LUA_TNUMBER) {
     k = (int)lua_tointeger(L, -1);
     if (k < 0 || k > 2) luaL_error(L, "%s.kind: %d outside 0..2", where, k);
@@ -185,9 +192,7 @@ int nmv_figure_from_lua(lua_State *L, int idx, nmv_figure *f) {
 
   int n = open_list(L, t, "segments", NMV_MAX_SEGMENTS); /* [segs] */
   for (int i = 0; i < n; i++) {
-    snprintf(w, sizeof w, "figure.segments[%d]", i + 1);
-    if (lua_geti(L, -1, i + 1) != LUA_TTABLE) luaL_error(L, "%s: expected a table", w);
-    int e = lua_gettop(L);
+    int e = list_entry(L, "segments", i, w, sizeof w);
     double a[2], b[2];
     field_point(L, e, "a", a, w);
     field_point(L, e, "b", b, w);
@@ -199,9 +204,7 @@ int nmv_figure_from_lua(lua_State *L, int idx, nmv_figure *f) {
 
   n = open_list(L, t, "joints", NMV_MAX_JOINTS);
   for (int i = 0; i < n; i++) {
-    snprintf(w, sizeof w, "figure.joints[%d]", i + 1);
-    if (lua_geti(L, -1, i + 1) != LUA_TTABLE) luaL_error(L, "%s: expected a table", w);
-    int e = lua_gettop(L);
+    int e = list_entry(L, "joints", i, w, sizeof w);
     double p[2];
     field_point(L, e, "p", p, w);
     nmv_figure_add_joint(f, p[0], p[1], opt_num(L, e, "r", 0.025, w),
@@ -212,9 +215,7 @@ int nmv_figure_from_lua(lua_State *L, int idx, nmv_figure *f) {
 
   n = open_list(L, t, "muscles", NMV_MAX_MUSCLES);
   for (int i = 0; i < n; i++) {
-    snprintf(w, sizeof w, "figure.muscles[%d]", i + 1);
-    if (lua_geti(L, -1, i + 1) != LUA_TTABLE) luaL_error(L, "%s: expected a table", w);
-    int e = lua_gettop(L);
+    int e = list_entry(L, "muscles", i, w, sizeof w);
     double pts[2 * NMV_MUSCLE_POINTS];
     if (lua_getfield(L, e, "points") != LUA_TTABLE) luaL_error(L, "%s.points: expected a list", w);
     int np = (int)luaL_len(L, -1);
@@ -233,9 +234,7 @@ int nmv_figure_from_lua(lua_State *L, int idx, nmv_figure *f) {
 
   n = open_list(L, t, "contacts", NMV_MAX_CONTACTS);
   for (int i = 0; i < n; i++) {
-    snprintf(w, sizeof w, "figure.contacts[%d]", i + 1);
-    if (lua_geti(L, -1, i + 1) != LUA_TTABLE) luaL_error(L, "%s: expected a table", w);
-    int e = lua_gettop(L);
+    int e = list_entry(L, "contacts", i, w, sizeof w);
     double p[2], fo[2];
     field_arrow(L, e, w, p, fo);
     nmv_figure_add_contact(f, p[0], p[1], fo[0], fo[1]);
@@ -245,9 +244,7 @@ int nmv_figure_from_lua(lua_State *L, int idx, nmv_figure *f) {
 
   n = open_list(L, t, "pushes", NMV_MAX_PUSHES);
   for (int i = 0; i < n; i++) {
-    snprintf(w, sizeof w, "figure.pushes[%d]", i + 1);
-    if (lua_geti(L, -1, i + 1) != LUA_TTABLE) luaL_error(L, "%s: expected a table", w);
-    int e = lua_gettop(L);
+    int e = list_entry(L, "pushes", i, w, sizeof w);
     double p[2], fo[2];
     field_arrow(L, e, w, p, fo);
     nmv_figure_add_push(f, p[0], p[1], fo[0], fo[1], opt_num(L, e, "torque", 0.0, w));

@@ -67,7 +67,8 @@ for _, f in ipairs(files) do
   if f:find("^muscles/") or f:find("^render/") then
     local fh = assert(io.open(home .. "/" .. f))
     for line in fh:lines() do
-      if line:match('^%s*#%s*include%s+<l[a-z]*%.h>') and line:match("<lua") or line:match("<lauxlib") or line:match("<lualib") then
+      local sys_h = line:match('^%s*#%s*include%s+<([%w_]+)%.h>')
+      if sys_h == "lua" or sys_h == "lauxlib" or sys_h == "lualib" then
         lua_in[#lua_in + 1] = f
         break
       end
