@@ -17,19 +17,20 @@ local duration = nms.param("duration", 3)
 
 local FNV_OFFSET, FNV_PRIME = 0xcbf29ce484222325, 0x100000001b3
 
+-- FNV-1a 64 of the bytes of str, continuing from h
+local function mix(h, str)
+  for i = 1, #str do h = (h ~ str:byte(i)) * FNV_PRIME end
+  return h
+end
+
 local function fingerprint(sim)
   local cols = sim:columns()
   local s = sim:series()
   local h = FNV_OFFSET
   local rows = #s[cols[1]]
-  for _, c in ipairs(cols) do
-    for i = 1, #c do h = ((h ~ c:byte(i)) * FNV_PRIME) end
-  end
+  for _, c in ipairs(cols) do h = mix(h, c) end
   for r = 1, rows do
-    for _, c in ipairs(cols) do
-      local bytes = string.pack("<d", s[c][r])
-      for i = 1, 8 do h = ((h ~ bytes:byte(i)) * FNV_PRIME) end
-    end
+    for _, c in ipairs(cols) do h = mix(h, string.pack("<d", s[c][r])) end
   end
   return ("%016x"):format(h), rows
 end
@@ -93,7 +94,7 @@ do
   if f then
     local text = f:read("a")
     f:close()
-    for i = 1, #text do h = ((h ~ text:byte(i)) * FNV_PRIME) end
+    h = mix(h, text)
     for _ in text:gmatch("\n") do rows = rows + 1 end
   end
   local ok, s = pcall(nms.read_json, out .. "/summary.json")

@@ -35,7 +35,7 @@ function E.merge(a, b)
   return out
 end
 
-local function now() return (nms.parallel and nms.parallel.now and nms.parallel.now()) or os.clock() end
+local function now() return nms.parallel.now() end -- the one monotonic clock (engine/sys/sys.c)
 E.now = now
 E.plain = ser.plain
 
