@@ -2,6 +2,7 @@
 -- seed's cost J, starting from Table I's gains.
 --   nms run scripts/optimize_ref.lua -D method=ga|cmaes -D generations=N
 --       -D workers=K -D seed=S [-D population=P] [-D resume=1] [-D duration=10]
+--       [-D stall=50] [-D stall_test=average|reset]
 -- Writes best_gains.lua (a gain-set file: nms_ref.lua -D gains=<path>),
 -- history.csv, convergence.png and summary.json (best_cost) to the output folder.
 local optimize = nms.optimize
@@ -32,6 +33,7 @@ local result = optimize({
   population = nms.params.population,
   generations = nms.param("generations", method == "ga" and 50 or 40),
   stall_generations = nms.param("stall", 50),
+  stall_test = nms.param("stall_test", "average"),   -- MATLAB's; "reset": nms's earlier rule
   workers = nms.param("workers", nms.parallel.cpu_count()),
   seed = nms.param("seed", 1),
   timeout_s = nms.param("timeout_s", 120),

@@ -11,8 +11,9 @@
 --     method = "ga" | "cmaes",          -- default "ga"
 --     population = N,                   -- ga: 200; cmaes: lambda = 4 + floor(3 ln n)
 --     generations = G,                  -- ga: 100 n (MATLAB); cmaes: 100 + 150 (n+3)^2 / sqrt(lambda)
---     stall_generations = 50,           -- stop after this many generations without
---     function_tolerance = 1e-6,        --   a relative improvement of the best > this
+--     stall_generations = 50,           -- W: stop when the best changed by at most
+--     function_tolerance = 1e-6,        --   W * this * max(1, |best|) over the last W generations
+--     stall_test = "average" | "reset", -- MATLAB's rule (default) or nms's earlier one (below)
 --     budget = max_evals,               -- never start a generation that would exceed it
 --     target = J_stop,                  -- stop once best <= target
 --     workers = K,                      -- default nms.parallel.cpu_count() (1 outside nms)
@@ -62,8 +63,8 @@
 -- mirrored back into [0, 1]. Why blend by default: scattered crossover only
 -- recombines gene values already present, so once the population has
 -- converged only mutation moves it; on the 5-d sphere (population 200, seed
--- 3) scattered stalled at max |x - x*| = 0.13 after 61 generations, blend
--- reached 7e-16 in 146 generations.
+-- 3, the "reset" stall test) scattered stalled at max |x - x*| = 0.13 after
+-- 61 generations, blend reached 7e-16 in 146 generations.
 --
 -- CMA-ES: Hansen's (mu/mu_w, lambda) with rank-one and rank-mu updates and
 -- cumulative step-size adaptation (Hansen 2016, "The CMA Evolution Strategy:
@@ -73,11 +74,20 @@
 -- update always describes points that were actually evaluated. The
 -- eigendecomposition of C is a cyclic Jacobi iteration, done each generation.
 --
--- Stall rule: a generation "improves" when the best cost drops by more than
--- function_tolerance relative to the best at the last improvement; after
--- stall_generations generations without improvement the run stops. (MATLAB
--- uses the average relative change over the stall window; this is the same
--- test on the window's end points, simpler to checkpoint.)
+-- Stall rule, stall_test = "average" (the default): MATLAB's ga since R2014a
+-- (its StallTest "averageChange", which the seed's R2020b used): after
+-- generation g > W (W = stall_generations) the run stops when the average
+-- relative change of the best over the last W generations,
+-- |best(g - W) - best(g)| / (W max(1, |best(g)|)), is <= function_tolerance
+-- (MathWorks' support answer 567891 gives the formula). Improvements that
+-- together stay under W * tol * |best| do not hold the run open, and one
+-- larger improvement ages out of the window after W generations. The stall
+-- count printed is the number of generations since the last one whose best
+-- lies above best(g) (1 + W tol): the rule fires when it reaches W. With
+-- stall_test = "reset" (nms's rule before, kept to re-run older results):
+-- a generation resets the count when the best drops by more than
+-- function_tolerance relative to the best at the last reset, a much stricter
+-- test (tol |best| per step instead of W tol |best| per window).
 local rng_mod = require("nms.rng")
 local ser = require("nms.serialize")
 
@@ -556,6 +566,26 @@ local function fingerprint(ctx)
   return ser.encode(f)
 end
 
+-- the generations the best has stalled for, by ctx.stall_test (see the top);
+-- the run stops when this reaches stall_generations
+local function stall_count(ctx, st)
+  if st.best_cost == math.huge then return 0 end
+  if ctx.stall_test == "reset" then
+    if st.stall_ref == math.huge or st.stall_ref - st.best_cost > ctx.ftol * math.abs(st.stall_ref) then
+      st.stall_ref = st.best_cost
+      return 0
+    end
+    return st.stall_count + 1
+  end
+  -- "average": the history's bests never rise; count back to the last one
+  -- above the threshold (generation 0, before any, counts as above it)
+  local W, h = ctx.stall_generations, st.history
+  local above = st.best_cost + W * ctx.ftol * math.max(1, math.abs(st.best_cost))
+  local j = #h
+  while j >= 1 and j > #h - W - 1 and h[j].best <= above do j = j - 1 end
+  return #h - j - 1
+end
+
 local function result_of(ctx, st)
   return {
     best_x = to_x(ctx.params, st.best_u),
@@ -584,11 +614,14 @@ function M.optimize(spec)
     fail_cost = spec.fail_cost or 1e12,
     stall_generations = spec.stall_generations or 50,
     ftol = spec.function_tolerance or 1e-6,
+    stall_test = spec.stall_test or "average",
     budget = spec.budget, target = spec.target,
     backend = spec.backend, map = spec.map,
   }
   -- under the mpi backend every rank runs this; rank 0 alone reads the
   -- checkpoint (and shares it), writes it and logs (scripts/nms/mpi_map.lua)
+  assert(ctx.stall_test == "average" or ctx.stall_test == "reset",
+    "optimize: field 'stall_test' must be \"average\" or \"reset\"")
   local worker = P and P.is_worker and P.is_worker()
   local alg
   if method == "ga" then
@@ -694,20 +727,14 @@ function M.optimize(spec)
         st.best_info = gen_infos[i]
       end
     end
-    if st.stall_ref == math.huge then
-      if st.best_cost < math.huge then st.stall_ref, st.stall_count = st.best_cost, 0 end
-    elseif st.stall_ref - st.best_cost > ctx.ftol * math.abs(st.stall_ref) then
-      st.stall_ref, st.stall_count = st.best_cost, 0
-    else
-      st.stall_count = st.stall_count + 1
-    end
 
-    -- history and progress
+    -- history, stall count and progress
     local t = now()
     local elapsed = elapsed0 + (t - t_session)
     local row = { gen = st.gen, evals = st.evals, best = st.best_cost, median = median(gen_costs),
       sigma = alg.spread(ctx, st), elapsed_s = elapsed, failed = #failed }
     st.history[#st.history + 1] = row
+    st.stall_count = stall_count(ctx, st)
     if log then
       local rate = evals_session / math.max(t - t_session, 1e-9)
       local per_gen = (t - t_session) / gens_session

@@ -231,6 +231,33 @@ res = optimize { cost = function() return 1.0 end, params = vec_params(2, 0, 1),
   stall_generations = 5, seed = 1, log = false, workers = 1 }
 check("stall: stops after stall_generations without improvement", res.stopped == "stall" and res.generations == 6,
   res.generations)
+-- MATLAB's stall test against the earlier one, on a best that falls by a set
+-- amount each generation (the cost is the generation's scripted value; the
+-- log hook counts generations; in-process so the counter is shared)
+local function scripted(drop_per_gen, test, gens)
+  local g = 0
+  local r = optimize { cost = function() return 100 - drop_per_gen * g end, params = vec_params(2, 0, 1),
+    method = "ga", population = 4, generations = gens, stall_generations = 5, function_tolerance = 1e-6,
+    stall_test = test, seed = 1, workers = 1, isolate = false,
+    log = function() g = g + 1 end }
+  return r
+end
+-- 5e-5 per generation: 2.5e-4 over the window of 5, under 5 x 1e-6 x 100 = 5e-4,
+-- so MATLAB's rule stops at generation W + 1 = 6; each step is 5e-7 relative,
+-- and the reset rule's count restarts when the drops add up past 1e-4 (every
+-- 3rd generation), so it runs to the cap
+res = scripted(5e-5, "average", 40)
+check("stall_test average: a best falling 2.5e-4 per window of 5 (< 5 tol |best|) stops at generation 6",
+  res.stopped == "stall" and res.generations == 6, ("%s %d"):format(res.stopped, res.generations))
+res = scripted(5e-5, "reset", 40)
+check("stall_test reset: the same run never stalls (the count restarts every 3rd generation)",
+  res.stopped == "generations" and res.generations == 40, ("%s %d"):format(res.stopped, res.generations))
+-- 2e-4 per generation: 1e-3 per window, over 5e-4: MATLAB's rule runs on too
+res = scripted(2e-4, "average", 20)
+check("stall_test average: a best falling 1e-3 per window (> 5 tol |best|) runs to the cap",
+  res.stopped == "generations" and res.generations == 20, ("%s %d"):format(res.stopped, res.generations))
+check("stall_test: another value is refused", not pcall(optimize, { cost = sphere, params = vec_params(2, 0, 1),
+  stall_test = "geometric", log = false }))
 res = optimize { cost = sphere, params = vec_params(5, -5, 5), method = "cmaes", budget = 100, seed = 1, log = false,
   isolate = false }
 check("budget: never exceeded", res.stopped == "budget" and res.evals <= 100 and res.evals > 100 - 8, res.evals)
