@@ -111,6 +111,12 @@ paper: deps
 # check, except the one the tests cause on purpose: test_optimize kills its own
 # worker with os.execute("kill -SEGV <pid>"), which ASan's SEGV handler reports
 # with the signal arriving inside system() (do_system in frames #0-#3).
+# intercept_tls_get_addr=0: LeakSanitizer's own walk of dynamic TLS can read a
+# stale DTV entry of the dlopen'ed Mesa driver (seen: "DTLS 10 at
+# 0xc05-0x1800001d07", then "Tracer caught signal 11" and a fatal LSan
+# error at exit, depending only on heap layout: test_perturb with one more -D
+# string); with it off LSan skips dynamic-TLS blocks as roots, which can only
+# add reports, never hide one.
 # (float-cast-overflow is not part of GCC's -fsanitize=undefined: it catches
 # NaN or out-of-range doubles converted to integers.) build/asan/.flags holds
 # the flags the objects were built with; a change rebuilds everything.
@@ -122,7 +128,7 @@ check-asan: deps
 	$(Q)$(MAKE) --no-print-directory BUILD=build/asan CFLAGS="$(ASAN_CFLAGS)" \
 	  LDFLAGS="$(ASAN_SAN)" all
 	$(Q)rm -rf out/asan && mkdir -p out/asan out/tests && touch out/asan/.start; \
-	ASAN_OPTIONS=detect_leaks=1:log_path=$(abspath out/asan)/asan \
+	ASAN_OPTIONS=detect_leaks=1:intercept_tls_get_addr=0:log_path=$(abspath out/asan)/asan \
 	  LSAN_OPTIONS=suppressions=$(abspath tests/lsan.supp) \
 	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 NMS_QUICK=1 NMS_TIMEOUT_SCALE=10 \
 	  sh -c 'sh tests/run.sh build/asan; echo $$? > out/asan/.rc' | tee out/asan/.run; \
