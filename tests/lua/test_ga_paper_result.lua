@@ -1,8 +1,10 @@
 -- The committed result of the paper's GA protocol (docs/runs/ga_paper_geyer)
--- is what it says: its gain-set file, walked through the optimiser's own
--- evaluation, gives the checkpoint's best J to the bit, the set is the
--- checkpoint's best individual, it beats the seed's gains, and the run ended
--- by the stall rule (50 generations without a relative gain of 1e-6).
+-- is what it says: its gain-set file (scenes/gains/ga_paper.lua, the run's
+-- best_gains.lua), walked through the optimiser's own evaluation, gives the
+-- checkpoint's best J to the bit, the set is the checkpoint's best
+-- individual over the seed's gains, it beats the seed's gains, and the run
+-- ended by the stall rule (MATLAB's: the best moved by at most 50 x 1e-6 |J|
+-- over the last 50 generations).
 local T = require("nms.test")
 local W = nms.walker
 local ser = require("nms.serialize")
@@ -10,21 +12,21 @@ local run = nms.home .. "/docs/runs/ga_paper_geyer"
 
 local cp = assert(ser.read_file(run .. "/checkpoint.lua"))
 local summary = nms.read_json(run .. "/summary.json")
-local gains = dofile(run .. "/best_gains.lua")
-local installed = dofile(nms.home .. "/scenes/gains/ga_paper.lua")
+local gains = dofile(nms.home .. "/scenes/gains/ga_paper.lua")
+local _, _, full_gains = W.gain_problem("seed_ref")
 
 T.check("summary.json and the checkpoint agree on the best J", summary.best_cost == cp.best_cost,
   ("%.17g vs %.17g"):format(summary.best_cost, cp.best_cost))
 T.check("the run stopped by the stall rule", summary.stopped == "stall" and cp.stall_count >= 50,
   ("stopped: %s, stall count %s"):format(tostring(summary.stopped), tostring(cp.stall_count)))
 for _, name in ipairs(W.OPT_GAINS) do
-  T.check("best_gains.lua holds the best individual's " .. name, gains[name] == summary.best_x[name],
+  T.check("ga_paper.lua holds the best individual's " .. name, gains[name] == summary.best_x[name],
     ("%s vs %s"):format(tostring(gains[name]), tostring(summary.best_x[name])))
 end
-local same = true
-for k, v in pairs(gains) do same = same and installed[k] == v end
-for k in pairs(installed) do same = same and gains[k] ~= nil end
-T.check("scenes/gains/ga_paper.lua is the run's best set", same)
+local best, same = full_gains(summary.best_x), true
+for k, v in pairs(best) do same = same and (type(v) ~= "number" or gains[k] == v) end
+for k in pairs(gains) do same = same and best[k] ~= nil end
+T.check("scenes/gains/ga_paper.lua is the run's best set over the seed's gains, entry for entry", same)
 
 local J = W.evaluate(gains, { duration = 10, terms = W.cost_terms("tuned") })
 T.check("the set walked again gives the committed best J bit for bit", J == summary.best_cost,
