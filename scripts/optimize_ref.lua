@@ -33,7 +33,7 @@ local result = optimize({
   population = nms.params.population,
   generations = nms.param("generations", method == "ga" and 50 or 40),
   stall_generations = nms.param("stall", 50),
-  stall_test = nms.param("stall_test", "average"),   -- MATLAB's; "reset": nms's earlier rule
+  stall_test = nms.params.stall_test,   -- nil: MATLAB's ("average"); "reset": nms's earlier rule
   workers = nms.param("workers", nms.parallel.cpu_count()),
   seed = nms.param("seed", 1),
   timeout_s = nms.param("timeout_s", 120),

@@ -567,7 +567,8 @@ local function fingerprint(ctx)
 end
 
 -- the generations the best has stalled for, by ctx.stall_test (see the top);
--- the run stops when this reaches stall_generations
+-- the run stops when this reaches stall_generations. "reset" also moves its
+-- reference, st.stall_ref; "average" reads only the history.
 local function stall_count(ctx, st)
   if st.best_cost == math.huge then return 0 end
   if ctx.stall_test == "reset" then
@@ -618,10 +619,10 @@ function M.optimize(spec)
     budget = spec.budget, target = spec.target,
     backend = spec.backend, map = spec.map,
   }
-  -- under the mpi backend every rank runs this; rank 0 alone reads the
-  -- checkpoint (and shares it), writes it and logs (scripts/nms/mpi_map.lua)
   assert(ctx.stall_test == "average" or ctx.stall_test == "reset",
     "optimize: field 'stall_test' must be \"average\" or \"reset\"")
+  -- under the mpi backend every rank runs this; rank 0 alone reads the
+  -- checkpoint (and shares it), writes it and logs (scripts/nms/mpi_map.lua)
   local worker = P and P.is_worker and P.is_worker()
   local alg
   if method == "ga" then

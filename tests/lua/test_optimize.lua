@@ -236,11 +236,10 @@ check("stall: stops after stall_generations without improvement", res.stopped ==
 -- log hook counts generations; in-process so the counter is shared)
 local function scripted(drop_per_gen, test, gens)
   local g = 0
-  local r = optimize { cost = function() return 100 - drop_per_gen * g end, params = vec_params(2, 0, 1),
+  return optimize { cost = function() return 100 - drop_per_gen * g end, params = vec_params(2, 0, 1),
     method = "ga", population = 4, generations = gens, stall_generations = 5, function_tolerance = 1e-6,
     stall_test = test, seed = 1, workers = 1, isolate = false,
     log = function() g = g + 1 end }
-  return r
 end
 -- 5e-5 per generation: 2.5e-4 over the window of 5, under 5 x 1e-6 x 100 = 5e-4,
 -- so MATLAB's rule stops at generation W + 1 = 6; each step is 5e-7 relative,
