@@ -13,11 +13,29 @@ W.DEFAULT_GAINS = (nms.muscles or require("nms.muscles")).DEFAULT_GAINS
 -- force load; docs/RESULTS.md "Model variants"), else "human".
 function W.scene() return nms.params.model or "human" end
 
+-- The ground law's integration every walker run builds unless its scene
+-- overrides say otherwise: -D integration=implicit|explicit, else the
+-- scene's ("implicit"). The explicit one converges at a 3.9 us step, where
+-- the two agree (docs/NUMERICS.md "Step size").
+function W.integration()
+  local v = nms.params.integration
+  if v ~= nil and v ~= "implicit" and v ~= "explicit" then
+    error(("-D integration=%s: must be implicit or explicit"):format(tostring(v)), 0)
+  end
+  return v
+end
+
 -- W.build{gains =, muscles =, dt =, scene_overrides =} -> sim
 function W.build(opts)
   opts = opts or {}
   local over = opts.scene_overrides or {}
   if opts.dt then over.dt = opts.dt end
+  local integ = W.integration()
+  if integ and not (over.ground and over.ground.integration) then
+    over = nms.merge({}, over)
+    over.ground = nms.merge({}, over.ground or {})
+    over.ground.integration = integ
+  end
   local sim = nms.load(opts.scene or W.scene(), over)
   nms.muscles.attach(sim, { gains = opts.gains or W.DEFAULT_GAINS, muscles = opts.muscles })
   return sim
@@ -58,6 +76,67 @@ function W.measure_steady(sim, opts)
   if n == 0 then return nil, 0 end
   for key, v in pairs(mean) do mean[key] = v / n end
   return mean, n
+end
+
+-- The steady gait as a cycle: the metrics of every step from `from` on
+-- (both legs, `steps` of them), the smallest period in steps (1 .. max_period)
+-- with which each of `keys` repeats within `tol` (default 2 %: peak powers
+-- read from 1 ms samples jitter by 1-2 % from step to step) of its mean,
+-- the mean over whole periods, each leg's mean and the legs' asymmetry (l - r) / |mean|.
+-- A walker can settle into a cycle with unlike legs (period 2) or a longer
+-- one; a mean of one leg's strides then says nothing of the other.
+-- -> {period_steps = p or nil (none within tol), n = steps measured,
+--     mean =, legs = {l =, r =}, asymmetry = {key = rel}, steps = {metrics...}}
+W.CYCLE_KEYS = { "v_hat_mps", "stride_time_s", "duty_factor", "ankle_e_pos_J", "ankle_e_neg_J",
+  "ankle_p_max_W", "ankle_p_min_W" }
+function W.steady_cycle(sim, opts)
+  opts = opts or {}
+  local from, nsteps = opts.from or 14, opts.steps or 24
+  local keys, tol, maxp = opts.keys or W.CYCLE_KEYS, opts.tol or 0.02, opts.max_period or 8
+  local per, side = {}, {}
+  for k = from, from + nsteps - 1 do
+    local m, stride = W.measure(sim, { step = k })
+    if not m then break end
+    per[#per + 1], side[#side + 1] = m, stride.side
+  end
+  local n = #per
+  local function mean_of(idx)
+    local out, c = {}, 0
+    for _, i in ipairs(idx) do
+      c = c + 1
+      for key, v in pairs(per[i]) do if type(v) == "number" then out[key] = (out[key] or 0) + v end end
+    end
+    if c == 0 then return nil end
+    for key, v in pairs(out) do out[key] = v / c end
+    return out
+  end
+  local all = {}
+  for i = 1, n do all[i] = i end
+  local overall = mean_of(all)
+  local period
+  for p = 1, math.min(maxp, n // 2) do
+    local ok = true
+    for i = 1, n - p do
+      for _, key in ipairs(keys) do
+        local a, b, ref = per[i][key], per[i + p][key], overall[key]
+        if a and b and math.abs(b - a) > tol * math.abs(ref) then ok = false end
+      end
+    end
+    if ok then period = p; break end
+  end
+  local whole = {}
+  for i = 1, period and (n // period) * period or n do whole[i] = i end
+  local legs, idx = {}, { l = {}, r = {} }
+  for i = 1, #whole do table.insert(idx[side[i]], i) end
+  legs.l, legs.r = mean_of(idx.l), mean_of(idx.r)
+  local mean = mean_of(whole)
+  local asym = {}
+  if legs.l and legs.r then
+    for _, key in ipairs(keys) do
+      if mean and mean[key] and mean[key] ~= 0 then asym[key] = (legs.l[key] - legs.r[key]) / math.abs(mean[key]) end
+    end
+  end
+  return { period_steps = period, n = n, mean = mean, legs = legs, asymmetry = asym, steps = per, sides = side }
 end
 
 -- W.run{name =, gains =, muscles =, duration = 10, dt =, frames = bool,
