@@ -64,7 +64,9 @@ local way_line = way.best and ("Ankle columns: mean |rel. err.| of dE+, dE-, Pma
   " (its caption: \"ankle power analysis for stance phase\").\n"):format(100 * way.stride, 100 * way.stance, way.n, way.best)
   or "Ankle columns: no configuration has both readings.\n"
 local ncell, allcell = E.cells(results, 0.10)
-local cell_line = ("Table cells within 10 %% of the paper: %d of %d (v, t_s, DF, E_metab and the stance ankle columns of the four configurations).\n"):format(ncell, allcell)
+local nsteady = E.cells(results, 0.10, "steady")
+local cell_line = ("Table cells within 10 %% of the paper: %d of %d (v, t_s, DF, E_metab and the stance ankle columns of the four configurations); in the steady gait (both legs from step %d): %d of %d.\n"):format(
+  ncell, allcell, o.steady_step, nsteady, allcell)
 md = md .. "\n" .. way_line .. cell_line
 E.write_text(root .. "/table.md", "# Global gait measures and ankle power analysis\n\n" .. header .. "\n\n" .. md)
 E.write_text(root .. "/table.csv", E.table_csv(results))
@@ -73,7 +75,7 @@ E.write_text(root .. "/table.csv", E.table_csv(results))
 local F = E.findings(results)
 E.write_text(root .. "/findings.md", E.findings_markdown(F, header))
 nms.write_json(root .. "/findings.json", { header = header, findings = F, tolerances = E.FINDING_TOL,
-  cells_within_10pct = ncell, cells = allcell })
+  cells_within_10pct = ncell, cells_within_10pct_steady = nsteady, cells = allcell })
 
 -- figures
 local figs, skipped = {}, {}

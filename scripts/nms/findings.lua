@@ -221,16 +221,19 @@ E.CELL_KEYS = {
   { "ankle_ppa_stance", "ankle_ppa" },
 }
 
--- E.cells(results, rel) -> n within rel (default 0.10) of the paper, the
--- total (36), and a list of {config, key, ours, paper, err} of every cell
-function E.cells(results, rel)
+-- E.cells(results, rel, which) -> n within rel (default 0.10) of the paper,
+-- the total (36), and a list of {config, key, ours, paper, err} of every
+-- cell; which = "metrics" (the analysed stride, default) or "steady" (the
+-- steady gait's mean over both legs)
+function E.cells(results, rel, which)
   rel = rel or 0.10
+  which = which or "metrics"
   local n, all, list = 0, 0, {}
   for _, c in ipairs(P.CONFIGS) do
     local r = results[c.key]
     for _, kk in ipairs(E.CELL_KEYS) do
       all = all + 1
-      local ours = r and r.walked and r.metrics and r.metrics[kk[1]]
+      local ours = r and r.walked and r[which] and r[which][kk[1]]
       local paper = P.TABLE[c.name] and P.TABLE[c.name][kk[2] or kk[1]]
       local err = (type(ours) == "number" and type(paper) == "number" and paper ~= 0)
         and (ours - paper) / math.abs(paper) or nil

@@ -238,12 +238,17 @@ function E.run(key, opts)
   end
   add_basal(r.metrics)
   r.basal_w_per_kg = opts.basal or 0
-  -- the steady gait: the mean of E.STEADY_STRIDES strides of one leg from
-  -- the steady step on (nil when the run is too short or fell before)
+  -- the steady gait: the mean over the steps of E.STEADY_STRIDES strides of
+  -- both legs from the steady step on, whole periods of its cycle (the law's
+  -- gait can settle with unlike legs: W.steady_cycle), with the period and
+  -- the legs' asymmetry (nil when the run is too short or fell before)
   if r.walked and wsim then
-    local oks, mean, n = pcall(W.measure_steady, wsim, { from = opts.steady_step or SF.STEADY_STEP,
-      average = E.STEADY_STRIDES })
-    if oks and mean and n == E.STEADY_STRIDES then r.steady, r.steady_strides = mean, n end
+    local nsteps = 2 * E.STEADY_STRIDES
+    local oks, c = pcall(W.steady_cycle, wsim, { from = opts.steady_step or SF.STEADY_STEP, steps = nsteps })
+    if oks and c and c.n == nsteps then
+      r.steady, r.steady_strides = c.mean, E.STEADY_STRIDES
+      r.steady_period_steps, r.steady_asymmetry = c.period_steps, c.asymmetry
+    end
     add_basal(r.steady)
   end
   if r.has_metrics and stride then pcall(E.write_force_length, dir .. "/force_length.csv", series, stride) end

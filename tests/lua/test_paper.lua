@@ -175,4 +175,10 @@ T.check("the paper's own numbers: 36 of 36 cells within 10 %", n == 36 and all =
 res = paper_set()
 res.ref.metrics.v_hat_mps = 1.3 * 1.11
 T.check("an 11 % error takes a cell out", (E.cells(res, 0.10)) == 35)
+T.check("the steady gait's cells are counted from its own values", (E.cells(res, 0.10, "steady")) == 36)
+res.nms2.steady.ankle_p_max_stance_W = 288.8 * 0.85
+res.nms2.steady.duty_factor = 0.6 * 1.2
+T.check("two steady cells off: 34 of 36", (E.cells(res, 0.10, "steady")) == 34)
+res.nms3.steady = nil
+T.check("no steady gait measured: its 9 cells count as off", (E.cells(res, 0.10, "steady")) == 25)
 T.finish()
