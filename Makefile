@@ -102,7 +102,7 @@ bench: deps
 
 paper: deps
 	$(Q)$(SUBMAKE)
-	$(Q)$(BUILD)/nms run scripts/paper.lua -D frames=1 -D report=1
+	$(Q)$(BUILD)/nms run scripts/paper.lua -D integration=explicit -D dt=0.0000078125 -D frames=1 -D report=1
 	$(Q)$(BUILD)/nms run scripts/robot.lua -D report=1
 
 # robustness: the four configurations x the committed gain sets,

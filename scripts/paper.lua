@@ -12,7 +12,10 @@
 --   fig4_ankle_power.png     ankle power (W/kg), human band
 --   paper.json               every result and the springs used
 --   index.html, <config>/report.html  with -D report=1: pages to look at (nms.report)
+-- make paper runs it at the converged step (-D integration=explicit
+-- -D dt=0.0000078125: docs/NUMERICS.md "Step size"); plain, at the scene's.
 --   build/nms run scripts/paper.lua [-D gains=NAME] [-D springs=paper|fit]
+--       [-D integration=implicit|explicit] [-D dt=S]
 --       [-D duration=20|60] [-D filmstrip=0|1] [-D frames=0|1] [-D report=0|1] [-D workers=N]
 --       [-D k_GAS= -D l0_GAS= -D k_SOL= -D l0_SOL=]
 -- A configuration that falls is reported (walked = false, fall time and
@@ -53,7 +56,8 @@ local t_runs = E.now() - t0
 -- the Table
 local header = ("Gains %s, springs %s (GAS %.0f N/mm / %.4f m, SOL %.0f N/mm / %.4f m), %g s runs, analysed stride: step %d."):format(
   o.gains, springs.source, springs.GAS.k_N_per_m / 1000, springs.GAS.l0_m, springs.SOL.k_N_per_m / 1000,
-  springs.SOL.l0_m, o.duration, o.step)
+  springs.SOL.l0_m, o.duration, o.step) .. (" Ground law integration %s, step %s."):format(
+  nms.walker.integration() or "implicit (the scene's)", o.dt and ("%g us"):format(o.dt * 1e6) or "the scene's (125 us)")
 local md = E.table_markdown(results)
 -- which reading of the ankle columns is the paper's: stride or stance
 local by = {}
@@ -73,8 +77,19 @@ E.write_text(root .. "/table.csv", E.table_csv(results))
 
 -- the findings
 local F = E.findings(results)
-E.write_text(root .. "/findings.md", E.findings_markdown(F, header))
-nms.write_json(root .. "/findings.json", { header = header, findings = F, tolerances = E.FINDING_TOL,
+-- the same findings read on the steady gait (its both-leg mean in place of
+-- the sixth step; a double hump counts where every steady step has one)
+local steady_results = {}
+for _, c in ipairs(E.CONFIGS) do
+  local r, copy = results[c.key], {}
+  for k, v in pairs(r) do copy[k] = v end
+  copy.metrics = r.steady or {}
+  steady_results[c.key] = copy
+end
+local F_steady = E.findings(steady_results)
+E.write_text(root .. "/findings.md", E.findings_markdown(F, header) .. "\n" ..
+  E.findings_markdown(F_steady, header .. " Read on the steady gait, both legs from step " .. o.steady_step))
+nms.write_json(root .. "/findings.json", { header = header, findings = F, findings_steady = F_steady, tolerances = E.FINDING_TOL,
   cells_within_10pct = ncell, cells_within_10pct_steady = nsteady, cells = allcell })
 
 -- figures
@@ -171,6 +186,8 @@ print(header)
 print(md)
 print("The paper's findings:")
 print(E.findings_text(F))
+print(("The paper's findings read on the steady gait (both legs from step %d):"):format(o.steady_step))
+print(E.findings_text(F_steady))
 print()
 print("figures: " .. table.concat(figs, ", "))
 for _, s in ipairs(skipped) do print("skipped " .. s) end
