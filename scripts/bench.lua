@@ -1,6 +1,6 @@
 -- make bench: speed and memory figures as "name: value" lines. CPU time of
 -- this process (one core), so other load on the machine matters less.
--- -D what=passive|nms_ref|cost|pair|nms_ref_coarse|conv|rss|lua_pd|render
+-- -D what=passive|nms_ref|cost|pair|nms_ref_coarse|conv|converged|rss|lua_pd|render
 -- (one figure per process, for a clean RSS)
 local what = nms.param("what", "passive")
 local core = nms.core
@@ -207,6 +207,19 @@ elseif what == "lua_pd" then
   print(("lua_pd_us_per_step: %.2f"):format(fast_us))
   print(("lua_pd_tables_us_per_step: %.2f"):format(1e6 * (best.tables2 - best.tables1) / steps))
   print(("stand_physics_us_per_step: %.2f"):format(1e6 * best.fast1 / steps - fast_us))
+elseif what == "converged" then
+  -- NMS-ref at the converged step (make paper's: the explicit integration
+  -- of the ground law at 7.8 us, docs/NUMERICS.md "Step size"), 2 s, best of
+  -- 3: what a run whose numbers are the law's costs
+  local W = nms.walker
+  local best, steps = math.huge, 0
+  for _ = 1, 3 do
+    local sim = W.build({ dt = 0.0000078125, scene_overrides = { ground = { integration = "explicit" } } })
+    local _, c = rtf(sim, 2)
+    if c < best then best, steps = c, sim:steps() end
+  end
+  print(("converged_rtf: %.2f     # NMS-ref at make paper's step (explicit, 7.8 us)"):format(2 / best))
+  print(("converged_us_per_step: %.2f"):format(1e6 * best / steps))
 elseif what == "render" then
   if nms.render and nms.render.bench_fps then
     print(("render_fps: %.1f"):format(nms.render.bench_fps(640, 480, 300)))
