@@ -107,8 +107,8 @@ elseif what == "cost" or what == "pair" then
 elseif what == "conv" then
   -- the largest relative error over the metrics of the sixth step and the
   -- steady gait (mean of 10 strides from step 14) of a 40 s NMS-ref walk at
-  -- the scene's step, against the same engine at 15.6 us (scripts/nms/conv.lua)
-  local C = require("nms.conv")
+  -- the scene's step, against the same engine at 15.6 us (scripts/nms/run/convergence.lua)
+  local C = require("nms.run.convergence")
   local ref = C.run({ dt = C.REF_DT })
   local r = C.run({ dt = nms.params.dt })
   local e = C.compare(ref, r, "NMS-ref")

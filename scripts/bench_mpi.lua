@@ -18,7 +18,7 @@
 -- handing out items: what grows with the evaluations) and polling (the
 -- probe-and-sleep waits: what grows with the wall time).
 local P = nms.parallel
-local rng = require("nms.rng")
+local rng = require("nms.optimisation.rng")
 local W = nms.walker
 local which = nms.param("eval", "walk")
 local K = nms.param("evals", which == "walk" and 24 or 2000)

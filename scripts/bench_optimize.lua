@@ -12,7 +12,7 @@
 -- {cost = function(x) -> J, params = {{name, lo, hi, x0}, ...}}; that is
 -- where the walking evaluation plugs in. Each evaluation gets a different
 -- point (seeded), the same points for both worker counts.
-local rng = require("nms.rng")
+local rng = require("nms.optimisation.rng")
 local P = assert(nms.parallel, "bench_optimize: needs nms.parallel")
 local prm = nms.params or {}
 local which = prm.eval or "sphere"

@@ -11,7 +11,9 @@
 -- Cases: the four paper configurations, the appendix model, the robot, the
 -- Lua PD stand, and a walker that a script pushes, stimulates, torques and
 -- restores.
-local E = require("nms.experiments")
+local P = require("nms.paper.data")
+local SF = require("nms.paper.springs")
+local R = require("nms.paper.run_config")
 local W = nms.walker
 local duration = nms.param("duration", 3)
 
@@ -43,24 +45,24 @@ end
 local dir = nms.out_dir
 nms.mkdir(dir)
 
-local springs = E.springs({ springs = "paper" })
+local springs = SF.springs({ springs = "paper" })
 for _, key in ipairs({ "ref", "nms1", "nms2", "nms3" }) do
-  local cfg = E.config(key)
-  local _, sim = W.run({ gains = E.DEFAULT_GAINS, muscles = E.muscles(cfg, springs, {}),
+  local cfg = P.config(key)
+  local _, sim = W.run({ gains = R.DEFAULT_GAINS, muscles = SF.muscles(cfg, springs, {}),
     duration = duration, out = dir .. "/" .. key, report = false })
   line(key, sim)
 end
 
 do
-  local _, sim = W.run({ scene = "human_appendix", gains = E.DEFAULT_GAINS,
-    muscles = E.muscles(E.config("ref"), springs, {}), duration = duration, out = dir .. "/appendix",
+  local _, sim = W.run({ scene = "human_appendix", gains = R.DEFAULT_GAINS,
+    muscles = SF.muscles(P.config("ref"), springs, {}), duration = duration, out = dir .. "/appendix",
     report = false })
   line("appendix", sim)
 end
 
 -- a script's actions during a run, and a save/restore in the middle
 do
-  local sim = W.build({ gains = E.DEFAULT_GAINS, muscles = E.muscles(E.config("ref"), springs, {}) })
+  local sim = W.build({ gains = R.DEFAULT_GAINS, muscles = SF.muscles(P.config("ref"), springs, {}) })
   W.record(sim)
   sim:run(0.5)
   sim:set_stim("SOL", "l", 0.3)

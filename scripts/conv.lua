@@ -1,12 +1,12 @@
 -- Error against the fine reference (15.6 us) of one numerical variant at a
 -- list of steps: the largest relative error over the metrics of the sixth
--- step and of the steady gait (scripts/nms/conv.lua), the CPU time per step
+-- step and of the steady gait (scripts/nms/run/convergence.lua), the CPU time per step
 -- of the walk (recording on), the share of refined steps and the muscle law
 -- evaluations per muscle and step.
 --   nms run scripts/conv.lua [-D dts=0.001,0.0005,0.00025] [-D config=NMS-ref]
 --     [-D over='{numerics={muscle_lead=1}}'] [-D ref=out/conv/ref.json] [-D duration=40]
 --     [-D halving=1 (also each dt against dt/2)]
-local C = require("nms.conv")
+local C = require("nms.run.convergence")
 local config = nms.param("config", "NMS-ref")
 local duration = nms.param("duration", C.DURATION)
 local dts = {}

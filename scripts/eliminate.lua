@@ -7,12 +7,12 @@
 --     fourth step on)
 --   build/nms run scripts/eliminate.lua [-D gains=NAME] [-D duration=10] [-D workers=N]
 -- writes out/eliminate/eliminate.csv, eliminate.json and a folder per scenario
-local E = require("nms.experiments")
+local R = require("nms.paper.run_config")
 local gait = nms.gait
-local o = E.options()
+local o = R.options()
 local root = nms.out_dir
 nms.mkdir(root)
-local t0 = E.now()
+local t0 = R.now()
 local off = function() return { mode = "spring", k = 0, l0 = 1, engage = "always", after_steps = o.after_steps } end
 local removed = function() return { mode = "removed" } end
 local SC = {
@@ -25,7 +25,7 @@ local SC = {
   { id = "both_off3", text = "GAS and SOL off after step " .. o.after_steps, extra = { GAS = off(), SOL = off() } },
 }
 local list, errs = nms.parallel.map(function(sc)
-  return E.run("ref", E.merge(o, { extra = sc.extra, out = root .. "/" .. sc.id, springs = "paper", filmstrip = false }))
+  return R.run("ref", R.merge(o, { extra = sc.extra, out = root .. "/" .. sc.id, springs = "paper", filmstrip = false }))
 end, SC, { workers = o.workers, timeout_s = 60 + 20 * o.duration, progress = "eliminate" })
 local KEEP = { "v_hat_mps", "stride_time_s", "duty_factor", "metabolic_w_per_kg", "ankle_e_pos_J", "ankle_e_neg_J",
   "ankle_e_tot_J", "ankle_p_max_W", "ankle_p_min_W", "ankle_ppa", "apo_onset_pct", "toe_off_pct", "ankle_double_hump" }
@@ -44,13 +44,13 @@ for i, sc in ipairs(SC) do
   local l = { sc.id, r.walked and "1" or "0", num(r.fall_time_s), num(r.n_steps) }
   for _, k in ipairs(KEEP) do l[#l + 1] = num(m[k]) end
   lines[#lines + 1] = table.concat(l, ",")
-  print(("%-14s %-41s %6s %6s %6s %6s %6s %6s %5s"):format(sc.id, E.status(r), E.fmt(m.metabolic_w_per_kg),
-    E.fmt(m.ankle_p_max_W, 0), E.fmt(m.ankle_p_min_W, 0), E.fmt(m.ankle_e_pos_J, 1), E.fmt(m.ankle_e_neg_J, 1),
-    E.fmt(m.v_hat_mps), E.fmt(m.stride_time_s)))
+  print(("%-14s %-41s %6s %6s %6s %6s %6s %6s %5s"):format(sc.id, R.status(r), R.fmt(m.metabolic_w_per_kg),
+    R.fmt(m.ankle_p_max_W, 0), R.fmt(m.ankle_p_min_W, 0), R.fmt(m.ankle_e_pos_J, 1), R.fmt(m.ankle_e_neg_J, 1),
+    R.fmt(m.v_hat_mps), R.fmt(m.stride_time_s)))
 end
-E.write_text(root .. "/eliminate.csv", table.concat(lines, "\n") .. "\n")
+R.write_text(root .. "/eliminate.csv", table.concat(lines, "\n") .. "\n")
 nms.write_json(root .. "/eliminate.json", { gains = o.gains, duration_s = o.duration, scenarios = out })
-print(("outputs in %s/ (%.1f s wall)"):format(root, E.now() - t0))
+print(("outputs in %s/ (%.1f s wall)"):format(root, R.now() - t0))
 -- a scenario that could not be run is not a result: exit 1 naming it
 local names, perr = {}, {}
 for i, sc in ipairs(SC) do

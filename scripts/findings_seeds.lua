@@ -1,9 +1,9 @@
 -- How robust are the paper's conclusions? The paper rests on ONE optimised
 -- gain set. This optimises the ten reflex gains from -D seeds=10 different
 -- optimiser seeds (same cost, start and budget; all runs in lockstep through
--- nms.optimize_many, so the work is parallel over seeds and population),
+-- nms.optimisation.optimize_many, so the work is parallel over seeds and population),
 -- then runs NMS-ref/1/2/3 with each gain set as paper.lua does and re-checks
--- the paper's findings (nms.experiments.findings) for each: a table of how
+-- the paper's findings (nms.paper.findings.findings) for each: a table of how
 -- often each finding holds and the spread (mean, SD, min, max over the gain
 -- sets whose configuration walked) of each metric.
 --
@@ -17,8 +17,11 @@
 -- check_duration: the walks of the four configurations afterwards.
 -- Writes findings_seeds.md (the two tables), findings_seeds.json, and per
 -- seed seed<k>/best_gains.lua, seed<k>/checkpoint.lua, seed<k>/<config>/summary.json.
-local many = require("nms.optimize_many")
-local E = require("nms.experiments")
+local many = require("nms.optimisation.optimize_many")
+local paper = require("nms.paper.data")
+local SF = require("nms.paper.springs")
+local R = require("nms.paper.run_config")
+local findings = require("nms.paper.findings")
 local W = nms.walker
 local P = nms.parallel
 
@@ -62,15 +65,15 @@ for s = 1, nseeds do
 end
 
 -- 2. NMS-ref/1/2/3 with every gain set, in one map
-local o = E.options({ duration = check_duration })
+local o = R.options({ duration = check_duration })
 o.duration = check_duration
-local springs = E.springs(o)
+local springs = SF.springs(o)
 local runs = {}
 for s = 1, nseeds do
-  for _, c in ipairs(E.CONFIGS) do runs[#runs + 1] = { s = s, key = c.key } end
+  for _, c in ipairs(paper.CONFIGS) do runs[#runs + 1] = { s = s, key = c.key } end
 end
 local rres, rerr = P.map(function(it)
-  local r = E.run(it.key, E.merge(o, { gains = full_gains(results[it.s].best_x), springs_table = springs,
+  local r = R.run(it.key, R.merge(o, { gains = full_gains(results[it.s].best_x), springs_table = springs,
     out = ("%s/seed%d/%s"):format(dir, it.s, it.key), keep_timeseries = false, filmstrip = false, frames = false }))
   return { walked = r.walked, metrics = r.metrics, fall_time_s = r.fall_time_s, fall_reason = r.fall_reason,
     sim_time_s = r.sim_time_s, duration_s = r.duration_s,
@@ -85,7 +88,7 @@ end
 
 -- 3. the tables
 local F = {}
-for s = 1, nseeds do F[s] = E.findings(per_seed[s]) end
+for s = 1, nseeds do F[s] = findings.findings(per_seed[s]) end
 local md = { ("# The paper's findings over %d gain sets"):format(nseeds), "",
   ("Each gain set: %s from `%s`, optimiser seed k = 1..%d, %s, %d evaluations each (%s walks of %g s%s); "
     .. "then NMS-ref/1/2/3 walked %g s with the paper's springs (%s). Optimisation %.0f s wall, %d rounds."):format(
@@ -111,7 +114,7 @@ md[#md + 1] = "|---|---|---:|---:|---:|---:|---:|"
 local METRICS = { "v_hat_mps", "stride_time_s", "duty_factor", "metabolic_w_per_kg", "ankle_e_pos_J", "ankle_e_neg_J",
   "ankle_p_max_W", "ankle_p_min_W", "ankle_ppa", "apo_onset_pct" }
 local spread = {}
-for _, c in ipairs(E.CONFIGS) do
+for _, c in ipairs(paper.CONFIGS) do
   spread[c.key] = {}
   for _, key in ipairs(METRICS) do
     local v = {}

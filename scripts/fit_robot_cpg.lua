@@ -18,7 +18,7 @@
 -- the coefficients are the human's, in degrees of Geyer angles; the scene's
 -- cpg.outputs[i].amp scales the harmonic part, offset_deg is set there.
 package.path = nms.home .. "/scripts/?.lua;" .. package.path
-local R = require("nms.robot")
+local R = require("nms.model.biped_robot")
 
 local rec = nms.scene("robot").robot.cpg_fit
 local source = nms.param("source", rec.source)

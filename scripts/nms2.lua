@@ -6,5 +6,5 @@
 --       [-D gains=NAME] [-D filmstrip=0|1] [-D after_steps=3] [-D step=6] [-D dt=0.000125]
 --       [-D k_GAS=N/mm -D l0_GAS=m -D k_SOL=N/mm -D l0_SOL=m (override one spring)]
 -- A fall is a result: walked = false with the fall time and reason.
-local E = require("nms.experiments")
-E.main_config("nms2")
+local R = require("nms.paper.run_config")
+R.main_config("nms2")

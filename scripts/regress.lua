@@ -1,7 +1,7 @@
 -- nms regress [--update] [-j N] [--junit FILE] [-o DIR] [PATH ...]  (any order)
 -- Runs regression scenes and says what moved by how much. PATH is a scene
 -- file, or a folder whose *.lua files are scenes; no PATH: the shipped
--- scenes/regress/. The scene format is in scripts/nms/regress.lua (its
+-- scenes/regress/. The scene format is in scripts/nms/run/regression.lua (its
 -- header) and docs/REGRESSION.md; a scene of runner = "script" runs its
 -- script as a child nms (fork + exec, an argument vector: no shell) and
 -- compares the metrics of the summary.json it writes.
@@ -16,8 +16,8 @@
 -- outside its bands (and no error), 2 an error (a bad argument, a scene that
 -- does not load or has a malformed expected block, a script that failed, a
 -- scene that pins nothing or has nothing to pin).
-local E = require("nms.experiments")
-local G = require("nms.regress") -- the regression harness
+local R = require("nms.paper.run_config")
+local G = require("nms.run.regression") -- the regression harness
 
 local USAGE = [[
 usage: nms regress [--update] [-j N] [--junit FILE] [-o DIR] [PATH ...]   (any order)
@@ -96,7 +96,7 @@ end
 local limit = G.TIMEOUT_S
 for _, sc in ipairs(scenes) do limit = math.max(limit, tonumber(sc.timeout_s) or 0) end
 nms.mkdir(nms.out_dir)
-local t0 = E.now()
+local t0 = R.now()
 local res, errs = nms.parallel.map(function(sc)
   return G.run(sc, sc.out)
 end, scenes, { workers = workers, timeout_s = limit + 60, progress = "regress" })
@@ -137,10 +137,10 @@ for i, sc in ipairs(scenes) do
       local keep = {}
       for k, v in pairs(sc) do keep[k] = v end
       keep.expected = ex
-      E.write_text(sc.path, G.scene_text(keep))
+      R.write_text(sc.path, G.scene_text(keep))
       local n = #nms.sorted_keys(ex.metrics)
       local word = not sc.expected and "PINNED " or ((#moved + #added + #gone > 0) and "UPDATED" or "same   ")
-      print(("%s %s: %d metrics pinned, %s, hash %s%s"):format(word, sc.label, n, E.status(r),
+      print(("%s %s: %d metrics pinned, %s, hash %s%s"):format(word, sc.label, n, R.status(r),
         tostring(r.state_hash), #moved > 0 and (", " .. #moved .. " values moved") or ""))
       for _, l in ipairs(moved) do print("  " .. l) end
       for _, l in ipairs(added) do print(l) end
@@ -158,7 +158,7 @@ for i, sc in ipairs(scenes) do
     end
     if #moved == 0 then
       n_pass = n_pass + 1
-      print(("ok    %s: %s, %d metrics in their bands, hash %s (%.1f s)"):format(sc.label, E.status(r),
+      print(("ok    %s: %s, %d metrics in their bands, hash %s (%.1f s)"):format(sc.label, R.status(r),
         #nms.sorted_keys(sc.expected.metrics), tostring(r.state_hash), r.wall_s or 0))
     else
       n_moved = n_moved + 1
@@ -167,11 +167,11 @@ for i, sc in ipairs(scenes) do
     end
   end
 end
-local wall = E.now() - t0
+local wall = R.now() - t0
 print(("regress: %d passed, %d moved, %d errors (%d scenes, %.1f s)%s"):format(n_pass, n_moved, n_error, #scenes,
   wall, n_error > 0 and " -> exit 2" or n_moved > 0 and " -> exit 1" or ""))
 if junit then
-  local ok, why = pcall(E.write_text, junit, G.junit(rows, wall))
+  local ok, why = pcall(R.write_text, junit, G.junit(rows, wall))
   if not ok then io.stderr:write("nms regress: --junit ", junit, ": ", tostring(why), "\n"); n_error = n_error + 1 end
 end
 io.stdout:flush()

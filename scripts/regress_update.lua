@@ -8,8 +8,8 @@
 -- Missing scenes of the four configurations (nms_ref, nms1, nms2, nms3) are
 -- created. Scenes of other runners (e.g. robot.lua, runner = "script") are
 -- re-measured the same way.
-local E = require("nms.experiments")
-local G = require("nms.regress") -- the regression harness
+local R = require("nms.paper.run_config")
+local G = require("nms.run.regression") -- the regression harness
 local only, dry = nms.params.only, nms.param("dry", false)
 local gains = nms.params.gains
 local dir = nms.home .. "/" .. G.DIR
@@ -34,7 +34,7 @@ for _, sc in ipairs(scenes) do
     todo[#todo + 1] = sc
   end
 end
-local t0 = E.now()
+local t0 = R.now()
 local res, errs = nms.parallel.map(function(sc)
   return G.run(sc, nms.out_dir .. "/" .. G.folder_name(sc.name))
 end, todo, { workers = nms.params.workers, timeout_s = 600 })
@@ -52,9 +52,9 @@ for i, sc in ipairs(todo) do
     if not ex then
       print(("%s: %s; file left as it is"):format(sc.name, why))
     elseif not sc.expected then
-      print(("%s: new scene, %s, hash %s"):format(sc.name, E.status(r), tostring(r.state_hash)))
+      print(("%s: new scene, %s, hash %s"):format(sc.name, R.status(r), tostring(r.state_hash)))
     elseif #moved == 0 then
-      print(("%s: unchanged (%s, hash %s)"):format(sc.name, E.status(r), tostring(r.state_hash)))
+      print(("%s: unchanged (%s, hash %s)"):format(sc.name, R.status(r), tostring(r.state_hash)))
     else
       print(("%s: %d changes:"):format(sc.name, #moved))
       for _, l in ipairs(moved) do print(l) end
@@ -73,9 +73,9 @@ for i, sc in ipairs(todo) do
     if ex and not dry then
       local path = sc.path
       sc.path, sc.new = nil, nil
-      E.write_text(path, G.scene_text(sc))
+      R.write_text(path, G.scene_text(sc))
     end
   end
 end
 print(("%s %d of %d scenes in %s (%.1f s)"):format(dry and "would rewrite" or "rewrote", dry and changed or #todo,
-  #todo, G.DIR, E.now() - t0))
+  #todo, G.DIR, R.now() - t0))

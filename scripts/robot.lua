@@ -1,6 +1,6 @@
 -- The bipedal robot on the treadmill: scenes/robot.lua, CPG-driven
 -- hip and knee servos, passive SOL/GAS cable ankles, belt 0.55 m/s, the
--- boom's pitch constraint and the speed-matching rule of scripts/nms/robot.lua.
+-- boom's pitch constraint and the speed-matching rule of scripts/nms/model/biped_robot.lua.
 --   nms run scripts/robot.lua [-D duration=60] [-D frames=0|1] [-D speed_match=1]
 --                             [-D tilt_deg=0] [-D settle=5] [-D plots=1] [-D scene=robot|PATH]
 --                             [-D compare=1]
@@ -13,7 +13,7 @@
 -- NMS-3 and summary.nms3): the robot's metrics are the same, for sweeps
 -- (scripts/robot_sweep.lua).
 package.path = nms.home .. "/scripts/?.lua;" .. package.path
-local R = require("nms.robot")
+local R = require("nms.model.biped_robot")
 
 local duration = nms.param("duration", 60)
 local frames = nms.param("frames", false)
@@ -204,7 +204,7 @@ end
 local made = {}
 if plots and cycle_path and nms.plot then
   local P = nms.plot
-  local E = require("nms.experiments")
+  local E = require("nms.paper.figures")
   local c = E.read_cycle(dir)
   local robot_run = { key = "robot", label = "robot (mean stride)", side = "l", toe_off_pct = metrics.toe_off_pct,
     cycle = { gait_cycle_pct = c.gait_cycle_pct, hip_angle_l_deg = c.hip_angle_l_deg, knee_angle_l_deg = c.knee_angle_l_deg,

@@ -1,9 +1,9 @@
 -- What do the springs cost in robustness? (issue 27) One command, a map:
--- for NMS-ref, NMS-1, NMS-2, NMS-3 (nms.paper) and each gain set, the
+-- for NMS-ref, NMS-1, NMS-2, NMS-3 (nms.paper.data) and each gain set, the
 -- largest survivable forward and backward trunk push at every phase of
 -- several steady strides, the largest step up and down, the steepest slope
 -- up and down, and the largest sudden belt-speed change either way, each by
--- bisection from one shared warm-up per configuration (nms.robustness says
+-- bisection from one shared warm-up per configuration (nms.analysis.robustness_trials says
 -- exactly what is measured and how).
 --   build/nms run scripts/robustness.lua [-D configs=ref,nms1,nms2,nms3]
 --       [-D gains=seed_ref,ga_paper] [-D seeds_dir=out/findings_seeds]
@@ -19,7 +19,7 @@
 -- sentence per configuration, the pushes by phase), robustness.json and one
 -- polar plot per run (push_<gains>_<config>.svg) into out/robustness/ (or -o).
 -- -D docs=1 also rewrites the measured section of docs/ROBUSTNESS.md.
-local RB = require("nms.robustness")
+local RB = require("nms.analysis.robustness_trials")
 local res
 if nms.params.from then
   -- -D from=PATH: re-write the outputs (and with -D docs=1 the docs) from a

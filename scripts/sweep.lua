@@ -8,16 +8,18 @@
 --       [-D only=nms1|nms2] [-D workers=N]
 -- writes out/sweep/sweep.csv, sweep.json, sweep_nms1.png, sweep_nms2.png
 -- (metabolic cost and Pmax against k, falls marked), sweep_grid.png
-local E = require("nms.experiments")
-local o = E.options()
+local P = require("nms.paper.data")
+local SF = require("nms.paper.springs")
+local R = require("nms.paper.run_config")
+local o = R.options()
 local root = nms.out_dir
 nms.mkdir(root)
 local npts = nms.param("points", 9)
 local lo, hi = nms.param("lo", 0.25), nms.param("hi", 4)
 local grid = nms.param("grid", false)
 local only = nms.params.only
-local base = E.springs(o)
-local t0 = E.now()
+local base = SF.springs(o)
+local t0 = R.now()
 
 local factors = {}
 for i = 1, npts do
@@ -25,7 +27,7 @@ for i = 1, npts do
 end
 local items = {}
 local function add(config, fg, fs)
-  local sp = { source = base.source, GAS = E.merge(base.GAS, {}), SOL = E.merge(base.SOL, {}) }
+  local sp = { source = base.source, GAS = R.merge(base.GAS, {}), SOL = R.merge(base.SOL, {}) }
   sp.GAS.k_N_per_m = base.GAS.k_N_per_m * fg
   sp.SOL.k_N_per_m = base.SOL.k_N_per_m * fs
   items[#items + 1] = { config = config, f_GAS = fg, f_SOL = fs, springs = sp,
@@ -42,7 +44,7 @@ print(("sweep: %d runs (%d factors %.2f..%.2f x base k%s), gains %s, springs %s 
 local KEEP = { "v_hat_mps", "stride_time_s", "duty_factor", "metabolic_w_per_kg", "ankle_e_pos_J", "ankle_e_neg_J",
   "ankle_e_tot_J", "ankle_p_max_W", "ankle_p_min_W", "ankle_ppa", "apo_onset_pct", "toe_off_pct", "ankle_double_hump" }
 local function one(it)
-  local r = E.run(it.config, E.merge(o, { springs_table = it.springs, out = root .. "/runs/" .. it.id,
+  local r = R.run(it.config, R.merge(o, { springs_table = it.springs, out = root .. "/runs/" .. it.id,
     keep_timeseries = false, filmstrip = false, frames = false }))
   local m = {}
   for _, k in ipairs(KEEP) do m[k] = r.metrics and r.metrics[k] end
@@ -63,7 +65,7 @@ for b = 1, #items, batch do
     done = done + 1
     if not r.walked then fell = fell + 1 end
   end
-  local el = E.now() - t0
+  local el = R.now() - t0
   print(("sweep: %d/%d done, %d fell, %.1f s elapsed, ETA %.0f s"):format(done, #items, fell, el,
     el / done * (#items - done)))
 end
@@ -86,7 +88,7 @@ for i, it in ipairs(items) do
   for _, k in ipairs(KEEP) do l[#l + 1] = num(r.metrics and r.metrics[k]) end
   lines[#lines + 1] = table.concat(l, ",")
 end
-E.write_text(root .. "/sweep.csv", table.concat(lines, "\n") .. "\n")
+R.write_text(root .. "/sweep.csv", table.concat(lines, "\n") .. "\n")
 nms.write_json(root .. "/sweep.json", { gains = o.gains, springs = base, duration_s = o.duration, factors = factors, runs = rows })
 
 -- the table printed
@@ -94,9 +96,9 @@ print("config  k_GAS  k_SOL  outcome              E_metab  Pmax    Pmin    dE+  
 for _, row in ipairs(rows) do
   local m = row.metrics or {}
   print(("%-6s %6.0f %6.0f  %-20s %6s  %6s  %6s  %5s  %6s  %5s  %s"):format(row.config, row.k_GAS_Nmm, row.k_SOL_Nmm,
-    row.walked and "walked" or ("fell %.2f s"):format(row.fall_time_s or -1), E.fmt(m.metabolic_w_per_kg),
-    E.fmt(m.ankle_p_max_W, 0), E.fmt(m.ankle_p_min_W, 0), E.fmt(m.ankle_e_pos_J, 1), E.fmt(m.ankle_e_neg_J, 1),
-    E.fmt(m.v_hat_mps), m.ankle_double_hump and tostring(m.ankle_double_hump) or "-"))
+    row.walked and "walked" or ("fell %.2f s"):format(row.fall_time_s or -1), R.fmt(m.metabolic_w_per_kg),
+    R.fmt(m.ankle_p_max_W, 0), R.fmt(m.ankle_p_min_W, 0), R.fmt(m.ankle_e_pos_J, 1), R.fmt(m.ankle_e_neg_J, 1),
+    R.fmt(m.v_hat_mps), m.ankle_double_hump and tostring(m.ankle_double_hump) or "-"))
 end
 
 -- plots: metabolic cost and Pmax against k, walked filled, fell crosses
@@ -126,7 +128,7 @@ for _, sc in ipairs({ { "nms1", "GAS", "k_GAS_Nmm" }, { "nms2", "SOL", "k_SOL_Nm
     local script = table.concat({
       plot.terminal(900, 800),
       ("set multiplot layout 3,1 title %s"):format(gq(("%s: %s spring stiffness sweep (gains %s, base k %.0f N/mm, %g s runs; x: fell)"):format(
-        E.config(key).name, mus, o.gains, kb, o.duration))),
+        P.config(key).name, mus, o.gains, kb, o.duration))),
       "set grid; set logscale x; set key top right",
       ("set arrow 1 from %g, graph 0 to %g, graph 1 nohead dt 2 lc rgb '#888888'"):format(kb, kb),
       "set ylabel 'metabolic (W/kg)'; set xlabel ''",
@@ -168,7 +170,7 @@ if grid then
   if ok then figs[#figs + 1] = out else print("grid plot skipped: " .. tostring(err)) end
 end
 print("figures: " .. table.concat(figs, ", "))
-print(("outputs in %s/ (%d runs, %.1f s wall)"):format(root, #items, E.now() - t0))
+print(("outputs in %s/ (%d runs, %.1f s wall)"):format(root, #items, R.now() - t0))
 -- a run that could not be made (an error, a crash, a timeout) is not a
 -- result: exit 1 naming it, after the outputs are written
 local perr = {}

@@ -1,6 +1,6 @@
 -- The seed's "further research": a spring-stiffness sweep that RE-OPTIMISES
 -- the ten reflex gains at every stiffness (sweep.lua keeps the gains fixed).
--- All optimisations run in lockstep (nms.optimize_many), so one
+-- All optimisations run in lockstep (nms.optimisation.optimize_many), so one
 -- nms.parallel.map per generation carries every point's candidates: the
 -- work is parallel over the stiffnesses and the population at once, with the
 -- fork backend or, under mpirun, -D backend=mpi.
@@ -22,7 +22,7 @@
 -- and Pmax of both), sweep_reopt.json, sweep_reopt.png (J against k, fixed
 -- vs re-optimised gains), points/<i>/checkpoint.lua and
 -- best_gains.lua per point.
-local many = require("nms.optimize_many")
+local many = require("nms.optimisation.optimize_many")
 local W = nms.walker
 local gait = nms.gait
 local P = nms.parallel

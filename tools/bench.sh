@@ -28,5 +28,5 @@ fi
 "$B/nms" run scripts/bench.lua -D what=rss -o out/bench
 "$B/nms" run scripts/bench.lua -D what=lua_pd -o out/bench
 "$B/nms" run scripts/bench.lua -D what=render -o out/bench
-"$B/nms" run scripts/bench_optimize.lua -D eval=nms.eval_walker -D evals=12 -o out/bench
+"$B/nms" run scripts/bench_optimize.lua -D eval=nms.optimisation.eval_walker -D evals=12 -o out/bench
 exit 0

@@ -8,9 +8,9 @@
 --                     each row's analysed stride, one key (render.filmstrip_rows)
 --   nms run scripts/examples/paper_figures.lua [-D duration=8] [-D frames=8]
 --   (-D docs=1 copies the three PNGs to docs/img/)
-local E = require("nms.paper_run")
-local P = require("nms.paper")
-local SF = require("nms.spring_fit")
+local E = require("nms.paper.run_config")
+local P = require("nms.paper.data")
+local SF = require("nms.paper.springs")
 local duration, count = nms.param("duration", 8), nms.param("frames", 8)
 local springs = SF.springs({})
 local runs, rows = {}, {}
@@ -21,7 +21,7 @@ for _, key in ipairs({ "ref", "nms3" }) do
   assert(r.walked and r.analysed_stride, cfg.name .. ": " .. E.status(r))
   local st = r.analysed_stride
   runs[#runs + 1] = { csv = dir .. "/cycle.csv", side = st.side, label = cfg.name .. " (" .. E.status(r) .. ")",
-    colour = require("nms.paper_plots").COLOURS[key], toe_off_pct = r.metrics.toe_off_pct }
+    colour = require("nms.paper.figures").COLOURS[key], toe_off_pct = r.metrics.toe_off_pct }
   -- the stride's figures: count evenly spaced from its heel strike to the next
   local sim = nms.walker.build({ muscles = SF.muscles(cfg, springs, {}) })
   local figs = {}

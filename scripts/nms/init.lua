@@ -353,7 +353,7 @@ end
 
 -- Writes timeseries.csv (if recorded; timeseries.npy when the recording streams
 -- there) and summary.json into the output folder,
--- and report.html beside them with -D report=1 (scripts/nms/report.lua) unless
+-- and report.html beside them with -D report=1 (scripts/nms/output/report.lua) unless
 -- opts.report == false (a caller that writes the report itself, later).
 -- A metric that is NaN or Inf is not a result: it is written as null, listed
 -- in nonfinite_metrics, the status becomes "diverged", and after the files
@@ -381,7 +381,7 @@ function nms.write_outputs(sim, extra, dir, opts)
   if not sim:timeseries_file() then unregister(sim) end
   nms._mem_recs[sim] = nil
   if not (opts and opts.report == false) and nms.param("report", false) then
-    require("nms.report").write_sim(dir, sim, s)
+    require("nms.output.report").write_sim(dir, sim, s)
   end
   if #bad > 0 then
     error(("%s/summary.json: metrics %s are not finite (NaN or Inf): the run is not a result"):format(dir,
@@ -521,12 +521,42 @@ end
 -- nms.write_json into it works from the first line)
 if nms.script then core.mkdir(nms.out_dir) end
 
--- The Lua modules, one name each: nms.gait, nms.walker, ... (nms.render is
--- the C module with the Lua functions of scripts/nms/render.lua added).
-for _, name in ipairs({ "render", "plot", "gait", "optimize", "muscles", "walker",
-  "cost", "rng", "serialize", "perturb", "export", "progress" }) do
-  nms[name] = require("nms." .. name)
+-- The Lua modules that are fields of nms, one name each: nms.gait is
+-- require("nms.analysis.gait"), ... (nms.render is the C module with the Lua
+-- functions of scripts/nms/output/render.lua added). The folders of
+-- scripts/nms/ group the modules by concept: docs/CONVENTIONS.md.
+for _, m in ipairs({ { "render", "output.render" }, { "plot", "output.plot" }, { "gait", "analysis.gait" },
+  { "optimize", "optimisation.optimize" }, { "muscles", "model.muscles" }, { "walker", "model.walker" },
+  { "cost", "optimisation.cost" }, { "rng", "optimisation.rng" }, { "serialize", "output.serialize" },
+  { "perturb", "run.perturb" }, { "export", "output.export" }, { "progress", "run.progress" } }) do
+  nms[m[1]] = require("nms." .. m[2])
 end
+
+-- The modules' names before they were grouped into folders: require of one
+-- is an error that names the module it is now (no second name for a module).
+nms.MOVED_MODULES = {
+  muscles = "model.muscles", walker = "model.walker", robot = "model.biped_robot",
+  perturb = "run.perturb", progress = "run.progress", mpi_map = "run.mpi_map",
+  conv = "run.convergence", regress = "run.regression",
+  gait = "analysis.gait", robustness = "analysis.robustness_trials",
+  cost = "optimisation.cost", optimize = "optimisation.optimize", rng = "optimisation.rng",
+  optimize_many = "optimisation.optimize_many", eval_walker = "optimisation.eval_walker",
+  export = "output.export", plot = "output.plot", render = "output.render",
+  report = "output.report", serialize = "output.serialize",
+  paper = "paper.data", paper_run = "paper.run_config", paper_plots = "paper.figures",
+  findings = "paper.findings", spring_fit = "paper.springs",
+  experiments = "paper.run_config, paper.findings, paper.springs, paper.figures, paper.data or run.regression",
+}
+-- (a searcher before the file searchers: the error is raised at the line of
+-- the require, not buried in the list of files tried)
+table.insert(package.searchers, 2, function(name)
+  local old = name:match("^nms%.([%w_]+)$")
+  local now = old and nms.MOVED_MODULES[old]
+  if now then
+    error(("module '%s' is now %s (docs/CONVENTIONS.md, \"The Lua library\")"):format(name,
+      "nms." .. now:gsub(", ", ", nms."):gsub(" or ", " or nms.")), 3)
+  end
+end)
 
 -- A name with a _lua suffix (nms.muscles_lua, ...) is an error that names
 -- the module to use.
@@ -538,7 +568,7 @@ setmetatable(nms, { __index = function(_, k)
 end })
 
 -- the backend of nms.parallel.map: -D backend=fork (default) | mpi
-require("nms.mpi_map").install(nms.parallel, nms.params.backend)
+require("nms.run.mpi_map").install(nms.parallel, nms.params.backend)
 -- help() and help(fn) from docs/API.md (the prompt's help; also in scripts)
 do
   local ok, H = pcall(require, "nms.help")

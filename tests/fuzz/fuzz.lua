@@ -21,8 +21,8 @@
 -- [-D replay=DIR]: run the inputs saved in DIR (the regression corpus);
 -- -D profile=1: CPU seconds per kind of input, and how the loaded sims ended;
 -- -D crash_at=I: die by SIGSEGV at input I (a test of tools/fuzz.sh).
-local rng_mod = require("nms.rng")
-local ser = require("nms.serialize")
+local rng_mod = require("nms.optimisation.rng")
+local ser = require("nms.output.serialize")
 
 local seed = math.tointeger(nms.params.seed or 1) or 1
 local start = math.tointeger(nms.params.start or 1) or 1

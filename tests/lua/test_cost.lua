@@ -1,7 +1,7 @@
--- Tests of scripts/nms/cost.lua (the seed's cost J) on small synthetic
+-- Tests of scripts/nms/optimisation/cost.lua (the seed's cost J) on small synthetic
 -- recordings, against hand computation.
 package.path = "scripts/?.lua;" .. package.path
-local cost = require("nms.cost")
+local cost = require("nms.optimisation.cost")
 
 local T = require("nms.test")
 local check = T.check

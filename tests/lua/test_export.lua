@@ -1,4 +1,4 @@
--- OpenSim export (scripts/nms/export.lua) for gait10dof18musc. The files are
+-- OpenSim export (scripts/nms/output/export.lua) for gait10dof18musc. The files are
 -- read by a reader written here from OpenSim's documentation of its formats,
 -- not by nms.export.read: a Storage file (.sto/.mot) is a header of lines
 -- ending with the line "endheader" (the first line may be the file's name;

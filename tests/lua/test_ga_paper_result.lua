@@ -11,7 +11,7 @@
 -- of 6.2 %.
 local T = require("nms.test")
 local W = nms.walker
-local ser = require("nms.serialize")
+local ser = require("nms.output.serialize")
 local run = nms.home .. "/docs/runs/ga_paper_geyer"
 
 local cp = assert(ser.read_file(run .. "/checkpoint.lua"))

@@ -1,8 +1,8 @@
--- Tests of scripts/nms/gait.lua (events, analysed stride, the seed's gait and
+-- Tests of scripts/nms/analysis/gait.lua (events, analysed stride, the seed's gait and
 -- ankle power measures, cycle resampling, spring fit, double hump, paper
 -- table) on synthetic series whose answers are known by hand.
 local T = require("nms.test")
-local gait = require("nms.gait")
+local gait = require("nms.analysis.gait")
 local pi = math.pi
 
 -- 5 s at 1 kHz. Left touch-downs at samples 100 + 1200 k (t = 0.1 + 1.2 k),

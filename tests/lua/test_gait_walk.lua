@@ -5,7 +5,7 @@
 local T = require("nms.test")
 local gait = nms.gait
 T.check("nms.gait is loaded by the library", type(gait) == "table" and gait.metrics ~= nil)
-gait = gait or require("nms.gait")
+gait = gait or require("nms.analysis.gait")
 
 local sim = nms.load("human")
 nms.muscles.attach(sim, { gains = nms.walker.DEFAULT_GAINS })

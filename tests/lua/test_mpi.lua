@@ -1,4 +1,4 @@
--- The mpi backend (scripts/nms/mpi_map.lua, engine/host/lua_mpi.c) under
+-- The mpi backend (scripts/nms/run/mpi_map.lua, engine/host/lua_mpi.c) under
 -- `mpirun -n 3 --oversubscribe`: nms.parallel.map gives the fork backend's
 -- values and error words; optimize_ref.lua finds the fork backend's best cost
 -- and gains; killing a rank mid-run (SIGKILL) changes neither; a rank whose
@@ -7,7 +7,7 @@
 -- missing. The same file is the child: -D mode=map|diverge.
 -- slow: check-asan (NMS_QUICK) skips it: under LeakSanitizer OpenMPI's own
 -- allocations at exit would read as leaks.
-local ser = require("nms.serialize")
+local ser = require("nms.output.serialize")
 local P = nms.parallel
 local prm = nms.params
 
@@ -50,7 +50,7 @@ elseif prm.mode == "eval" then
   print(("EVAL %s|%s|%.2f|%s|%s|%s|%s"):format(tostring(ok1), why1, dt, tostring(ok2), v2, tostring(ok3), why3))
   return
 elseif prm.mode == "diverge" then
-  local rank = require("nms.mpi_map").rank()
+  local rank = require("nms.run.mpi_map").rank()
   P.map(function(i) return i end, { rank == 2 and 5 or 1, 2 })
   return
 end
@@ -71,7 +71,7 @@ check("-D backend=foo is refused, naming the choices", rc ~= 0 and txt:find("bac
 do
   local real = nms.mpi
   nms.mpi = { available = false }
-  local ok, err = pcall(require("nms.mpi_map").start)
+  local ok, err = pcall(require("nms.run.mpi_map").start)
   nms.mpi = real
   check("without MPI, backend=mpi says how to get it", not ok and tostring(err):find("built without MPI", 1, true)
     and tostring(err):find("libopenmpi-dev", 1, true), err)

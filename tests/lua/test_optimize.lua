@@ -3,9 +3,9 @@
 -- evaluations that time out or crash without stopping the run.
 -- (Kill-and-resume is in test_optimize_resume.lua.)
 package.path = "scripts/?.lua;" .. package.path
-local optimize = require("nms.optimize")
-local rng = require("nms.rng")
-local ser = require("nms.serialize")
+local optimize = require("nms.optimisation.optimize")
+local rng = require("nms.optimisation.rng")
+local ser = require("nms.output.serialize")
 local P = nms.parallel
 
 local T = require("nms.test")

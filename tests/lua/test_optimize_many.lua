@@ -1,10 +1,10 @@
--- nms.optimize_many: two optimisations run in lockstep through one map per
+-- nms.optimisation.optimize_many: two optimisations run in lockstep through one map per
 -- round give bit-identical results to each run alone (same best, history,
 -- evaluations), and a run that stops early drops out of later rounds.
 package.path = "scripts/?.lua;" .. package.path
-local optimize = require("nms.optimize")
-local many = require("nms.optimize_many")
-local ser = require("nms.serialize")
+local optimize = require("nms.optimisation.optimize")
+local many = require("nms.optimisation.optimize_many")
+local ser = require("nms.output.serialize")
 local T = require("nms.test")
 
 local function params(n)

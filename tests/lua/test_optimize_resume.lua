@@ -3,8 +3,8 @@
 -- end bit-identical (best_x, best_cost, history) to an uninterrupted run.
 -- The same file is the child: `-D mode=child -D method=.. -D ckpt=..`.
 package.path = "scripts/?.lua;" .. package.path
-local optimize = require("nms.optimize")
-local ser = require("nms.serialize")
+local optimize = require("nms.optimisation.optimize")
+local ser = require("nms.output.serialize")
 local P = nms.parallel
 local params = nms.params or {}
 

@@ -1,28 +1,29 @@
 -- The paper's configurations, springs, Table and tolerances have one source,
--- nms.paper (scripts/nms/paper.lua): every module that names them shows the
+-- nms.paper.data (scripts/nms/paper/data.lua): every module that names them shows the
 -- same tables or reads them when called, and no other Lua file of the
 -- library writes the numbers again.
 local T = require("nms.test")
-local P = require("nms.paper")
-local E = require("nms.experiments")
-local G = require("nms.regress")
-local SF = require("nms.spring_fit")
-local F = require("nms.findings")
+local P = require("nms.paper.data")
+local G = require("nms.run.regression")
+local SF = require("nms.paper.springs")
+local F = require("nms.paper.findings")
 local W = nms.walker
 local gait = nms.gait
 
 -- 1. the same tables (identity)
-T.check("E.PAPER_SPRINGS is nms.paper.SPRINGS", E.PAPER_SPRINGS == P.SPRINGS)
-T.check("gait.paper_springs is nms.paper.SPRINGS", gait.paper_springs == P.SPRINGS)
-T.check("E.CONFIGS is nms.paper.CONFIGS", E.CONFIGS == P.CONFIGS)
-T.check("gait.paper is nms.paper.TABLE", gait.paper == P.TABLE)
-T.check("gait.ROWS is nms.paper.ROWS", gait.ROWS == P.ROWS)
-T.check("gait.CONFIGS is nms.paper.NAMES", gait.CONFIGS == P.NAMES)
-T.check("E.config is nms.paper.config", E.config == P.config and E.config("NMS-2") == P.CONFIGS[3])
-T.check("the findings' tolerances are nms.paper.FINDING_TOL", F.FINDING_TOL == P.FINDING_TOL
-  and E.FINDING_TOL == P.FINDING_TOL)
-T.check("the regression tolerances are nms.paper.REGRESS_TOL", G.TOL == P.REGRESS_TOL and E.REGRESS_TOL == P.REGRESS_TOL)
-T.check("E.AFTER_STEPS is nms.paper.AFTER_STEPS", E.AFTER_STEPS == P.AFTER_STEPS and P.AFTER_STEPS == 3)
+T.check("the report page's stance rows are nms.paper.data.STANCE_ROWS",
+  require("nms.output.report").STANCE_ROWS == P.STANCE_ROWS)
+T.check("gait.paper_springs is nms.paper.data.SPRINGS", gait.paper_springs == P.SPRINGS)
+local okm, em = pcall(require, "nms.experiments")
+T.check("the old facade nms.experiments is gone; its require names the modules", not okm
+  and tostring(em):find("nms.paper.run_config", 1, true) ~= nil and tostring(em):find("nms.paper.data", 1, true) ~= nil, tostring(em))
+T.check("gait.paper is nms.paper.data.TABLE", gait.paper == P.TABLE)
+T.check("gait.ROWS is nms.paper.data.ROWS", gait.ROWS == P.ROWS)
+T.check("gait.CONFIGS is nms.paper.data.NAMES", gait.CONFIGS == P.NAMES)
+T.check("nms.paper.data.config finds a configuration by key or name", P.config("nms2") == P.CONFIGS[3] and P.config("NMS-2") == P.CONFIGS[3])
+T.check("the findings' tolerances are nms.paper.data.FINDING_TOL", F.FINDING_TOL == P.FINDING_TOL)
+T.check("the regression tolerances are nms.paper.data.REGRESS_TOL", G.TOL == P.REGRESS_TOL)
+T.check("nms.paper.data.AFTER_STEPS is 3", P.AFTER_STEPS == 3)
 T.check("the paper's springs: 60 N/mm 0.440 m, 200 N/mm 0.290 m", P.SPRINGS.GAS.k_N_per_m == 60e3
   and P.SPRINGS.GAS.l0_m == 0.440 and P.SPRINGS.SOL.k_N_per_m == 200e3 and P.SPRINGS.SOL.l0_m == 0.290)
 
@@ -36,16 +37,16 @@ local function springs_equal(a)
   return true
 end
 local function check_all(tag)
-  local sp = E.springs({ springs = "paper" })
-  T.check(tag .. "E.springs('paper') has nms.paper.SPRINGS' values", springs_equal(sp))
-  T.check(tag .. "nms.spring_fit.springs is E.springs", SF.springs == E.springs)
+  local sp = SF.springs({ springs = "paper" })
+  T.check(tag .. "nms.paper.springs.springs('paper') has nms.paper.data.SPRINGS' values", springs_equal(sp))
+  T.check(tag .. "nms.paper.springs.springs() (the default source) has them too", springs_equal(SF.springs({})))
   for _, mus in ipairs({ "GAS", "SOL" }) do
     local m = nms.muscles.spring(mus)
-    T.check(tag .. "nms.muscles.spring('" .. mus .. "') defaults to nms.paper.SPRINGS",
+    T.check(tag .. "nms.muscles.spring('" .. mus .. "') defaults to nms.paper.data.SPRINGS",
       m.k == P.SPRINGS[mus].k_N_per_m and m.l0 == P.SPRINGS[mus].l0_m and m.after_steps == P.AFTER_STEPS,
       ("k %s l0 %s after %s"):format(tostring(m.k), tostring(m.l0), tostring(m.after_steps)))
   end
-  -- the walker's configurations: nms.paper.CONFIGS in order, a spring for each replaced MTU
+  -- the walker's configurations: nms.paper.data.CONFIGS in order, a spring for each replaced MTU
   local wc = W.configs()
   local ok = #wc == #P.CONFIGS
   for i, c in ipairs(P.CONFIGS) do
@@ -58,10 +59,10 @@ local function check_all(tag)
     end
     ok = ok and n == #c.springs
   end
-  T.check(tag .. "nms.walker.configs() is nms.paper.CONFIGS with the paper's springs", ok)
+  T.check(tag .. "nms.walker.configs() is nms.paper.data.CONFIGS with the paper's springs", ok)
   -- an experiment's muscles
-  local m3 = E.muscles(P.config("nms3"), sp)
-  T.check(tag .. "E.muscles(NMS-3) uses the springs it is given", m3.GAS.k == P.SPRINGS.GAS.k_N_per_m
+  local m3 = SF.muscles(P.config("nms3"), sp)
+  T.check(tag .. "SF.muscles(NMS-3) uses the springs it is given", m3.GAS.k == P.SPRINGS.GAS.k_N_per_m
     and m3.SOL.l0 == P.SPRINGS.SOL.l0_m and m3.SOL.after_steps == P.AFTER_STEPS)
 end
 check_all("")
@@ -74,7 +75,7 @@ for i, c in ipairs(P.CONFIGS) do
   local sc = G.default(d)
   okd = okd and sc.config == c.key and sc.description:find(c.name, 1, true) == 1 and sc.run.springs == "paper"
 end
-T.check("the regression defaults are nms.paper.CONFIGS", okd and E.REGRESS_DEFAULTS == G.DEFAULTS)
+T.check("the regression defaults are nms.paper.data.CONFIGS", okd)
 for _, d in ipairs(G.DEFAULTS) do
   local f = io.open(nms.home .. "/scenes/regress/" .. d.name .. ".lua")
   T.check("scenes/regress/" .. d.name .. ".lua exists and runs configuration " .. d.config,
@@ -82,7 +83,7 @@ for _, d in ipairs(G.DEFAULTS) do
   if f then f:close() end
 end
 
--- 3. a change in nms.paper reaches every user (they read it, not a copy)
+-- 3. a change in nms.paper.data reaches every user (they read it, not a copy)
 do
   local k0, l0 = P.SPRINGS.GAS.k_N_per_m, P.SPRINGS.SOL.l0_m
   P.SPRINGS.GAS.k_N_per_m, P.SPRINGS.SOL.l0_m = 61e3, 0.291
@@ -92,14 +93,14 @@ do
 end
 
 -- 4. no other Lua file of the library writes the springs or a configuration table again
-local p = io.popen("cd '" .. nms.home .. "' && ls scripts/*.lua scripts/nms/*.lua scripts/examples/*.lua")
+local p = io.popen("cd '" .. nms.home .. "' && ls scripts/*.lua scripts/nms/*.lua scripts/nms/*/*.lua scripts/examples/*.lua")
 local files = {}
 for line in p:lines() do files[#files + 1] = line end
 p:close()
 T.check("the library's Lua files are found", #files > 40, tostring(#files))
 local found = {}
 for _, path in ipairs(files) do
-  if path ~= "scripts/nms/paper.lua" then
+  if path ~= "scripts/nms/paper/data.lua" then
     local f = assert(io.open(nms.home .. "/" .. path))
     local n = 0
     for line in f:lines() do
@@ -113,6 +114,6 @@ for _, path in ipairs(files) do
     f:close()
   end
 end
-T.check("no copy of the paper's springs or configurations outside scripts/nms/paper.lua", #found == 0,
+T.check("no copy of the paper's springs or configurations outside scripts/nms/paper/data.lua", #found == 0,
   table.concat(found, "\n"))
 T.finish()

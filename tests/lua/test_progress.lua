@@ -1,4 +1,4 @@
--- Progress lines (scripts/nms/progress.lua): on a terminal (forced here with
+-- Progress lines (scripts/nms/run/progress.lua): on a terminal (forced here with
 -- NMS_PROGRESS=1) nms.parallel.map{progress = label} writes "label: d/n (p %),
 -- elapsed, ETA" lines as results arrive; not on a terminal, nothing.
 local T = require("nms.test")

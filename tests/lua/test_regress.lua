@@ -6,15 +6,15 @@
 --   FAIL nms2 ankle_p_max_W: 288.1 -> 301.5 (+4.6 %, band 2 %)
 -- and prints the new hash to paste; after an intended change of the science
 -- run build/nms run scripts/regress_update.lua (it prints the diff and
--- rewrites the expected values). The scene format: scripts/nms/regress.lua
+-- rewrites the expected values). The scene format: scripts/nms/run/regression.lua
 -- (its header). Budget: the whole test under 60 s (4 x 10 s walks
 -- take ~2 s on 2 cores).
 local T = require("nms.test")
-local E = require("nms.experiments")
-local G = require("nms.regress") -- the regression harness
+local R = require("nms.paper.run_config")
+local G = require("nms.run.regression") -- the regression harness
 local out = nms.out_dir or "out/tests/test_regress"
 nms.mkdir(out)
-local t0 = E.now()
+local t0 = R.now()
 
 -- the comparison itself, on a synthetic scene
 do
@@ -75,9 +75,9 @@ for i, sc in ipairs(scenes) do
     T.check(sc.name .. " has expected values (run scripts/regress_update.lua -D only=" .. sc.name .. ")", false)
   else
     for _, c in ipairs(G.compare(sc, r)) do T.check(c.text, c.ok) end
-    print(("  %s: %s, %.1f s wall"):format(sc.name, E.status(r), r.wall_s or 0))
+    print(("  %s: %s, %.1f s wall"):format(sc.name, R.status(r), r.wall_s or 0))
   end
 end
-local wall = E.now() - t0
+local wall = R.now() - t0
 T.check(("the regression runs in under 60 s (%.1f s)"):format(wall), wall < 60)
 T.finish()

@@ -378,7 +378,7 @@ end
 if T.failed == 0 then nms.parallel.exec({ "rm", "-rf", "--", tmp }) else print("kept for a look: " .. tmp) end
 -- timings are never pinned: a pinned real-time factor fails on a busy machine
 do
-  local names = require("nms.regress").pinnable({ metrics = { rtf = 20.9, v = 1.2, foo_wall_s = 3, run_cpu_s = 1, x = 2 },
+  local names = require("nms.run.regression").pinnable({ metrics = { rtf = 20.9, v = 1.2, foo_wall_s = 3, run_cpu_s = 1, x = 2 },
     n_steps = 5, walked = true })
   T.check("--update pins no timing (rtf, *_wall_s, *_cpu_s)", table.concat(names, ",") == "n_steps,v,x", table.concat(names, ","))
 end

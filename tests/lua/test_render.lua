@@ -1,9 +1,9 @@
--- Tests of nms.render (C), scripts/nms/render.lua and scripts/nms/plot.lua
+-- Tests of nms.render (C), scripts/nms/output/render.lua and scripts/nms/output/plot.lua
 -- through the real host. EGL must open (llvmpipe is enough): if it cannot,
 -- these fail with the EGL error rather than skip.
 local T = require("nms.test")
-local render = require("nms.render")
-local plot = require("nms.plot")
+local render = require("nms.output.render")
+local plot = require("nms.output.plot")
 local C = nms.render
 local OUT = nms.out_dir or "out/tests/test_render"
 C.mkdirs(OUT)

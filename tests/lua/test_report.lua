@@ -1,4 +1,4 @@
--- Tests of the report pages (scripts/nms/report.lua): the page's
+-- Tests of the report pages (scripts/nms/output/report.lua): the page's
 -- data from a synthetic series, bad input, then a real run (NMS-ref, 5.2 s,
 -- frames and -D report=1) opened in headless Debian chromium at #t=5.0: the
 -- rendered DOM and a screenshot must show the frame at 5.0 s, the plot cursor
@@ -6,7 +6,7 @@
 -- index page (index.html) laid over that run. Without a browser the browser
 -- checks are skipped with a message saying so.
 local T = require("nms.test")
-local report = require("nms.report")
+local report = require("nms.output.report")
 local gait = nms.gait
 local OUT = nms.out_dir or "out/tests/test_report"
 local BIN = nms.params.nms_bin or (nms.home .. "/build/nms")
@@ -118,8 +118,8 @@ for _, c in ipairs({ { "ref", "NMS-ref" }, { "nms1", "NMS-1" }, { "nms2", "NMS-2
   os.execute(("ln -s ../run %s/%s"):format(shq(IDX), c[1]))
   cfgs[#cfgs + 1] = { key = c[1], name = c[2], colour = "#336699", summary = summary }
 end
-local E = require("nms.experiments")
-local ipath, ibytes = report.write_index(IDX, { configs = cfgs, rows = E.TABLE_ROWS, findings = {
+local F = require("nms.paper.findings")
+local ipath, ibytes = report.write_index(IDX, { configs = cfgs, rows = F.TABLE_ROWS, findings = {
   { text = "a finding", held = true, detail = "why" } }, header = "test" })
 T.check("index.html written", exists(ipath) and ibytes > 5000, ibytes)
 
@@ -204,7 +204,7 @@ T.near("the cursor is at 5.0 s", st.cursor_t, 5.0, 1e-9)
 -- the table: ours from summary.json, the paper's from nms.gait.paper. The
 -- paper's ankle values are stance values (docs/RESULTS.md "The paper's experiments"):
 -- they stand beside the stance rows, and the stride ankle rows have none.
--- The pairing is written out here, not taken from nms.report.
+-- The pairing is written out here, not taken from nms.output.report.
 local paper = gait.paper["NMS-ref"]
 local tbl = (dom:match('<table class="metrics" id="metrics">(.-)</table>') or ""):gsub(' class="num rel [a-z]+"', ' class="num rel"')
   :gsub(' title="[^"]*"', "")

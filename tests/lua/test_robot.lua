@@ -3,7 +3,7 @@
 -- refit of the NMS-3 run the scene records, and a 10 s treadmill run.
 package.path = nms.home .. "/scripts/?.lua;" .. package.path
 local T = require("nms.test")
-local R = require("nms.robot")
+local R = require("nms.model.biped_robot")
 local D2R = math.pi / 180
 
 local scene = nms.scene("robot")

@@ -1,4 +1,4 @@
--- The robustness study (scripts/robustness.lua, nms.robustness; issue 27),
+-- The robustness study (scripts/robustness.lua, nms.analysis.robustness_trials; issue 27),
 -- run small end to end: NMS-ref and NMS-3, one stride, two phases, coarse
 -- resolutions. Checks that the results are bit-identical for 1 and 2 workers,
 -- one bisection by hand (a push at the first fallen impulse falls and one at
@@ -6,10 +6,10 @@
 -- forked snapshot), the outputs, and that bad options are refused naming the
 -- option (in process, and as a non-zero exit of the real binary).
 local T = require("nms.test")
-local RB = require("nms.robustness")
-local W = require("nms.walker")
-local SF = require("nms.spring_fit")
-local P = require("nms.paper")
+local RB = require("nms.analysis.robustness_trials")
+local W = require("nms.model.walker")
+local SF = require("nms.paper.springs")
+local P = require("nms.paper.data")
 
 local dir = nms.out_dir
 nms.mkdir(dir)

@@ -192,7 +192,7 @@ for _, case in ipairs({ { "SIGINT to the process group", "INT", true, 130 }, { "
   T.check(("%s: exits within %.1f s of the signal (%.2f s)"):format(label, LIMIT, dt), dt <= LIMIT)
   T.check(label .. ": no temporary left", temporaries(o) == "", temporaries(o))
   T.check(label .. ": the checkpoint is whole or absent", not exists(o .. "/checkpoint.lua")
-    or require("nms.serialize").read_file(o .. "/checkpoint.lua") ~= nil)
+    or require("nms.output.serialize").read_file(o .. "/checkpoint.lua") ~= nil)
 end
 
 -- 3. paper.lua (make paper's script), Ctrl-C to its group once two

@@ -4,7 +4,7 @@
 -- relative error of those metrics against the same walk at C.REF_DT.
 -- Used by scripts/conv.lua (the ladder of variants), scripts/bench.lua
 -- (nms_ref_conv_err_pct) and the numerics tests.
-local W = require("nms.walker")
+local W = require("nms.model.walker")
 local C = {}
 
 -- the metrics compared (the net ankle work, a near-cancellation of dE+ and

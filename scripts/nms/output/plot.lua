@@ -1,4 +1,4 @@
--- nms.plot = require("nms.plot"): PNG plots through gnuplot from CSV files.
+-- nms.plot = require("nms.output.plot"): PNG plots through gnuplot from CSV files.
 --
 --   plot.gait_cycle{csv=, out=, x="gait_cycle_pct", columns={hip=, knee=, ankle=,
 --       ankle_power=}, geyer=false, reference="falisse"|"winter"|"schwartz"|spec|false,
@@ -130,7 +130,7 @@ end
 
 -- ---- gnuplot ----
 -- The project's one set of gnuplot helpers (the plots here, the paper's
--- figures in nms.paper_plots, sweep.lua's): P.terminal, P.gq, P.shq,
+-- figures in nms.paper.figures, sweep.lua's): P.terminal, P.gq, P.shq,
 -- P.write_dat, P.run_gnuplot.
 
 local term_name

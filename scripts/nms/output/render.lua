@@ -1,4 +1,4 @@
--- nms.render = require("nms.render"): the C module nms.render
+-- nms.render = require("nms.output.render"): the C module nms.render
 -- (engine/host/lua_render.c: figure_png, snapshot, filmstrip, info, ...) with the
 -- Lua functions of this file added to it, one table under one name:
 -- recording, video and filmstrips.
@@ -49,7 +49,7 @@ function M.record(sim, opts)
   local c = C()
   rec.every_steps = steps_every(sim, opts.every_ms or 1000 / 30, "render.record")
   c.mkdirs(rec.dir)
-  -- when the frames were taken, for the report page (scripts/nms/report.lua)
+  -- when the frames were taken, for the report page (scripts/nms/output/report.lua)
   rec.every_s = rec.every_steps * sim:dt()
   M.recorded[rec.dir] = rec
   if nms.write_json then
@@ -102,7 +102,7 @@ function M.collect(sim, opts)
 end
 
 -- shell quoting for paths handed to ffmpeg (nms.plot.shq)
-local q = require("nms.plot").shq
+local q = require("nms.output.plot").shq
 
 local ffmpeg_present, ffmpeg_warned
 local function has_ffmpeg()

@@ -2,7 +2,7 @@
 -- through splitmix64), for everything in the optimiser that needs chance.
 -- math.random is never used: its state cannot be saved, and it is shared.
 --
---   local rng = require("nms.rng")
+--   local rng = require("nms.optimisation.rng")
 --   local r = rng.new(42)        -- seed: any integer (or a float, truncated)
 --   r:uniform()                  -- float in [0, 1), 53 random bits
 --   r:uniform(a, b)              -- float in [a, b)

@@ -1,14 +1,14 @@
--- nms.findings: the paper's Table and its findings from the results of the
--- four configurations ({ref = r, nms1 = r, ...} as nms.paper_run.run returns
+-- nms.paper.findings: the paper's Table and its findings from the results of the
+-- four configurations ({ref = r, nms1 = r, ...} as nms.paper.run_config.run returns
 -- them; any may be missing): the Table as markdown and CSV, each finding held
--- or not against the tolerances of nms.paper.FINDING_TOL. A finding that
+-- or not against the tolerances of nms.paper.data.FINDING_TOL. A finding that
 -- needs a configuration which fell did not hold.
 --
---   local F = require("nms.findings")
+--   local F = require("nms.paper.findings")
 --   print(F.table_markdown(results))
 --   print(F.findings_text(F.findings(results)))
-local P = require("nms.paper")
-local R = require("nms.paper_run")
+local P = require("nms.paper.data")
+local R = require("nms.paper.run_config")
 
 local E = {}
 local fmtnum = R.fmt
@@ -94,7 +94,7 @@ function E.table_csv(results)
 end
 
 -- ---------------------------------------------------------------- findings
--- the tolerances (nms.paper.FINDING_TOL)
+-- the tolerances (nms.paper.data.FINDING_TOL)
 E.FINDING_TOL = P.FINDING_TOL
 
 -- E.findings(results) -> list of {id, text, held = bool, detail}

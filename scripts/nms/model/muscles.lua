@@ -183,10 +183,10 @@ end
 
 -- The paper's spring replacement of a muscle (NMS-1: GAS, NMS-2: SOL):
 -- F = k (l_mtu - l0)+ while heel and ball are down, after the third step;
--- k and l0 default to the paper's springs (nms.paper.SPRINGS).
+-- k and l0 default to the paper's springs (nms.paper.data.SPRINGS).
 function M.spring(name, k, l0, opts)
   opts = opts or {}
-  local paper = require("nms.paper")
+  local paper = require("nms.paper.data")
   local d = paper.SPRINGS[name] or {}
   return {
     mode = "spring", k = k or d.k_N_per_m, l0 = l0 or d.l0_m,

@@ -1,4 +1,4 @@
--- nms.paper: the seed paper's experiments as data, defined once. Its four
+-- nms.paper.data: the seed paper's experiments as data, defined once. Its four
 -- configurations (NMS-ref and the spring replacements NMS-1, NMS-2, NMS-3),
 -- its springs, when they engage, its Table (rows and printed values) and the
 -- tolerances the findings and the regression scenes are held to.
@@ -6,9 +6,9 @@
 -- Pure data (no other module is required here), so every layer can use it:
 -- nms.gait (gait.paper, gait.paper_springs, gait.ROWS, gait.CONFIGS are these
 -- tables), nms.muscles (muscles.spring's defaults), nms.walker (W.configs),
--- nms.spring_fit, nms.paper_run, nms.findings, nms.regress and the scripts.
+-- nms.paper.springs, nms.paper.run_config, nms.paper.findings, nms.run.regression and the scripts.
 --
---   local P = require("nms.paper")
+--   local P = require("nms.paper.data")
 --   P.SPRINGS.GAS.k_N_per_m        -- 60e3 (N/m)
 --   P.config("nms2").springs       -- {"SOL"}
 --   P.TABLE["NMS-3"].ankle_p_max_W -- 304.7
@@ -103,7 +103,7 @@ P.TABLE = {
   human = { apo_onset_pct = 45, ankle_e_pos_J = 14.6, v_hat_mps = 1.3, mass_kg = 70.9 },
 }
 
--- Tolerances of the findings (nms.findings; stated in findings.md)
+-- Tolerances of the findings (nms.paper.findings; stated in findings.md)
 P.FINDING_TOL = {
   metab_drop_nms3 = { 0.15, 0.25 },   -- "by max. 20 %": the paper's 20 % +- 5 points
   pmax_ratio = { 1.5, 2.1 },          -- "1.8 times higher": held when Pmax/Pmax_ref is 1.5..2.1,
@@ -112,7 +112,7 @@ P.FINDING_TOL = {
 }
 
 -- Relative tolerances a regression scene gets for a metric when it is
--- created (nms.regress; an existing scene keeps its own)
+-- created (nms.run.regression; an existing scene keeps its own)
 P.REGRESS_TOL = {
   default = 0.02, ankle_e_tot_J = 0.05, ankle_ppa = 0.03, ankle_p_min_W = 0.03,
   apo_onset_pct = 0.03, toe_off_pct = 0.02, fall_time_s = 0.02, n_steps = 0, ankle_double_hump = 0,

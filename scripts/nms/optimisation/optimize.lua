@@ -1,7 +1,7 @@
 -- nms.optimize: bounded, seeded, parallel and resumable minimisation with a
 -- genetic algorithm (like MATLAB's ga, which the seed paper used) or CMA-ES.
 --
---   local optimize = require("nms.optimize")
+--   local optimize = require("nms.optimisation.optimize")
 --   local r = optimize{
 --     cost = function(x) return J, info end,  -- x: name -> value; J a number
 --            -- or an evaluation spec: a table with :evaluate(x) -> J, info
@@ -20,7 +20,7 @@
 --     timeout_s = T,                    -- per evaluation; killed and penalised after T
 --     backend = "fork" | "mpi",         -- nms.parallel.map's (default: -D backend, else fork)
 --     map = function(fn, xs, opts) -> results, errors   -- replaces nms.parallel.map
---                                       -- (nms.optimize_many runs several optimisations
+--                                       -- (nms.optimisation.optimize_many runs several optimisations
 --                                       -- through one map this way)
 --     isolate = true,                   -- false: evaluate in this process (no fork)
 --     fail_cost = 1e12,                 -- cost given to a failed evaluation
@@ -88,8 +88,8 @@
 -- a generation resets the count when the best drops by more than
 -- function_tolerance relative to the best at the last reset, a much stricter
 -- test (tol |best| per step instead of W tol |best| per window).
-local rng_mod = require("nms.rng")
-local ser = require("nms.serialize")
+local rng_mod = require("nms.optimisation.rng")
+local ser = require("nms.output.serialize")
 
 local M = {}
 
@@ -622,7 +622,7 @@ function M.optimize(spec)
   assert(ctx.stall_test == "average" or ctx.stall_test == "reset",
     "optimize: field 'stall_test' must be \"average\" or \"reset\"")
   -- under the mpi backend every rank runs this; rank 0 alone reads the
-  -- checkpoint (and shares it), writes it and logs (scripts/nms/mpi_map.lua)
+  -- checkpoint (and shares it), writes it and logs (scripts/nms/run/mpi_map.lua)
   local worker = P and P.is_worker and P.is_worker()
   local alg
   if method == "ga" then

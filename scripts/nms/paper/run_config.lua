@@ -1,9 +1,9 @@
--- nms.paper_run: one configuration of the paper (nms.paper.CONFIGS) run
+-- nms.paper.run_config: one configuration of the paper (nms.paper.data.CONFIGS) run
 -- and reported: the -D options of the experiment scripts, the run with its
 -- summary.json, report page and filmstrip, its status line and printout.
--- Used through nms.experiments (scripts/nms1/2/3.lua, paper.lua, ...).
+-- Used by scripts/nms1/2/3.lua, paper.lua, sweep.lua, eliminate.lua, ...
 --
---   local R = require("nms.paper_run")
+--   local R = require("nms.paper.run_config")
 --   local o = R.options()                       -- -D gains=, springs=, duration=, ...
 --   local r = R.run("nms2", R.merge(o, {out = dir}))
 --   -- r: summary.json as a plain table (no json.null), r.walked, r.fall_time_s,
@@ -13,11 +13,11 @@
 -- walked = false with the fall time and reason; metrics are those of the
 -- analysed stride when it completed before the fall, else {} with
 -- metrics_error saying why.
-local P = require("nms.paper")
-local W = require("nms.walker")
-local gait = require("nms.gait")
-local SF = require("nms.spring_fit")
-local ser = require("nms.serialize")
+local P = require("nms.paper.data")
+local W = require("nms.model.walker")
+local gait = require("nms.analysis.gait")
+local SF = require("nms.paper.springs")
+local ser = require("nms.output.serialize")
 
 local E = {}
 
@@ -253,7 +253,7 @@ function E.run(key, opts)
   r.out = dir
   r.frames_skipped = frames_skipped
   nms.write_json(dir .. "/summary.json", r)
-  local rep = require("nms.report")
+  local rep = require("nms.output.report")
   if rep.wanted(opts.report) then rep.write_sim(dir, wsim, r, { index = opts.report_index }) end
   if opts.keep_timeseries == false then os.remove(dir .. "/timeseries.csv") end
   if opts.filmstrip then

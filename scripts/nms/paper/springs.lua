@@ -1,16 +1,16 @@
--- nms.spring_fit: the springs of the paper's spring configurations. Our own
+-- nms.paper.springs: the springs of the paper's spring configurations. Our own
 -- fit of NMS-ref's GAS and SOL force-length curves as the paper made its own
 -- (scripts/spring_fit.lua), the springs a run uses (the paper's, or ours:
 -- -D springs=fit) and the muscles option of a configuration.
 --
---   local SF = require("nms.spring_fit")
+--   local SF = require("nms.paper.springs")
 --   local fit = SF.fit{gains =, dt =, step = 6, steady_step = 14}
 --   local sp = SF.springs{springs = "paper" | "fit", override = {GAS = {k_N_per_m =}}}
---   local m = SF.muscles(require("nms.paper").config("nms3"), sp)
-local P = require("nms.paper")
-local W = require("nms.walker")
-local gait = require("nms.gait")
-local ser = require("nms.serialize")
+--   local m = SF.muscles(require("nms.paper.data").config("nms3"), sp)
+local P = require("nms.paper.data")
+local W = require("nms.model.walker")
+local gait = require("nms.analysis.gait")
+local ser = require("nms.output.serialize")
 
 local SF = {}
 
@@ -29,7 +29,7 @@ end
 --    analysed = {step, side, t_start_s, t_end_s, GAS = <gait.spring_fit>, SOL = ...} or {error},
 --    steady = {...same for step opts.steady_step...},
 --    use = "steady"|"analysed"|nil, springs = {GAS = {k_N_per_m, l0_m}, SOL = ...} or nil,
---    paper = nms.paper.SPRINGS, error = string when no fit was possible}
+--    paper = nms.paper.data.SPRINGS, error = string when no fit was possible}
 -- The spring used is the fitted line with k rounded UP to the next 10 N/mm
 -- (gait.spring_fit k_N_per_m) and l0 = the line's zero-force length l0_raw_m.
 function SF.fit(opts)
@@ -98,7 +98,7 @@ function SF.fit_report(fit)
 end
 
 -- SF.springs(opts) -> {GAS = {k_N_per_m, l0_m}, SOL = {...}, source = "...", note = ...}
---   opts.springs "paper": nms.paper.SPRINGS (60 N/mm / 0.440 m, 200 N/mm / 0.290 m).
+--   opts.springs "paper": nms.paper.data.SPRINGS (60 N/mm / 0.440 m, 200 N/mm / 0.290 m).
 --   opts.springs "fit": springs.json (opts.springs_json) when it was fitted with
 --   the same gains and dt, else a fresh fit (a 10 s NMS-ref run). When no fit
 --   is possible (NMS-ref falls) the paper's springs are used and note says so.
@@ -145,7 +145,7 @@ function SF.springs(opts)
 end
 
 -- the muscles override of a configuration: {GAS = {mode = "spring", ...}}
--- opts.after_steps (nms.paper.AFTER_STEPS); opts.extra: further overrides
+-- opts.after_steps (nms.paper.data.AFTER_STEPS); opts.extra: further overrides
 -- merged in (e.g. {SOL = {mode = "removed"}})
 function SF.muscles(cfg, springs, opts)
   opts = opts or {}

@@ -2,7 +2,7 @@
 -- of Lua values (besides JSON). Exact for optimiser checkpoints and the
 -- process pool; readable (opts.pretty) for regression scenes and gain sets.
 --
---   local ser = require("nms.serialize")
+--   local ser = require("nms.output.serialize")
 --   local text = ser.encode(value)            -- "return { ... }\n"-free body
 --   local text = ser.encode(value, {pretty = true, number = "%.17g"})
 --   local value = ser.decode(text)            -- loads in an empty env

@@ -1,4 +1,4 @@
--- nms.mpi_map: the "mpi" backend of nms.parallel.map (and so of
+-- nms.run.mpi_map: the "mpi" backend of nms.parallel.map (and so of
 -- nms.optimize), on the primitives of nms.mpi (engine/host/lua_mpi.c).
 --
 --   mpirun -n N build/nms run SCRIPT.lua -D backend=mpi ...
@@ -50,7 +50,7 @@
 --   3 RESULT w->m  call, item, ok, bytes   4 BEAT  w->m  call, item
 --   5 DONE   m->w  call, ser {res, errs, nfailed}
 --   6 SHARE  m->w  ser {value}             9 END   m->w  (nms.mpi: finalize, exit)
-local ser = require("nms.serialize")
+local ser = require("nms.output.serialize")
 
 local M = {}
 local READY, TASK, RESULT, BEAT, DONE, SHARE = 1, 2, 3, 4, 5, 6

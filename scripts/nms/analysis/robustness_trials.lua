@@ -1,6 +1,6 @@
--- nms.robustness: what do the springs cost in robustness? (issue 27)
+-- nms.analysis.robustness_trials: what do the springs cost in robustness? (issue 27)
 --
--- For each gain set and each configuration of the paper (nms.paper.CONFIGS:
+-- For each gain set and each configuration of the paper (nms.paper.data.CONFIGS:
 -- NMS-ref, NMS-1, NMS-2, NMS-3) one steady-gait warm-up is run in this
 -- process; every trial forks from a snapshot of it (nms.parallel.map), so a
 -- trial costs only the perturbation and the time it is judged over. Measured,
@@ -21,14 +21,14 @@
 -- its own bisection in sequence, so the results do not depend on how the jobs
 -- are spread over workers: bit-identical for any worker count.
 --
---   local RB = require("nms.robustness")
+--   local RB = require("nms.analysis.robustness_trials")
 --   local o = RB.options()                -- the -D flags, checked
 --   local res = RB.run(o)                 -- the study (a plain table)
 --   RB.write(res, dir)                    -- robustness.csv / .md / .json / <gains>_<config>.svg
-local P = require("nms.paper")
-local W = require("nms.walker")
-local SF = require("nms.spring_fit")
-local gait = require("nms.gait")
+local P = require("nms.paper.data")
+local W = require("nms.model.walker")
+local SF = require("nms.paper.springs")
+local gait = require("nms.analysis.gait")
 
 local M = {}
 

@@ -5,7 +5,7 @@
 -- names of timeseries.csv (t_s, hat_x_m, contact_l, ankle_power_l_W, ...),
 -- as sim:series() returns them, or a synthetic table in a test.
 --
---   local gait = require("nms.gait")
+--   local gait = require("nms.analysis.gait")
 --   local st = gait.stride(s)                 -- the paper's "sixth step"
 --   local m  = gait.metrics(s, st)            -- v_hat_mps, ..., apo_onset_pct
 --   local rows = gait.compare(gait.table_row(m), gait.paper["NMS-ref"])
@@ -541,8 +541,8 @@ end
 -- ---------------------------------------------------------------- paper
 -- The seed's table "Global gait measures and ankle power analysis": its rows,
 -- its printed values per configuration and the configuration names, defined
--- in nms.paper (scripts/nms/paper.lua) and shown here under their gait names.
-local paper = require("nms.paper")
+-- in nms.paper.data (scripts/nms/paper/data.lua) and shown here under their gait names.
+local paper = require("nms.paper.data")
 M.ROWS = paper.ROWS
 M.paper = paper.TABLE
 M.CONFIGS = paper.NAMES
@@ -579,7 +579,7 @@ function M.ankle_way(by_config)
   if out.stride and out.stance then out.best = out.stance <= out.stride and "stance" or "stride" end
   return out
 end
--- the paper's spring fit of its NMS-ref (nms.paper.SPRINGS)
+-- the paper's spring fit of its NMS-ref (nms.paper.data.SPRINGS)
 M.paper_springs = paper.SPRINGS
 
 -- M.table_row(metrics) -> {key = value} for the keys of M.ROWS

@@ -1,4 +1,4 @@
--- nms.robot (require "nms.robot"): helpers of the bipedal robot (scenes/robot.lua).
+-- nms.model.biped_robot (require "nms.model.biped_robot"): helpers of the bipedal robot (scenes/robot.lua).
 --
 --   R.fourier(y, K) -> a0, a, b        least-squares (= DFT) fit of K harmonics to
 --                                       y[1..N] sampled at theta_i = 2 pi (i-1)/N

@@ -4,7 +4,7 @@
 --   J = 1/x_end * integral_{t_step3}^{t_end} ( w1 E_Met + w2 ACT^2 + w3 GRF_jerk
 --         + w4 a_HAT + w5 |T_K| + w6 |T_A| ) dt  +  w7 (t_max - t_end)^2
 --
---   local cost = require("nms.cost")
+--   local cost = require("nms.optimisation.cost")
 --   local r = cost.evaluate(rec, opts)   -- rec: table of equal-length arrays
 --   r.J, r.terms[k] = {name, weight, raw, contribution, percent}
 --   print(cost.format(r))                -- like the seed's J_cont and % columns

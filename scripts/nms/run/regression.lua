@@ -1,20 +1,19 @@
--- nms.regress: the regression harness (nms regress, scripts/regress.lua,
+-- nms.run.regression: the regression harness (nms regress, scripts/regress.lua,
 -- scripts/regress_update.lua, tests/lua/test_regress.lua): loading and
 -- checking scene files, running one, comparing it with its pinned values,
 -- the re-measured file, and the JUnit report. docs/REGRESSION.md is the
 -- user's page.
 --
---   local G = require("nms.regress")
+--   local G = require("nms.run.regression")
 --   for _, sc in ipairs(G.scenes()) do               -- scenes/regress/*.lua, sorted
 --     local r = G.run(sc, "out/regress/" .. sc.name)  -- a plain result
 --     for _, c in ipairs(G.compare(sc, r)) do print(c.line) end
 --   end
 --   G.scene_text(G.default(G.DEFAULTS[1]))           -- a new scene file's text
 --   G.expected(r, sc.expected, sc)                   -- re-measured, tolerances kept
--- (nms.experiments shows these as E.regress_scenes, E.regress_run, ...)
-local P = require("nms.paper")
-local R = require("nms.paper_run")
-local ser = require("nms.serialize")
+local P = require("nms.paper.data")
+local R = require("nms.paper.run_config")
+local ser = require("nms.output.serialize")
 
 local G = {}
 local now = R.now
@@ -22,7 +21,7 @@ local now = R.now
 -- ---------------------------------------------------------------- the format of a scene
 -- A regression scene (a .lua file) returns
 --   { name = "nms2", runner = "experiment" (default) | "script",
---     config = "nms2",                 -- runner experiment: nms.paper.CONFIGS key
+--     config = "nms2",                 -- runner experiment: nms.paper.data.CONFIGS key
 --     script = "x.lua",                -- runner script: run as a child nms process
 --                                      --   (relative to the scene's folder, else to
 --                                      --   the nms home); its summary.json is the result
@@ -35,7 +34,7 @@ local now = R.now
 -- (fall_time_s, n_steps). |got - value| <= tol_rel * |value| (an absolute
 -- tol_rel when value is 0); tolerances[name] overrides the pinned tol_rel.
 G.DIR = "scenes/regress"
--- the tolerance a new scene gets for a metric (nms.paper.REGRESS_TOL)
+-- the tolerance a new scene gets for a metric (nms.paper.data.REGRESS_TOL)
 G.TOL = P.REGRESS_TOL
 -- the paper's metric names (what an experiment scene reports among others)
 G.METRICS = { "v_hat_mps", "stride_time_s", "duty_factor", "metabolic_w_per_kg", "ankle_e_pos_J",
@@ -393,7 +392,7 @@ function G.expected(r, old, scene)
 end
 
 -- the four configurations as regression scenes (regress_update.lua creates
--- missing files from these): scenes/regress/<file>.lua of nms.paper.CONFIGS
+-- missing files from these): scenes/regress/<file>.lua of nms.paper.data.CONFIGS
 G.DEFAULTS = {}
 for i, c in ipairs(P.CONFIGS) do G.DEFAULTS[i] = { name = c.file, config = c.key } end
 

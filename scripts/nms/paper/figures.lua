@@ -1,11 +1,11 @@
--- nms.paper_plots: the paper's figures from the outputs of the four
--- configurations (nms.paper_run.run's folders), drawn with nms.plot's gnuplot
+-- nms.paper.figures: the paper's figures from the outputs of the four
+-- configurations (nms.paper.run_config.run's folders), drawn with nms.plot's gnuplot
 -- helpers: Figure 2 (force-length loops), Figures 3 and 4 (joint angles and
 -- ankle power over the gait cycle against a human band).
 --
---   local PP = require("nms.paper_plots")
+--   local PP = require("nms.paper.figures")
 --   PP.plot_cycles{out = "fig3.png", runs = {{key, label, cycle = PP.read_cycle(dir), side}}, panels = {"hip", "knee", "ankle"}}
-local plot = require("nms.plot")
+local plot = require("nms.output.plot")
 
 local E = {}
 local gq, run_gnuplot = plot.gq, plot.run_gnuplot

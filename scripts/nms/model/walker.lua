@@ -4,9 +4,9 @@
 local W = {}
 
 -- The gains NMS-ref walks with by default: the one default of the muscle
--- layer (scripts/nms/muscles.lua M.DEFAULT_GAINS, the place to change it):
+-- layer (scripts/nms/model/muscles.lua M.DEFAULT_GAINS, the place to change it):
 -- the seed paper's ("seed_ref"), on Geyer's Simulink model (scenes/human.lua).
-W.DEFAULT_GAINS = (nms.muscles or require("nms.muscles")).DEFAULT_GAINS
+W.DEFAULT_GAINS = (nms.muscles or require("nms.model.muscles")).DEFAULT_GAINS
 
 -- The human model every walker run builds: -D model=NAME picks another scene
 -- ("human_appendix": the paper appendix's wiring, one-piece thigh, ground-
@@ -141,16 +141,16 @@ function W.config_muscles(name, flag)
   for _, c in ipairs(W.configs()) do
     if c.name == name or c.key == name then return c.muscles end
   end
-  local names = require("nms.paper").NAMES
+  local names = require("nms.paper.data").NAMES
   error(("%s=%s: must be %s or %s"):format(flag or "config", tostring(name),
     table.concat(names, ", ", 1, #names - 1), names[#names]), 2)
 end
 
--- The configurations of the paper (nms.paper.CONFIGS) with their muscles
+-- The configurations of the paper (nms.paper.data.CONFIGS) with their muscles
 -- option: {key, name, muscles = nil | {GAS = nms.muscles.spring("GAS"), ...}}
 function W.configs()
   local out = {}
-  for i, c in ipairs(require("nms.paper").CONFIGS) do
+  for i, c in ipairs(require("nms.paper.data").CONFIGS) do
     local m
     for _, mus in ipairs(c.springs) do
       m = m or {}

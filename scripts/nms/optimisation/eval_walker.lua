@@ -1,4 +1,4 @@
--- A walking evaluation for scripts/bench_optimize.lua (-D eval=nms.eval_walker):
+-- A walking evaluation for scripts/bench_optimize.lua (-D eval=nms.optimisation.eval_walker):
 -- one 10 s NMS-ref run scored by the seed's cost, at gains within +-5 % of
 -- the default NMS-ref set, so every evaluation walks and costs the same work.
 local seed = nms.reflex.resolve((nms.muscles.gains(nms.walker.DEFAULT_GAINS)))

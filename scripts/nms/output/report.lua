@@ -1,4 +1,4 @@
--- nms.report = require("nms.report"): a run's outputs as one page to look
+-- nms.output.report = require("nms.output.report"): a run's outputs as one page to look
 -- at. report.html beside summary.json: the stick-figure frames with a
 -- slider, play/pause and keyboard stepping, the main time series with a
 -- cursor that follows the slider and the human reference bands, the metrics
@@ -7,21 +7,21 @@
 -- relative links (frames/frame_00000.png ...) that the page loads one at a
 -- time, as they are shown (lazily), so a 60 s run at 30 fps stays light.
 --
---   local report = require("nms.report")
+--   local report = require("nms.output.report")
 --   report.enabled()                       -- -D report=1 (default off)
 --   report.write(dir, {summary =, series =, mass =, gravity =, name =,
 --                      title =, index = "../index.html"}) -> path, bytes
 --   report.write_index(root, {configs = {{key, name, colour, summary, dir}},
 --                      table = {...}, findings = {...}, header =, figures = {...}}) -> path, bytes
 --
--- The viewer's code is scripts/nms/report/report.js and report.css, inlined
+-- The viewer's code is scripts/nms/output/report/report.js and report.css, inlined
 -- into each page. Everything on the page comes from the run's outputs: no
 -- dates, no host names, so the same run gives the same bytes.
 -- In the page: #t=5.0 in the URL selects a time; the hidden pre element
 -- nms-state holds what is shown (time, frame, cursor position) for tests.
 local R = {}
 
-local gait = nms.gait or require("nms.gait")
+local gait = nms.gait or require("nms.analysis.gait")
 
 -- the human reference (data/gait/, plot.references.falisse): mean and SD
 -- over 100 points of the gait cycle from heel strike
@@ -134,7 +134,7 @@ R.rel_class = rel_class
 local asset_cache = {}
 local function asset(name)
   if not asset_cache[name] then
-    asset_cache[name] = read_all(nms.home .. "/scripts/nms/report/" .. name)
+    asset_cache[name] = read_all(nms.home .. "/scripts/nms/output/report/" .. name)
   end
   return asset_cache[name]
 end
@@ -178,7 +178,7 @@ end
 local ref_cache
 local function reference()
   if ref_cache == nil then
-    local plot = nms.plot or require("nms.plot")
+    local plot = nms.plot or require("nms.output.plot")
     local ok, csv = pcall(plot.read_csv, nms.home .. "/" .. R.REFERENCE.file)
     ref_cache = ok and csv or false
   end
@@ -271,7 +271,7 @@ R.ANKLE_STANCE.ankle_e_tot_J = "ankle_e_tot_stance_J"
 -- the rows of a paper configuration's page, in the index's order (the Table's
 -- rows, the double hump, then the stance rows): {key, name, unit, paper = key
 -- of the paper's value or false, digits}
-R.STANCE_ROWS = require("nms.paper").STANCE_ROWS
+R.STANCE_ROWS = require("nms.paper.data").STANCE_ROWS
 local function digits_of(key)
   if key == "apo_onset_pct" or key == "toe_off_pct" then return 1 end
   if key == "ankle_double_hump" then return 0 end
@@ -375,7 +375,7 @@ local function params_html(summary, scene)
   add("dt", summary.dt_s and ("%.6g s"):format(summary.dt_s))
   add("seed", summary.seed)
   add("state hash", summary.state_hash)
-  -- the gain set's name: experiments.run records it; a walker run of its own
+  -- the gain set's name: nms.paper.run_config.run records it; a walker run of its own
   -- (nms_ref.lua) took -D gains or the walker's default
   local gname = summary.gains_name
   if not gname and type(summary.gains) == "table" then
@@ -421,7 +421,7 @@ end
 -- the PNG figures of a folder (not the frames), sorted by name
 local function figures(dir)
   local list = {}
-  local p = io.popen("ls -1 " .. require("nms.plot").shq(dir) .. " 2>/dev/null")
+  local p = io.popen("ls -1 " .. require("nms.output.plot").shq(dir) .. " 2>/dev/null")
   if p then
     for line in p:lines() do
       if line:match("%.png$") then list[#list + 1] = line end
@@ -550,7 +550,7 @@ function R.scene_text(model)
 end
 
 -- R.write_sim(dir, sim, summary, opts) -> path: the report of a sim that has
--- just written its outputs (nms.write_outputs, experiments.run): its series,
+-- just written its outputs (nms.write_outputs, nms.paper.run_config.run): its series,
 -- mass and gravity; prints where the page is.
 function R.write_sim(dir, sim, summary, opts)
   opts = opts or {}
@@ -663,8 +663,8 @@ function R.write_index(root, opts)
     "</p></section></div>",
     "<section><h2>The paper's findings</h2>", table.concat(f), "</section>",
     figures_html(figures(root)),
-    -- issue 27's section, when out/robustness/robustness.json exists (nms.robustness)
-    require("nms.robustness").index_html(root) or "",
+    -- issue 27's section, when out/robustness/robustness.json exists (nms.analysis.robustness_trials)
+    require("nms.analysis.robustness_trials").index_html(root) or "",
   }
   local data = { title = title, configs = cfgs, band = band or nms.json.null }
   local text = page(title, table.concat(body), data, "nmsIndex")

@@ -1,9 +1,9 @@
--- nms.optimize_many: several nms.optimize runs in lockstep, so the
+-- nms.optimisation.optimize_many: several nms.optimize runs in lockstep, so the
 -- candidates of all of them go through ONE nms.parallel.map per round and the
 -- parallelism is the sum of the populations (a stiffness sweep that
 -- re-optimises at every point, ten seeds of one problem).
 --
---   local many = require("nms.optimize_many")
+--   local many = require("nms.optimisation.optimize_many")
 --   local results = many.run({ spec1, spec2, ... }, { workers =, timeout_s =, backend =, log = true })
 --   -> results[k] = what nms.optimize(spec_k) returns
 --
@@ -18,7 +18,7 @@
 -- log (default true; rank 0 only): a line per round on stderr with the
 -- evaluations per second of all runs together (each run's own line shows
 -- only its share).
-local optimize = require("nms.optimize")
+local optimize = require("nms.optimisation.optimize")
 
 local M = {}
 
