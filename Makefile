@@ -45,7 +45,7 @@ $(BUILD)/engine/host/lua_mpi.o: $(MPI_STAMP)
 # (clock, files, the field reader) and muscles (the laws); beside each other
 # engine (the sim, then its Lua bindings engine/lua_*) and render (figure and
 # GL); engine/host (CLI, Lua host, the glue that joins sim and render) on top.
-# tests/lua/test_layers.lua checks the includes, test_layer_symbols.lua the
+# tests/lua/api/test_layers.lua checks the includes, test_layer_symbols.lua the
 # symbols of the built objects. main.c is the program, the rest is libnms.a.
 LIB_SRC := $(filter-out engine/host/main.c,$(wildcard engine/sys/*.c muscles/*.c engine/*.c render/*.c engine/host/*.c))
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
@@ -171,7 +171,7 @@ fuzz: all
 # scripts with the examples, the scenes, gain sets and regression scenes, the
 # reference data, the docs help() reads and the README beside docs/ (its
 # links are relative). A second install replaces them whole (no stale
-# files). DESTDIR for staging; tests/lua/test_install.lua.
+# files). DESTDIR for staging; tests/lua/api/test_regress_lab.lua installs it.
 SHARE := $(DESTDIR)$(PREFIX)/share/nms
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(SHARE)

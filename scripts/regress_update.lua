@@ -2,7 +2,7 @@
 -- expected values (walked, every finite metric the run reports, state hash;
 -- tolerances are kept) the way nms regress --update does, for when
 -- the science changes on purpose. Prints what moved (the lines
--- tests/lua/test_regress.lua would fail on) before writing.
+-- tests/lua/studies/test_regress.lua would fail on) before writing.
 --   build/nms run scripts/regress_update.lua [-D only=nms2] [-D dry=1]
 --       [-D gains=NAME (also switches the scenes' gain set)] [-D workers=N]
 -- Missing scenes of the four configurations (nms_ref, nms1, nms2, nms3) are

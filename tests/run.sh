@@ -6,7 +6,7 @@
 # take it, so under check-asan the children are the sanitizer build too.
 BUILD=${1:-build}
 NMS_BIN=$(cd "$BUILD" && pwd)/nms
-P=0; F=0
+P=0; F=0; seen=" "
 SKIPS=out/tests/skipped.txt
 mkdir -p out/tests; : > "$SKIPS"
 tally() { # $1 = log file, $2 = label, $3 = exit code
@@ -24,9 +24,15 @@ log=out/tests/unit.log
 grep -E '^(FAIL|  )' "$log"
 tally "$log" unit $rc
 echo "unit: $(tail -n 1 "$log")"
-for t in tests/lua/test_*.lua; do
+# tests/lua/api/ (the library's functions and the engine's Lua API) and
+# tests/lua/studies/ (the paper, robustness, sweeps, examples), and any test
+# still at tests/lua/ itself; the names are unique across the folders (the
+# logs are out/tests/<name>.log)
+for t in tests/lua/test_*.lua tests/lua/*/test_*.lua; do
   [ -f "$t" ] || continue
   name=$(basename "$t" .lua)
+  case "$seen" in *" $name "*) echo "FAIL $t: a second test named $name"; F=$((F + 1)); continue ;; esac
+  seen="$seen$name "
   if [ -n "$NMS_QUICK" ] && grep -q '^-- slow' "$t"; then continue; fi
   log=out/tests/$name.log
   "$BUILD/nms" run "$t" -o "out/tests/$name" -D nms_bin="$NMS_BIN" > "$log" 2>&1; rc=$?

@@ -45,7 +45,7 @@ chmod +x "$fake"/*
 git clone -q "$repo" "$tmp/nms"
 cd "$tmp/nms"
 [ -n "$1" ] && git checkout -q "$1"
-for t in tests/lua/test_*.lua; do [ "$t" = tests/lua/test_cli.lua ] || rm -f "$t"; done
+for t in tests/lua/test_*.lua tests/lua/*/test_*.lua; do [ "$t" = tests/lua/api/test_cli.lua ] || rm -f "$t"; done
 # the precondition: without the package, a plain build must not start
 if PATH="$fake:$PATH" make all > "$tmp/plain.log" 2>&1; then
   echo "ci_fresh_clone: FAILED: make all built although lua5.4 looked absent"; exit 1

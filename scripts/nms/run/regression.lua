@@ -1,5 +1,5 @@
 -- nms.run.regression: the regression harness (nms regress, scripts/regress.lua,
--- scripts/regress_update.lua, tests/lua/test_regress.lua): loading and
+-- scripts/regress_update.lua, tests/lua/studies/test_regress.lua): loading and
 -- checking scene files, running one, comparing it with its pinned values,
 -- the re-measured file, and the JUnit report. docs/REGRESSION.md is the
 -- user's page.

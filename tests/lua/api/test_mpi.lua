@@ -89,7 +89,7 @@ end
 -- when a rank dies
 local ENV = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_orte_enable_recovery=1 "
 local MPIRUN = ENV .. "mpirun --oversubscribe -n 3 "
-local me = nms.home .. "/tests/lua/test_mpi.lua"
+local me = nms.home .. "/tests/lua/api/test_mpi.lua"
 
 rc, txt = T.sh(("%s run %s -D mode=eval -o %s/eval"):format(bin, me, out))
 local e1, w1, dt1, e2, v2, e3, w3 = txt:match("EVAL ([^|]*)|([^|]*)|([^|]*)|([^|]*)|([^|]*)|([^|]*)|([^\n]*)")

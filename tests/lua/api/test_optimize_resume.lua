@@ -37,7 +37,7 @@ local check = T.check
 local bin = params.nms_bin or "build/nms"
 local out = nms.out_dir or "/tmp"
 os.execute("mkdir -p '" .. out .. "'")
-local script = "tests/lua/test_optimize_resume.lua"
+local script = "tests/lua/api/test_optimize_resume.lua"
 
 for _, method in ipairs { "cmaes", "ga" } do
   -- the uninterrupted reference

@@ -21,7 +21,7 @@ local new = text:gsub("(<!%-%- fields: (%S+) %-%->\n)(.-)(<!%-%- /fields %-%->)"
   T.check(doc .. ": " .. name .. " is a field group", ok, tostring(want))
   if not ok then return open .. body .. close end
   T.check(doc .. ": the " .. name .. " table equals its field table", body == want,
-    "run: build/nms run tests/lua/test_fields_doc.lua -D update=1\n--- docs\n" .. body .. "--- table\n" .. want)
+    "run: build/nms run tests/lua/api/test_fields_doc.lua -D update=1\n--- docs\n" .. body .. "--- table\n" .. want)
   return open .. want .. close
 end)
 if update and new ~= text then
