@@ -69,6 +69,8 @@
 --                       first half of the final double support"), else 0
 --
 -- Percent of stride everywhere = 100 (t - t_start) / (t_end - t_start).
+local O = require("nms.options")
+
 local M = {}
 
 M.MUSCLES = { "SOL", "TA", "GAS", "VAS", "HAM", "GLU", "HFL" }
@@ -175,7 +177,7 @@ end
 function M.stride(s, opts)
   opts = opts or {}
   local step = opts.step or 6
-  if opts.side ~= nil then check_side(opts.side, "gait.stride") end
+  O.choice("nms.gait.stride", opts, "side", M.SIDES)
   local ev = M.events(s, nil, opts)
   local chosen
   for _, st in ipairs(ev.steps) do

@@ -2,6 +2,7 @@
 -- the optimiser: build the human, attach muscles and reflexes, run, measure
 -- one stride as the seed paper does, and write the outputs.
 local W = {}
+local O = require("nms.options")
 
 -- The gains NMS-ref walks with by default: the one default of the muscle
 -- layer (scripts/nms/model/muscles.lua M.DEFAULT_GAINS, the place to change it):
@@ -68,10 +69,7 @@ function W.run(opts)
   local sim = W.build(opts)
   nms.mkdir(dir)
   -- timeseries = "csv" (the default) or "npy" (binary, for large runs: docs/USAGE.md "Outputs")
-  local fmt = opts.timeseries or "csv"
-  if fmt ~= "csv" and fmt ~= "npy" then
-    error(("walker.run: timeseries must be \"csv\" or \"npy\" (got %s)"):format(tostring(fmt)), 2)
-  end
+  local fmt = O.choice("nms.walker.run", opts, "timeseries", { "csv", "npy" }) or "csv"
   W.record(sim, dir .. "/timeseries." .. fmt)
   if opts.frames and nms.render then
     nms.render.record(sim, { dir = dir .. "/frames", every_ms = 1000 / 30, follow = true,

@@ -64,6 +64,8 @@
 --   T_K, T_A: sum over legs of |soft joint-limit torque| (N m); raw in N m s/m.
 --   fall penalty: (t_max - t_end)^2 in s^2, NOT divided by x_end (it is
 --     outside the 1/x_end factor in the equation); 0 when the run lasts.
+local O = require("nms.options")
+
 local M = {}
 
 M.MUSCLES = nms.mtu.MUSCLES
@@ -170,17 +172,15 @@ end
 
 -- ---- evaluation -----------------------------------------------------------------
 
+local FN = "nms.cost.evaluate"
 function M.evaluate(rec, opts)
-  opts = opts or {}
+  opts = O.table(FN, opts)
   local t = col(rec, "t_s")
   local n = #t
   assert(n >= 2, "cost: the recording needs at least two samples")
   local mass = opts.mass or 80
-  local metab_norm = opts.metab_norm or "cot"
-  assert(metab_norm == "cot" or metab_norm == "W_per_kg" or metab_norm == "W",
-    "cost: opts.metab_norm must be \"cot\", \"W_per_kg\" or \"W\"")
-  local grf_norm = opts.grf_norm or "bw"
-  assert(grf_norm == "bw" or grf_norm == "N", "cost: opts.grf_norm must be \"bw\" or \"N\"")
+  local metab_norm = O.choice(FN, opts, "metab_norm", { "cot", "W_per_kg", "W" }) or "cot"
+  local grf_norm = O.choice(FN, opts, "grf_norm", { "bw", "N" }) or "bw"
   local t_end = opts.t_end or t[n]
   local t_start = opts.t_start
   if t_start == nil then
@@ -204,8 +204,10 @@ function M.evaluate(rec, opts)
   local terms = opts.terms or M.seed_terms()
   local out, J = {}, 0.0
   for k, term in ipairs(terms) do
-    assert(type(term.name) == "string" and type(term.weight) == "number" and type(term.fn) == "function",
-      ("cost: terms[%d] needs name, weight and fn"):format(k))
+    if not (type(term) == "table" and type(term.name) == "string" and type(term.weight) == "number"
+      and type(term.fn) == "function") then
+      O.fail(FN, ("terms[%d]"):format(k), "must be {name = string, weight = number, fn = function}", term)
+    end
     local raw
     if term.integrate == false then
       raw = term.fn(rec, ctx)

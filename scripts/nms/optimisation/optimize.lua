@@ -90,6 +90,7 @@
 -- test (tol |best| per step instead of W tol |best| per window).
 local rng_mod = require("nms.optimisation.rng")
 local ser = require("nms.output.serialize")
+local O = require("nms.options")
 
 local M = {}
 
@@ -211,8 +212,10 @@ end
 
 -- ---- specification --------------------------------------------------------
 
+local FN = "nms.optimize"
+
 local function check_spec(spec)
-  assert(type(spec) == "table", "optimize: expected a table of options")
+  O.table(FN, spec, true)
   local c = spec.cost
   local fn
   if type(c) == "function" then
@@ -222,26 +225,29 @@ local function check_spec(spec)
   elseif type(c) == "table" and getmetatable(c) and getmetatable(c).__call then
     fn = function(x) return c(x) end
   else
-    error("optimize: field 'cost' must be a function(x) -> J, info or a table with :evaluate(x)", 3)
+    O.fail(FN, "cost", "must be a function(x) -> J, info or a table with :evaluate(x)", c)
   end
   local ps = spec.params
-  assert(type(ps) == "table" and #ps >= 1, "optimize: field 'params' must be a non-empty list")
+  if type(ps) ~= "table" or #ps < 1 then O.fail(FN, "params", "must be a non-empty list", ps) end
   local names, seen = {}, {}
   for i, p in ipairs(ps) do
-    assert(type(p.name) == "string", ("optimize: params[%d].name must be a string"):format(i))
-    assert(not seen[p.name], "optimize: duplicate parameter name " .. p.name)
+    local at = ("params[%d]"):format(i)
+    if type(p) ~= "table" then O.fail(FN, at, "must be a table {name, lo, hi, x0}", p) end
+    if type(p.name) ~= "string" then O.fail(FN, at .. ".name", "must be a string", p.name) end
+    if seen[p.name] then O.fail(FN, at .. ".name", "must not repeat an earlier parameter's name", p.name) end
     seen[p.name] = true
     names[i] = p.name
-    assert(type(p.lo) == "number" and type(p.hi) == "number" and p.lo < p.hi
-      and p.lo > -math.huge and p.hi < math.huge,
-      ("optimize: params[%d] (%s) needs finite bounds lo < hi"):format(i, p.name))
-    if p.x0 ~= nil then
-      assert(type(p.x0) == "number" and p.x0 >= p.lo and p.x0 <= p.hi,
-        ("optimize: params[%d].x0 (%s) must lie in [lo, hi] = [%g, %g]"):format(i, p.name, p.lo, p.hi))
+    if not (type(p.lo) == "number" and p.lo > -math.huge and p.lo < math.huge) then
+      O.fail(FN, at .. ".lo", "must be a finite number", p.lo)
+    end
+    if not (type(p.hi) == "number" and p.hi > p.lo and p.hi < math.huge) then
+      O.fail(FN, at .. ".hi", ("must be a finite number above lo = %g"):format(p.lo), p.hi)
+    end
+    if p.x0 ~= nil and not (type(p.x0) == "number" and p.x0 >= p.lo and p.x0 <= p.hi) then
+      O.fail(FN, at .. ".x0", ("must lie in [lo, hi] = [%g, %g] (%s)"):format(p.lo, p.hi, p.name), p.x0)
     end
   end
-  local method = spec.method or "ga"
-  assert(method == "ga" or method == "cmaes", "optimize: field 'method' must be \"ga\" or \"cmaes\"")
+  local method = O.choice(FN, spec, "method", { "ga", "cmaes" }) or "ga"
   return fn, names, method
 end
 
@@ -619,8 +625,7 @@ function M.optimize(spec)
     budget = spec.budget, target = spec.target,
     backend = spec.backend, map = spec.map,
   }
-  assert(ctx.stall_test == "average" or ctx.stall_test == "reset",
-    "optimize: field 'stall_test' must be \"average\" or \"reset\"")
+  O.choice(FN, spec, "stall_test", { "average", "reset" })
   -- under the mpi backend every rank runs this; rank 0 alone reads the
   -- checkpoint (and shares it), writes it and logs (scripts/nms/run/mpi_map.lua)
   local worker = P and P.is_worker and P.is_worker()
@@ -633,17 +638,18 @@ function M.optimize(spec)
     ctx.crossover_fraction = spec.crossover_fraction or 0.8
     ctx.tournament_size = spec.tournament_size or 4
     ctx.crossover = spec.crossover or "blend"
-    assert(ctx.crossover == "scattered" or ctx.crossover == "blend",
-      "optimize: field 'crossover' must be \"scattered\" or \"blend\"")
+    O.choice(FN, spec, "crossover", { "scattered", "blend" })
     ctx.blend_alpha = spec.blend_alpha or 0.25
     ctx.mutation_scale = spec.mutation_scale or 0.1
     ctx.mutation_shrink = spec.mutation_shrink or 1.0
     ctx.init_sigma = spec.init_sigma or 0.1
-    assert(ctx.elite_count < ctx.population, "optimize: elite_count must be below population")
+    if not (ctx.elite_count < ctx.population) then
+      O.fail(FN, "elite_count", ("must be below population (%s)"):format(O.show(ctx.population)), ctx.elite_count)
+    end
   else
     alg = CMA
     ctx.population = spec.population or (4 + math.floor(3 * math.log(n)))
-    assert(ctx.population >= 2, "optimize: population must be at least 2")
+    if not (ctx.population >= 2) then O.fail(FN, "population", "must be at least 2", ctx.population) end
     ctx.generations = spec.generations or math.floor(100 + 150 * (n + 3) ^ 2 / math.sqrt(ctx.population))
     ctx.sigma0 = spec.sigma0 or 0.3
     ctx.tolx = spec.tolx or 1e-12
@@ -655,7 +661,7 @@ function M.optimize(spec)
     local v = f == "generations" and ctx.generations or f == "population" and ctx.population
       or f == "budget" and ctx.budget or ctx.stall_generations
     if v ~= nil and (math.type(v) == nil or v ~= math.floor(v) or v < 1) then
-      error(("optimize: field '%s' must be an integer >= 1 (got %s)"):format(f, tostring(v)), 2)
+      O.fail(FN, f, "must be an integer >= 1", v)
     end
   end
   local fp = fingerprint(ctx)

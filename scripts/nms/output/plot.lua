@@ -27,6 +27,8 @@
 --
 -- Every plot is written to "<out>.tmp" and renamed; errors name the CSV file
 -- and the column.
+local O = require("nms.options")
+
 local P = {}
 
 -- Geyer's inner joint angles -> clinical angles (docs/CONVENTIONS.md; the
@@ -232,10 +234,7 @@ local function job(out, w, h)
   return j
 end
 
-local function need(opts, key, what)
-  if opts[key] == nil then error(("%s: missing field '%s'"):format(what, key), 3) end
-  return opts[key]
-end
+local function need(opts, key, what) return O.required(what, opts, key) end
 
 -- ---- gait cycle ----
 
@@ -268,7 +267,7 @@ local function reference(ref, what)
   if ref == nil then ref = "falisse" end
   if type(ref) == "string" then
     local spec = P.references[ref]
-    if not spec then error(("%s: unknown reference '%s' (falisse, winter, schwartz)"):format(what, ref), 3) end
+    if not spec then O.fail(what, "reference", 'must be "falisse", "winter", "schwartz", a spec table or false', ref) end
     ref = spec
   end
   return ref, ref and P.read_csv(ref.file:sub(1, 1) == "/" and ref.file or home_path(ref.file))
@@ -282,7 +281,7 @@ local panels = {
 }
 
 function P.gait_cycle(opts)
-  local what = "plot.gait_cycle"
+  local what = "nms.plot.gait_cycle"
   local csv = as_csv(need(opts, "csv", what))
   local out = need(opts, "out", what)
   local cols = need(opts, "columns", what)
@@ -292,7 +291,7 @@ function P.gait_cycle(opts)
 
   local shown = {}
   for _, p in ipairs(panels) do if cols[p.key] then shown[#shown + 1] = p end end
-  if #shown == 0 then error(what .. ": columns names none of hip, knee, ankle, ankle_power", 2) end
+  if #shown == 0 then O.fail(what, "columns", "must name one of hip, knee, ankle, ankle_power", cols) end
 
   local j = job(out, opts.width or 1000, opts.height or 750)
   local rows = #shown <= 2 and 1 or 2
@@ -307,8 +306,8 @@ function P.gait_cycle(opts)
     -- never drawn in W against it
     if p.key == "ankle_power" and cols[p.key]:find("_W$") then
       if not opts.mass then
-        error(("%s: columns.ankle_power '%s' is in W and the panel (and its human band) in W/kg: give mass = kg"
-          .. " (sim:model().mass)"):format(what, cols[p.key]), 2)
+        O.fail(what, "mass", ("must be given (kg, sim:model().mass): columns.ankle_power '%s' is in W and the panel"
+          .. " (and its human band) in W/kg"):format(cols[p.key]), opts.mass)
       end
       local w = {}
       for i = 1, #y do w[i] = y[i] / opts.mass end
@@ -340,7 +339,7 @@ end
 local palette = { "#c0392b", "#2e86c1", "#27ae60", "#8e44ad", "#d68910", "#17202a", "#e84393" }
 
 function P.force_length(opts)
-  local what = "plot.force_length"
+  local what = "nms.plot.force_length"
   local out = need(opts, "out", what)
   local series = need(opts, "series", what)
   local j = job(out, opts.width or 800, opts.height or 600)
@@ -351,7 +350,7 @@ function P.force_length(opts)
   local cache, items = {}, {}
   for i, s in ipairs(series) do
     local path = s.csv or opts.csv
-    if not path then error(("%s: series %d has no csv (and no default csv)"):format(what, i), 2) end
+    if not path then O.fail(what, ("series[%d].csv"):format(i), "must be given (there is no default csv)", path) end
     cache[path] = cache[path] or P.read_csv(path)
     local c = cache[path]
     local d = j.dat({ column(c, need(s, "x", what)), column(c, need(s, "y", what)) })
@@ -364,7 +363,7 @@ function P.force_length(opts)
 end
 
 function P.lines(opts)
-  local what = "plot.lines"
+  local what = "nms.plot.lines"
   local csv = as_csv(need(opts, "csv", what))
   local out = need(opts, "out", what)
   local ys = need(opts, "y", what)
@@ -383,7 +382,7 @@ function P.lines(opts)
   -- shaded bands first (under the lines): {lo = column, hi = column, label, colour}
   for bi, b in ipairs(opts.bands or {}) do
     if type(b) ~= "table" or not b.lo or not b.hi then
-      error(("%s: bands[%d] must be {lo = column, hi = column, label =, colour =}"):format(what, bi), 2)
+      O.fail(what, ("bands[%d]"):format(bi), "must be {lo = column, hi = column, label =, colour =}", b)
     end
     local bd = j.dat({ x, column(csv, b.lo), column(csv, b.hi) })
     items[#items + 1] = ("%s using 1:2:3 with filledcurves fc rgb '%s' fs transparent solid 0.35 noborder title %s"):format(
@@ -417,22 +416,22 @@ end
 -- ankle_power_<side>_W (divided by mass), or run.columns = {hip = name, ...}
 -- (then in the panel's own units). run.toe_off_pct draws a dotted line.
 function P.cycles(opts)
-  local what = "plot.cycles"
+  local what = "nms.plot.cycles"
   local out = need(opts, "out", what)
   local runs = need(opts, "runs", what)
-  if type(runs) ~= "table" or #runs == 0 then error(what .. ": runs must be a non-empty list", 2) end
+  if type(runs) ~= "table" or #runs == 0 then O.fail(what, "runs", "must be a non-empty list", runs) end
   local want = opts.panels or { "hip", "knee", "ankle", "ankle_power" }
   local ylabel = {}
   for _, p in ipairs(panels) do ylabel[p.key] = p.ylabel end
   for _, k in ipairs(want) do
-    if not ylabel[k] then error(("%s: panels: unknown panel '%s' (hip, knee, ankle, ankle_power)"):format(what, tostring(k)), 2) end
+    if not ylabel[k] then O.fail(what, "panels", 'must list "hip", "knee", "ankle" or "ankle_power"', k) end
   end
   local ref, refcsv = reference(opts.reference, what)
   local csvs = {}
   for ri, r in ipairs(runs) do
-    if type(r) ~= "table" or r.csv == nil then error(("%s: runs[%d].csv is missing"):format(what, ri), 2) end
+    if type(r) ~= "table" or r.csv == nil then O.fail(what, ("runs[%d].csv"):format(ri), "must be given", r.csv) end
     if not r.columns and r.side ~= "l" and r.side ~= "r" then
-      error(("%s: runs[%d].side must be \"l\" or \"r\" (or give columns)"):format(what, ri), 2)
+      O.fail(what, ("runs[%d].side"):format(ri), 'must be "l" or "r" (or give columns)', r.side)
     end
     csvs[ri] = as_csv(r.csv)
   end
@@ -468,7 +467,9 @@ function P.cycles(opts)
         if not r.columns and key ~= "ankle_power" then y = P.to_clinical(key, y) end
         if key == "ankle_power" and name:find("_W$") then
           local mass = r.mass or opts.mass
-          if not mass then error(("%s: runs[%d]: '%s' is in W and the panel in W/kg: give mass = kg"):format(what, ri, name), 2) end
+          if not mass then
+            O.fail(what, "mass", ("must be given (kg) for runs[%d]: '%s' is in W and the panel in W/kg"):format(ri, name), mass)
+          end
           local w = {}
           for i = 1, #y do w[i] = y[i] / mass end
           y = w
@@ -481,7 +482,7 @@ function P.cycles(opts)
             num(r.toe_off_pct), colour))
         end
       elseif r.columns and r.columns[key] then
-        error(("%s: runs[%d]: %s has no column '%s'"):format(what, ri, c.path, name), 2)
+        O.fail(what, ("runs[%d].columns.%s"):format(ri, key), ("must name a column of %s"):format(c.path), name)
       end
     end
     markers(j, opts.marker, opts.marker_label)

@@ -23,6 +23,7 @@ local M = type(cmod) == "table" and cmod or {}
 -- report page shows frames only from these, never those of an earlier run
 M.recorded = {}
 local logged = false
+local O = require("nms.options")
 
 local function C()
   if not M.figure_png then
@@ -36,9 +37,7 @@ local function out_dir()
 end
 
 local function steps_every(sim, every_ms, what)
-  if type(every_ms) ~= "number" or every_ms <= 0 then
-    error(("%s: every_ms must be a positive number (got %s)"):format(what, tostring(every_ms)), 3)
-  end
+  if type(every_ms) ~= "number" or every_ms <= 0 then O.fail(what, "every_ms", "must be a number > 0", every_ms) end
   return math.max(1, math.floor(every_ms / 1000 / sim:dt() + 0.5))
 end
 
@@ -47,7 +46,7 @@ function M.record(sim, opts)
   local rec = { dir = opts.dir or (out_dir() .. "/frames"), frames = 0 }
   if opts.enabled == false then return rec end
   local c = C()
-  rec.every_steps = steps_every(sim, opts.every_ms or 1000 / 30, "render.record")
+  rec.every_steps = steps_every(sim, opts.every_ms or 1000 / 30, "nms.render.record")
   c.mkdirs(rec.dir)
   -- when the frames were taken, for the report page (scripts/nms/output/report.lua)
   rec.every_s = rec.every_steps * sim:dt()
@@ -94,7 +93,7 @@ end
 function M.collect(sim, opts)
   opts = opts or {}
   local figs = {}
-  local n = steps_every(sim, opts.every_ms or 100, "render.collect")
+  local n = steps_every(sim, opts.every_ms or 100, "nms.render.collect")
   sim:on_step(function(s)
     if not opts.count or #figs < opts.count then figs[#figs + 1] = s:figure() end
   end, n)
@@ -193,10 +192,7 @@ end
 function M.filmstrip_rows(rows, path, opts)
   opts = opts or {}
   if type(rows) ~= "table" or #rows == 0 then error("render.filmstrip_rows: rows must be a non-empty list", 2) end
-  local time = opts.time or "s"
-  if time ~= "s" and time ~= "stride" then
-    error(("render.filmstrip_rows: opts.time: '%s' is not \"s\" or \"stride\""):format(tostring(time)), 2)
-  end
+  local time = O.choice("nms.render.filmstrip_rows", opts, "time", { "s", "stride" }) or "s"
   local all, labels, per = {}, {}, nil
   for r, row in ipairs(rows) do
     if type(row) ~= "table" or type(row.figs) ~= "table" or #row.figs == 0 then
@@ -213,7 +209,7 @@ function M.filmstrip_rows(rows, path, opts)
     end
     per = #pick
     if time == "stride" and type(row.stride) ~= "table" then
-      error(("render.filmstrip_rows: rows[%d].stride is needed for opts.time = \"stride\""):format(r), 2)
+      error(("nms.render.filmstrip_rows: rows[%d].stride is needed for option time = \"stride\""):format(r), 2)
     end
     for _, f in ipairs(pick) do
       local c = {}

@@ -22,6 +22,7 @@
 local R = {}
 
 local gait = nms.gait or require("nms.analysis.gait")
+local O = require("nms.options")
 
 -- the human reference (data/gait/, plot.references.falisse): mean and SD
 -- over 100 points of the gait cycle from heel strike
@@ -504,7 +505,7 @@ function R.write(dir, opts)
     if not ok then error(("report.write: %s/summary.json: %s"):format(dir, tostring(s)), 2) end
     summary = s
   end
-  if type(summary) ~= "table" then error("report.write: opts.summary must be a table", 2) end
+  if type(summary) ~= "table" then O.fail("nms.output.report.write", "summary", "must be a table", summary) end
   local mass = opts.mass or 80
   local weight = mass * (opts.gravity or 9.81)
   local frames = opts.frames ~= false and R.frames(dir, summary.dt_s, summary.sim_time_s) or nil
@@ -577,7 +578,9 @@ end
 --   opts.frames = false: the runs recorded none (frames in the folders are older)
 function R.write_index(root, opts)
   opts = opts or {}
-  if type(opts.configs) ~= "table" or #opts.configs == 0 then error("report.write_index: opts.configs must list the runs", 2) end
+  if type(opts.configs) ~= "table" or #opts.configs == 0 then
+    O.fail("nms.output.report.write_index", "configs", "must list the runs", opts.configs)
+  end
   local paper = opts.paper or gait.paper
   local cfgs = {}
   local band = ref_band(R.PANELS[4].band, 2)

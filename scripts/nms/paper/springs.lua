@@ -11,6 +11,7 @@ local P = require("nms.paper.data")
 local W = require("nms.model.walker")
 local gait = require("nms.analysis.gait")
 local ser = require("nms.output.serialize")
+local O = require("nms.options")
 
 local SF = {}
 
@@ -133,7 +134,7 @@ function SF.springs(opts)
       out.note = fit.error
     end
   elseif src ~= "paper" then
-    error(("experiments.springs: source must be paper or fit (got %s)"):format(tostring(src)), 2)
+    O.fail("nms.paper.springs.springs", "springs", 'must be "paper" or "fit"', src)
   end
   for _, mus in ipairs({ "GAS", "SOL" }) do
     local b = base[mus]

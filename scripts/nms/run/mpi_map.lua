@@ -51,6 +51,8 @@
 --   5 DONE   m->w  call, ser {res, errs, nfailed}
 --   6 SHARE  m->w  ser {value}             9 END   m->w  (nms.mpi: finalize, exit)
 local ser = require("nms.output.serialize")
+local O = require("nms.options")
+local progress = require("nms.run.progress")
 
 local M = {}
 local READY, TASK, RESULT, BEAT, DONE, SHARE = 1, 2, 3, 4, 5, 6
@@ -350,9 +352,23 @@ function M.stats()
     handle_cpu_s = st.handle_cpu_s, recv_cpu_s = st.recv_cpu_s }
 end
 
+-- nms.parallel.map's options, checked once for both backends
+local function check_map_opts(opts)
+  local fn = "nms.parallel.map"
+  opts = O.table(fn, opts)
+  O.integer(fn, opts, "workers", 1, 4096)
+  O.number(fn, opts, "timeout_s")
+  O.kind(fn, opts, "on_done", "function", "a function(done, n)")
+  O.choice(fn, opts, "backend", { "fork", "mpi" })
+  if opts.progress ~= nil and type(opts.progress) ~= "string" and type(opts.progress) ~= "boolean" then
+    O.fail(fn, "progress", "must be a label (a string) or a boolean", opts.progress)
+  end
+end
+
 -- Puts the backend choice into nms.parallel: map(fn, items, opts) takes
--- opts.backend = "fork" | "mpi" (default: -D backend, else "fork");
--- nms.parallel.fork_map is the fork backend itself.
+-- opts.backend = "fork" | "mpi" (default: -D backend, else "fork") and
+-- opts.progress (a progress line, nms.progress.for_map, on the fork backend);
+-- nms.parallel.fork_map is the fork backend itself (the C map).
 function M.install(P, backend)
   backend = backend or "fork"
   if backend ~= "fork" and backend ~= "mpi" then
@@ -362,28 +378,21 @@ function M.install(P, backend)
   local fork = P.map
   P.fork_map = fork
   P.default_backend = backend
-  -- the fork backend's own argument errors ("bad argument #3 to 'map'")
-  -- keep naming the caller's line, not this file's
-  local function call_fork(fn, items, opts)
-    local map = fork
-    local r, e, n = map(fn, items, opts)
-    return { r, e, n }
-  end
   P.map = function(fn, items, opts)
+    check_map_opts(opts)
     local b = opts and opts.backend or P.default_backend
     if b == "mpi" then return M.map(fn, items, opts) end
-    if b ~= "fork" then error("nms.parallel.map: backend must be \"fork\" or \"mpi\", not " .. tostring(b), 2) end
-    local ok, out = pcall(call_fork, fn, items, opts)
+    local line
+    if opts and opts.progress then opts, line = progress.for_map(opts, type(items) == "table" and #items or 0) end
+    local ok, r, e, n = pcall(fork, fn, items, opts)
+    if line then line:finish() end
     if not ok then
-      -- (also an interruption raised in the pool loop under nms.progress's
-      -- wrapper: the script's line, not the library's)
-      local msg = type(out) == "string" and (out:match("^[^\n]-mpi_map%.lua:%d+: (.*)$")
-        or out:match("^[^\n]-nms/progress%.lua:%d+: (interrupted by SIG%u+.*)$")
-        or out:match("^[^\n]-nms/progress%.lua:%d+: (stopped: the wall%-clock budget.*)$"))
-      if msg then error(msg, 2) end
-      error(out, 0)
+      -- the C map's own errors (a bad argument, an interruption, the
+      -- wall-clock budget) at the caller's line, in the map's name
+      if type(r) == "string" then error((r:gsub("to 'map' %(", "to 'nms.parallel.map' (", 1)), 2) end
+      error(r, 0)
     end
-    return out[1], out[2], out[3]
+    return r, e, n
   end
   P.share = function(f, b)
     if (b or P.default_backend) == "mpi" then return M.share(f) end

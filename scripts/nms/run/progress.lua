@@ -67,43 +67,19 @@ function P:finish()
   end
 end
 
--- nms.parallel.map with opts.progress = "label" (or true): a progress line as
--- results arrive (the C map's on_done)
-local cmap = nms.parallel.map
-
--- the C map under this wrapper: an error it raises (a bad option, an
--- interrupt) is raised again at the line that called nms.parallel.map, in
--- its name, not at this file's
-local function call(fn, items, o, p)
-  local res = table.pack(pcall(cmap, fn, items, o))
-  if p then p:finish() end
-  if not res[1] then
-    local e = res[2]
-    if type(e) == "string" then
-      e = e:gsub("^[^\n]-:%d+: ", "", 1):gsub("to '[^']*' %(", "to 'nms.parallel.map' (", 1)
-    end
-    error(e, 3)
-  end
-  return table.unpack(res, 2, res.n)
-end
-
-function M.map(fn, items, opts)
-  -- not tail calls: call's error level counts this frame
-  if not (opts and opts.progress) then
-    local r, e, nf = call(fn, items, opts)
-    return r, e, nf
-  end
+-- A map's progress line (nms.parallel.map's option progress = "label" or
+-- true): the options without `progress`, their on_done also moving the line,
+-- and the line (to finish when the map returns).
+function M.for_map(opts, n)
   local o = {}
   for k, v in pairs(opts) do if k ~= "progress" then o[k] = v end end
-  local p = M.new(type(opts.progress) == "string" and opts.progress or "parallel map", #items)
+  local p = M.new(type(opts.progress) == "string" and opts.progress or "parallel map", n)
   local user = opts.on_done
-  o.on_done = function(d, n)
+  o.on_done = function(d, total)
     p:set(d)
-    if user then user(d, n) end
+    if user then user(d, total) end
   end
-  local r, e, nf = call(fn, items, o, p)
-  return r, e, nf
+  return o, p
 end
-nms.parallel.map = M.map
 
 return M

@@ -377,7 +377,7 @@ T.check("resume 3 -> 6 gives the fresh 6-generation result bit for bit",
 local _, again = run("resume_6b", OPT:format("6", ck))
 T.check("resume of a finished run with no more generations: says why", again:find("is of a finished run: it ran its 6 generations", 1, true) ~= nil, again)
 refused("generations = -1", "gens_minus1", OPT:format("-1", dir .. "/gm1_ck.lua"),
-  { "gens_minus1.lua:1:", "optimize: field 'generations' must be an integer >= 1 (got -1)" })
+  { "gens_minus1.lua:1:", "gens_minus1.lua:1: nms.optimize: option 'generations' must be an integer >= 1 (got -1)" })
 nms.write_file(dir .. "/loop_ck.lua", "-- nms checkpoint (nms.serialize)\n(function() while true do end end)()\n")
 local t0 = nms.core.wall_time()
 rc, out = run("resume_loop", OPT:format("3", dir .. "/loop_ck.lua"))

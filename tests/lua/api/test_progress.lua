@@ -28,7 +28,7 @@ for _, o in ipairs({ { workers = "two" }, { workers = "two", progress = "p" } })
   local ok, e = pcall(function() local r = nms.parallel.map(function(x) return x end, { 1 }, o); return r end)
   local line = debug.getinfo(1, "l").currentline - 1
   T.check(("a bad workers option%s names the caller's line and nms.parallel.map"):format(o.progress and " (with progress)" or ""),
-    not ok and tostring(e):find("test_progress.lua:" .. line .. ": bad argument #3 to 'nms.parallel.map'", 1, true) ~= nil,
+    not ok and tostring(e):find("test_progress.lua:" .. line .. ": nms.parallel.map: option 'workers' must be an integer in [1, 4096] (got \"two\")", 1, true) ~= nil,
     tostring(e))
 end
 T.finish()
