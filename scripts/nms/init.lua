@@ -534,7 +534,7 @@ end
 
 -- The modules' names before they were grouped into folders: require of one
 -- is an error that names the module it is now (no second name for a module).
-nms.MOVED_MODULES = {
+local MOVED = {
   muscles = "model.muscles", walker = "model.walker", robot = "model.biped_robot",
   perturb = "run.perturb", progress = "run.progress", mpi_map = "run.mpi_map",
   conv = "run.convergence", regress = "run.regression",
@@ -551,7 +551,7 @@ nms.MOVED_MODULES = {
 -- the require, not buried in the list of files tried)
 table.insert(package.searchers, 2, function(name)
   local old = name:match("^nms%.([%w_]+)$")
-  local now = old and nms.MOVED_MODULES[old]
+  local now = old and MOVED[old]
   if now then
     error(("module '%s' is now %s (docs/CONVENTIONS.md, \"The Lua library\")"):format(name,
       "nms." .. now:gsub(", ", ", nms."):gsub(" or ", " or nms.")), 3)

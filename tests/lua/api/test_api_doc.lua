@@ -51,11 +51,13 @@ local pt = H.text("Perturbations")
 T.check("help('Perturbations') lists its entries (sim:push ...)", pt:find("sim:push", 1, true) and pt:find("sim:set_ground", 1, true), pt)
 T.check("help('perturbations'): any case", H.text("perturbations"):find("## Perturbations", 1, true) ~= nil)
 -- one name per module: the *_lua aliases are gone, and using one names the module
+local PATH = { render = "output.render", plot = "output.plot", gait = "analysis.gait", optimize = "optimisation.optimize",
+  muscles = "model.muscles", walker = "model.walker" }
 for _, m in ipairs({ "render", "plot", "gait", "optimize", "muscles", "walker" }) do
   local okx, err = pcall(function() return nms[m .. "_lua"] end)
   T.check(("nms.%s_lua is gone, the error names nms.%s"):format(m, m), not okx
     and tostring(err):find(("nms.%s_lua is now nms.%s"):format(m, m), 1, true) ~= nil, tostring(err))
-  T.check("nms." .. m .. " is the module require returns", nms[m] == require("nms." .. m))
+  T.check("nms." .. m .. " is the module require returns", nms[m] == require("nms." .. PATH[m]))
 end
 T.check("nms.render holds the C functions and the Lua ones", type(nms.render.figure_png) == "function"
   and type(nms.render.record) == "function" and type(nms.render.recorded) == "table")
