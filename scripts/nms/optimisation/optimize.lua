@@ -91,6 +91,7 @@
 local rng_mod = require("nms.optimisation.rng")
 local ser = require("nms.output.serialize")
 local O = require("nms.options")
+local eigen = require("nms.optimisation.eigen")
 
 local M = {}
 
@@ -153,62 +154,9 @@ local function copy_vec(v)
   return c
 end
 
--- ---- dense linear algebra for CMA-ES (n <= ~30) ---------------------------
-
-local function eye(n)
-  local a = {}
-  for i = 1, n do
-    a[i] = {}
-    for j = 1, n do a[i][j] = (i == j) and 1.0 or 0.0 end
-  end
-  return a
-end
-
--- cyclic Jacobi: symmetric A -> eigenvalues d[i], eigenvectors as columns of V
-function M.jacobi_eigen(A)
-  local n = #A
-  local a = {}
-  for i = 1, n do a[i] = copy_vec(A[i]) end
-  local v = eye(n)
-  for _ = 1, 100 do
-    local off, dia = 0.0, 0.0
-    for p = 1, n do
-      dia = dia + a[p][p] * a[p][p]
-      for q = p + 1, n do off = off + a[p][q] * a[p][q] end
-    end
-    if off <= 1e-36 * dia or off == 0 then break end
-    for p = 1, n - 1 do
-      for q = p + 1, n do
-        local apq = a[p][q]
-        if apq ~= 0 then
-          local theta = (a[q][q] - a[p][p]) / (2.0 * apq)
-          local t = 1.0 / (math.abs(theta) + math.sqrt(theta * theta + 1.0))
-          if theta < 0 then t = -t end
-          local c = 1.0 / math.sqrt(t * t + 1.0)
-          local s = t * c
-          for k = 1, n do
-            local akp, akq = a[k][p], a[k][q]
-            a[k][p] = c * akp - s * akq
-            a[k][q] = s * akp + c * akq
-          end
-          for k = 1, n do
-            local apk, aqk = a[p][k], a[q][k]
-            a[p][k] = c * apk - s * aqk
-            a[q][k] = s * apk + c * aqk
-          end
-          for k = 1, n do
-            local vkp, vkq = v[k][p], v[k][q]
-            v[k][p] = c * vkp - s * vkq
-            v[k][q] = s * vkp + c * vkq
-          end
-        end
-      end
-    end
-  end
-  local d = {}
-  for i = 1, n do d[i] = a[i][i] end
-  return d, v
-end
+-- ---- dense linear algebra for CMA-ES: nms.optimisation.eigen ----------------
+local eye, jacobi_eigen = eigen.eye, eigen.jacobi
+M.jacobi_eigen = jacobi_eigen
 
 -- ---- specification --------------------------------------------------------
 
@@ -608,7 +556,9 @@ local function result_of(ctx, st)
   }
 end
 
-function M.optimize(spec)
+-- the run's settings from the spec, checked: ctx, the algorithm, and
+-- whether this process is an mpi worker
+local function context(spec)
   local costfn, names, method = check_spec(spec)
   local n = #spec.params
   local P = parallel()
@@ -664,9 +614,12 @@ function M.optimize(spec)
       O.fail(FN, f, "must be an integer >= 1", v)
     end
   end
-  local fp = fingerprint(ctx)
+  return ctx, alg, worker
+end
 
-  -- state: fresh, or from the checkpoint
+-- the state: fresh, or from the checkpoint (under mpi, rank 0's)
+local function initial_state(ctx, alg, fp)
+  local spec, P = ctx.spec, parallel()
   local st
   if spec.checkpoint and spec.resume then
     local function read()
@@ -699,25 +652,54 @@ function M.optimize(spec)
     alg.init(ctx, st)
     st.best_u = all_x0(ctx.params) or copy_vec(alg == GA and st.ga.pop[1] or st.cma.m)
   end
-  -- a finished run resumed: it goes on when it stopped at its generation
-  -- count and the new one is larger (that stop comes before a generation is
-  -- asked for, so the state is the next generation's); otherwise its
-  -- result is returned with a note saying why it does not go on
+  return st
+end
+
+-- A finished run resumed: it goes on (nil) when it stopped at its generation
+-- count and the new one is larger (that stop comes before a generation is
+-- asked for, so the state is the next generation's); otherwise its
+-- result, with a note saying why it does not go on
+local function finished_result(ctx, st, worker)
+  local spec = ctx.spec
+  if st.stopped == "generations" and st.gen < ctx.generations then
+    st.done, st.stopped = nil, nil
+    return nil
+  end
+  local why = ({ generations = ("it ran its %d generations (generations = %d asks for no more)"):format(st.gen, ctx.generations),
+    budget = ("it stopped at its budget of evaluations (%d evaluations; a stop by budget is not continued)"):format(st.evals),
+    stall = ("its best stalled for %d generations (stall_generations); more generations would stop at once"):format(st.stall_count),
+    target = "it reached its target cost", tolx = "CMA-ES's step size fell below tolx" })[st.stopped]
+    or tostring(st.stopped)
+  local r = result_of(ctx, st)
+  r.note = ("optimize: checkpoint %s is of a finished run: %s; its result is returned as it was"):format(
+    tostring(spec.checkpoint), why)
+  if not worker and spec.log ~= false then io.stderr:write(r.note, "\n") end
+  return r
+end
+
+-- a generation's progress line
+local function log_line(ctx, st, row, failed, t, t_session, evals_session, gens_session)
+  local rate = evals_session / math.max(t - t_session, 1e-9)
+  local per_gen = (t - t_session) / gens_session
+  local eta = (ctx.generations - st.gen) * per_gen
+  -- the stall rule stops at the earliest after stall_generations more
+  -- generations without improvement: an ETA for that, too
+  local eta_stall = math.min(ctx.generations - st.gen, ctx.stall_generations - st.stall_count) * per_gen
+  local line = string.format("gen %d/%d  best %.4e  median %.2e  evals/s %.1f  eta %s  stall %d/%d (>= %s)",
+    st.gen, ctx.generations, row.best, row.median, rate, fmt_duration(eta), st.stall_count,
+    ctx.stall_generations, fmt_duration(eta_stall))
+  if #failed > 0 then
+    line = line .. string.format("  failed %d (first: %s)", #failed, (failed[1][2]:gsub("\n.*", "")))
+  end
+  return line
+end
+
+function M.optimize(spec)
+  local ctx, alg, worker = context(spec)
+  local st = initial_state(ctx, alg, fingerprint(ctx))
   if st.done then
-    if st.stopped == "generations" and st.gen < ctx.generations then
-      st.done, st.stopped = nil, nil
-    else
-      local why = ({ generations = ("it ran its %d generations (generations = %d asks for no more)"):format(st.gen, ctx.generations),
-        budget = ("it stopped at its budget of evaluations (%d evaluations; a stop by budget is not continued)"):format(st.evals),
-        stall = ("its best stalled for %d generations (stall_generations); more generations would stop at once"):format(st.stall_count),
-        target = "it reached its target cost", tolx = "CMA-ES's step size fell below tolx" })[st.stopped]
-        or tostring(st.stopped)
-      local r = result_of(ctx, st)
-      r.note = ("optimize: checkpoint %s is of a finished run: %s; its result is returned as it was"):format(
-        tostring(spec.checkpoint), why)
-      if not worker and spec.log ~= false then io.stderr:write(r.note, "\n") end
-      return r
-    end
+    local r = finished_result(ctx, st, worker)
+    if r then return r end
   end
 
   local function save()
@@ -771,18 +753,7 @@ function M.optimize(spec)
     st.history[#st.history + 1] = row
     st.stall_count = stall_count(ctx, st)
     if log then
-      local rate = evals_session / math.max(t - t_session, 1e-9)
-      local per_gen = (t - t_session) / gens_session
-      local eta = (ctx.generations - st.gen) * per_gen
-      -- the stall rule stops at the earliest after stall_generations more
-      -- generations without improvement: an ETA for that, too
-      local eta_stall = math.min(ctx.generations - st.gen, ctx.stall_generations - st.stall_count) * per_gen
-      local line = string.format("gen %d/%d  best %.4e  median %.2e  evals/s %.1f  eta %s  stall %d/%d (>= %s)",
-        st.gen, ctx.generations, row.best, row.median, rate, fmt_duration(eta), st.stall_count,
-        ctx.stall_generations, fmt_duration(eta_stall))
-      if #failed > 0 then
-        line = line .. string.format("  failed %d (first: %s)", #failed, (failed[1][2]:gsub("\n.*", "")))
-      end
+      local line = log_line(ctx, st, row, failed, t, t_session, evals_session, gens_session)
       if type(log) == "function" then log(row, line) else io.stderr:write(line, "\n") end
     end
 
