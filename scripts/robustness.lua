@@ -20,20 +20,21 @@
 -- polar plot per run (push_<gains>_<config>.svg) into out/robustness/ (or -o).
 -- -D docs=1 also rewrites the measured section of docs/ROBUSTNESS.md.
 local RB = require("nms.analysis.robustness_trials")
+local RR = require("nms.output.robustness_report")
 local res
 if nms.params.from then
   -- -D from=PATH: re-write the outputs (and with -D docs=1 the docs) from a
   -- robustness.json without running the study again
-  res = RB.load(nms.params.from)
+  res = RR.load(nms.params.from)
 else
   res = RB.run(RB.options())
 end
 -- under MPI every rank runs the warm-ups (deterministic, so the same) and
 -- reaches the one map; the workers leave from inside it, rank 0 writes
-local paths = RB.write(res, nms.out_dir)
-io.write(RB.markdown(res))
+local paths = RR.write(res, nms.out_dir)
+io.write(RR.markdown(res))
 for _, p in ipairs(paths) do print("wrote " .. p) end
 if nms.param("docs", false) then
   local doc = nms.home .. "/docs/ROBUSTNESS.md"
-  print("updated " .. RB.update_docs(doc, res))
+  print("updated " .. RR.update_docs(doc, res))
 end

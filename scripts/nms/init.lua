@@ -412,7 +412,9 @@ local function close_one(st, failed, why)
   if not oks then io.stderr:write("nms: ", tostring(serr), "\n") end
 end
 
-local function exists(path) return nms.core.file_type(path) ~= nil end
+-- whether a path exists (a file, a folder, ...): the library's one test of it
+function nms.exists(path) return nms.core.file_type(path) ~= nil end
+local exists = nms.exists
 
 -- After an error or a signal: the recordings kept in memory (sim:record
 -- without file) that no nms.write_outputs wrote are written whole into the

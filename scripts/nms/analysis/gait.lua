@@ -175,9 +175,9 @@ end
 -- M.stride(s, {step = 6, side = nil, t_start = nil, initial = false})
 --   -> {t_start_s, t_end_s, side, i0, i1, step, toe_off_s, toe_off_i}
 function M.stride(s, opts)
-  opts = opts or {}
-  local step = opts.step or 6
+  opts = O.table("nms.gait.stride", opts)
   O.choice("nms.gait.stride", opts, "side", M.SIDES)
+  local step = opts.step or 6
   local ev = M.events(s, nil, opts)
   local chosen
   for _, st in ipairs(ev.steps) do
@@ -604,11 +604,14 @@ function M.compare(ours, paper)
   return rows
 end
 
-local function fmt(v, digits)
+-- a metric as the library's tables and pages print it: "-" for no number,
+-- "nan", else fixed with `digits` (2) decimals
+function M.fmt(v, digits)
   if type(v) ~= "number" then return "-" end
   if v ~= v then return "nan" end
   return ("%." .. (digits or 2) .. "f"):format(v)
 end
+local fmt = M.fmt
 
 -- M.markdown_table(rows, {ours = "ours", paper = "paper", digits = 2})
 function M.markdown_table(rows, opts)

@@ -166,7 +166,7 @@ end
 -- w7 (t_max - t_end)^2, so that walking all four comes first.
 -- Returns J, info {walked, t_end, terms = {name = contribution}, replaced}.
 function W.evaluate(gains, opts)
-  opts = opts or {}
+  opts = O.table("nms.walker.evaluate", opts)
   local duration = opts.duration or 10
   local terms = opts.terms or W.cost_terms("tuned")
   local sim = W.build({ gains = gains, dt = opts.dt, scene_overrides = { fall = W.SEED_FALL } })

@@ -215,10 +215,14 @@ local function run_gnuplot(out, script, files)
 end
 P.run_gnuplot = run_gnuplot
 
--- a plot job: temp files next to out, run, rename, clean up
-local function job(out, w, h)
+local function need(opts, key, what) return O.required(what, opts, key) end
+
+-- a plot job into opts.out (opts.width x opts.height, default w x h): temp
+-- files next to it, run, rename, clean up
+local function job(opts, what, w, h)
+  local out = need(opts, "out", what)
   local j = { out = out, files = {}, lines = {} }
-  j.lines[1] = terminal(w, h)
+  j.lines[1] = terminal(opts.width or w, opts.height or h)
   function j.dat(cols)
     local path = ("%s.%d.dat"):format(out, #j.files + 1)
     write_dat(path, cols)
@@ -226,6 +230,8 @@ local function job(out, w, h)
     return path
   end
   function j.add(s) j.lines[#j.lines + 1] = s end
+  -- the plot command of a panel, its items joined
+  function j.plot(items) j.add("plot " .. table.concat(items, ", ")) end
   function j.run()
     local ok, r = pcall(run_gnuplot, out, table.concat(j.lines, "\n"), j.files)
     if not ok then error(r, 3) end
@@ -234,7 +240,6 @@ local function job(out, w, h)
   return j
 end
 
-local function need(opts, key, what) return O.required(what, opts, key) end
 
 -- ---- gait cycle ----
 
@@ -283,7 +288,6 @@ local panels = {
 function P.gait_cycle(opts)
   local what = "nms.plot.gait_cycle"
   local csv = as_csv(need(opts, "csv", what))
-  local out = need(opts, "out", what)
   local cols = need(opts, "columns", what)
   local xname = opts.x or (csv.index.gait_cycle_pct and "gait_cycle_pct") or "cycle_pct"
   local x = column(csv, xname)
@@ -293,7 +297,7 @@ function P.gait_cycle(opts)
   for _, p in ipairs(panels) do if cols[p.key] then shown[#shown + 1] = p end end
   if #shown == 0 then O.fail(what, "columns", "must name one of hip, knee, ankle, ankle_power", cols) end
 
-  local j = job(out, opts.width or 1000, opts.height or 750)
+  local j = job(opts, what, 1000, 750)
   local rows = #shown <= 2 and 1 or 2
   local ncol = #shown <= 2 and #shown or 2
   j.add(("set multiplot layout %d,%d title %s"):format(rows, ncol, gq(opts.title or "gait cycle")))
@@ -328,7 +332,7 @@ function P.gait_cycle(opts)
     j.add("set ylabel " .. gq(p.ylabel))
     j.add("unset arrow; unset label")
     markers(j, opts.marker, opts.marker_label)
-    j.add("plot " .. table.concat(items, ", "))
+    j.plot(items)
   end
   j.add("unset multiplot")
   return j.run()
@@ -340,9 +344,8 @@ local palette = { "#c0392b", "#2e86c1", "#27ae60", "#8e44ad", "#d68910", "#17202
 
 function P.force_length(opts)
   local what = "nms.plot.force_length"
-  local out = need(opts, "out", what)
   local series = need(opts, "series", what)
-  local j = job(out, opts.width or 800, opts.height or 600)
+  local j = job(opts, what, 800, 600)
   j.add("set grid; set key top left")
   j.add("set title " .. gq(opts.title or "force-length"))
   j.add("set xlabel " .. gq(opts.xlabel or "MTU length (m)"))
@@ -358,18 +361,17 @@ function P.force_length(opts)
     items[#items + 1] = ("%s using 1:2 with lines lw 2 lc rgb '%s' title %s"):format(gq(d), colour, gq(s.label or s.y))
     items[#items + 1] = ("%s every ::0::0 using 1:2 with points pt 7 ps 1.2 lc rgb '%s' notitle"):format(gq(d), colour)
   end
-  j.add("plot " .. table.concat(items, ", "))
+  j.plot(items)
   return j.run()
 end
 
 function P.lines(opts)
   local what = "nms.plot.lines"
   local csv = as_csv(need(opts, "csv", what))
-  local out = need(opts, "out", what)
   local ys = need(opts, "y", what)
   if type(ys) == "string" then ys = { ys } end
   local x = column(csv, need(opts, "x", what))
-  local j = job(out, opts.width or 800, opts.height or 500)
+  local j = job(opts, what, 800, 500)
   j.add("set grid; set key " .. (opts.key or "top right"))
   if opts.title then j.add("set title " .. gq(opts.title)) end
   j.add("set xlabel " .. gq(opts.xlabel or opts.x))
@@ -399,7 +401,7 @@ function P.lines(opts)
     local colour = opts.colours and opts.colours[i] or palette[(i - 1) % #palette + 1]
     items[#items + 1] = ("%s using 1:%d with %s lc rgb '%s' title %s"):format(gq(d), i + 1, style, colour, gq(label))
   end
-  j.add("plot " .. table.concat(items, ", "))
+  j.plot(items)
   return j.run()
 end
 
@@ -417,7 +419,6 @@ end
 -- (then in the panel's own units). run.toe_off_pct draws a dotted line.
 function P.cycles(opts)
   local what = "nms.plot.cycles"
-  local out = need(opts, "out", what)
   local runs = need(opts, "runs", what)
   if type(runs) ~= "table" or #runs == 0 then O.fail(what, "runs", "must be a non-empty list", runs) end
   local want = opts.panels or { "hip", "knee", "ankle", "ankle_power" }
@@ -436,7 +437,7 @@ function P.cycles(opts)
     csvs[ri] = as_csv(r.csv)
   end
   local n = #want
-  local j = job(out, opts.width or 900, opts.height or (260 * n + 60))
+  local j = job(opts, what, 900, 260 * n + 60)
   j.add(("set multiplot layout %d,1 title %s"):format(n, gq(opts.title or "")))
   j.add("set grid; set xrange [0:100]")
   local dotted = false
@@ -489,7 +490,7 @@ function P.cycles(opts)
     j.add("set ylabel " .. gq(ylabel[key]))
     j.add("set xlabel " .. gq(pi == n and ("gait cycle (% of the stride, heel strike to heel strike)" ..
       (dotted and "; dotted: toe-off" or "")) or ""))
-    j.add("plot " .. table.concat(items, ", "))
+    j.plot(items)
   end
   j.add("unset multiplot")
   return j.run()

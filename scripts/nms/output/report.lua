@@ -67,11 +67,7 @@ function R.wanted(flag)
 end
 
 -- ---------------------------------------------------------------- helpers
-local function exists(p)
-  local f = io.open(p, "rb")
-  if f then f:close() return true end
-  return false
-end
+local exists = nms.exists
 
 local function read_all(p)
   local f, err = io.open(p, "rb")
@@ -110,11 +106,7 @@ local function json(v)
 end
 R.json = json
 
-local function fmt(v, d)
-  if type(v) ~= "number" then return "-" end
-  if v ~= v then return "nan" end
-  return ("%." .. (d or 2) .. "f"):format(v)
-end
+local fmt = gait.fmt
 R.fmt = fmt
 
 local function rel_text(o, p)
@@ -666,8 +658,8 @@ function R.write_index(root, opts)
     "</p></section></div>",
     "<section><h2>The paper's findings</h2>", table.concat(f), "</section>",
     figures_html(figures(root)),
-    -- issue 27's section, when out/robustness/robustness.json exists (nms.analysis.robustness_trials)
-    require("nms.analysis.robustness_trials").index_html(root) or "",
+    -- the robustness study's section, when out/robustness/robustness.json exists
+    require("nms.output.robustness_report").index_html(root) or "",
   }
   local data = { title = title, configs = cfgs, band = band or nms.json.null }
   local text = page(title, table.concat(body), data, "nmsIndex")

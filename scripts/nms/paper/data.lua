@@ -15,7 +15,7 @@
 local P = {}
 
 -- The four configurations. key: the name scripts and -D flags use (also the
--- E.run key); name: the paper's; springs: the MTUs replaced by springs;
+-- nms.paper.run_config.run key); name: the paper's; springs: the MTUs replaced by springs;
 -- file: the scenario script scripts/<file>.lua and the regression scene
 -- scenes/regress/<file>.lua of the configuration.
 P.CONFIGS = {

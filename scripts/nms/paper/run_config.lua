@@ -40,12 +40,7 @@ local function now() return nms.parallel.now() end -- the one monotonic clock (e
 E.now = now
 E.plain = ser.plain
 
-local function file_exists(p)
-  local f = io.open(p, "rb")
-  if f then f:close() return true end
-  return false
-end
-E.file_exists = file_exists
+E.file_exists = nms.exists
 
 -- the checked writer (nms.write_file); scratch = true: no fsync
 function E.write_text(path, text, scratch)
@@ -53,11 +48,7 @@ function E.write_text(path, text, scratch)
   return path
 end
 
-local function fmtnum(v, d)
-  if type(v) ~= "number" then return "-" end
-  if v ~= v then return "nan" end
-  return ("%." .. (d or 2) .. "f"):format(v)
-end
+local fmtnum = gait.fmt
 E.fmt = fmtnum
 
 -- ---------------------------------------------------------------- options

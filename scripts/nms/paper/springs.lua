@@ -19,11 +19,7 @@ SF.DEFAULT_SPRINGS = "paper"   -- "paper" | "fit"
 SF.STEADY_STEP = 14            -- the steady stride for the spring fit (ref settles by step ~12)
 SF.SPRING_FIT_JSON = "out/spring_fit/springs.json"
 
-local function file_exists(p)
-  local f = io.open(p, "rb")
-  if f then f:close() return true end
-  return false
-end
+local file_exists = nms.exists
 
 -- SF.fit(opts) -> fit table (also what springs.json holds):
 --   {gains, dt_s, ref = {walked, fall_time_s, fall_reason, state_hash, n_steps},

@@ -59,7 +59,7 @@ T.check("60 s: at most 3000 samples per channel, 50 Hz or finer", dl.n <= report
 local ok, err = pcall(report.write, OUT .. "/missing")
 T.check("a folder without summary.json is an error naming it", not ok and tostring(err):find("missing/summary.json", 1, true), err)
 ok, err = pcall(report.write_index, OUT, {})
-T.check("write_index without configs names the field", not ok and tostring(err):find("opts.configs", 1, true), err)
+T.check("write_index without configs names the field", not ok and tostring(err):find("option 'configs' must list the runs", 1, true), err)
 
 -- -D report=yes is refused before the run; another scenario (the passive
 -- drop: no muscles, no paper column) writes its page too

@@ -7,6 +7,7 @@
 -- option (in process, and as a non-zero exit of the real binary).
 local T = require("nms.test")
 local RB = require("nms.analysis.robustness_trials")
+local RR = require("nms.output.robustness_report")
 local W = require("nms.model.walker")
 local SF = require("nms.paper.springs")
 local P = require("nms.paper.data")
@@ -28,7 +29,7 @@ local o1 = RB.options(with(small, { workers = 1 }))
 local r1 = RB.run(o1)
 local o2 = RB.options(with(small, { workers = 2 }))
 local r2 = RB.run(o2)
-local csv1, csv2 = RB.csv(r1), RB.csv(r2)
+local csv1, csv2 = RR.csv(r1), RR.csv(r2)
 T.check("workers = 1 and 2 give the same CSV, byte for byte", csv1 == csv2,
   "\n" .. csv1 .. "\n--- vs ---\n" .. csv2)
 T.check("... and the same runs table (JSON)", nms.json.encode(r1.runs) == nms.json.encode(r2.runs))
@@ -105,14 +106,14 @@ if bb then
 end
 
 -- the outputs
-local paths = RB.write(r1, dir .. "/small")
+local paths = RR.write(r1, dir .. "/small")
 local read = nms.read_file
-T.check("robustness.csv written as RB.csv", read(dir .. "/small/robustness.csv") == csv1)
+T.check("robustness.csv written as RR.csv", read(dir .. "/small/robustness.csv") == csv1)
 local j = nms.read_json(dir .. "/small/robustness.json")
 T.check("robustness.json: one sentence per configuration", type(j.sentences) == "table" and #j.sentences == 2
   and j.sentences[2].text:find("NMS-3", 1, true) ~= nil, nms.json.encode(j.sentences))
-T.check("robustness.json read back (-D from=) gives the same CSV", RB.csv(RB.load(dir .. "/small/robustness.json")) == csv1)
-local ans = RB.answer(r1) or ""
+T.check("robustness.json read back (-D from=) gives the same CSV", RR.csv(RR.load(dir .. "/small/robustness.json")) == csv1)
+local ans = RR.answer(r1) or ""
 T.check("the one-line answer classifies every measure for NMS-3 against NMS-ref",
   ans:find("in all 1 spring configurations", 1, true) ~= nil or ans:find("mixed:", 1, true) ~= nil, ans)
 T.check("robustness.json carries the answer", j.answer == ans, tostring(j.answer))
@@ -121,9 +122,9 @@ T.check("robustness.md: the table has NMS-ref's forward mean", md:find(("| %.1f 
 local svg = read(dir .. "/small/push_seed_ref_ref.svg") or ""
 T.check("a polar plot per configuration (SVG with both curves and the human bound)",
   select(2, svg:gsub("<polyline", "")) == 2 and svg:find("Vlutters", 1, true) ~= nil and #paths == 5, #paths .. " files")
-local html = RB.index_html(dir, "small")
+local html = RR.index_html(dir, "small")
 T.check("the index-page section reads robustness.json", html and html:find("<b>NMS-3</b>", 1, true) ~= nil, tostring(html))
-T.check("no index-page section without robustness.json", RB.index_html(dir, "absent") == nil)
+T.check("no index-page section without robustness.json", RR.index_html(dir, "absent") == nil)
 
 -- bad options: refused naming the option
 local function refused(flag, value, want)
