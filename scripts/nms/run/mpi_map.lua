@@ -1,5 +1,6 @@
--- nms.run.mpi_map: the "mpi" backend of nms.parallel.map (and so of
--- nms.optimize), on the primitives of nms.mpi (engine/host/lua_mpi.c).
+-- nms.run.mpi_map: nms.parallel.map itself (M.install: its options checked
+-- once, the backend chosen, the progress option) and its "mpi" backend (and
+-- so nms.optimize's), on the primitives of nms.mpi (engine/host/lua_mpi.c).
 --
 --   mpirun -n N build/nms run SCRIPT.lua -D backend=mpi ...
 --   (as root: mpirun --allow-run-as-root; to survive a lost rank OpenMPI 4

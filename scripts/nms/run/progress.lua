@@ -5,7 +5,8 @@
 --   p:tick()            -- one more done (or p:set(done))
 --   p:finish()          -- the final line and a newline
 -- Lines read "sweep: 7/18 (39 %), 4.1 s, ETA 6.4 s", rewritten in place
--- (carriage return) at most every 0.2 s.
+-- (carriage return) at most every 0.2 s. nms.parallel.map's progress option
+-- is M.for_map (called by the map, scripts/nms/run/mpi_map.lua).
 local M = {}
 
 local function now() return nms.parallel.now() end
