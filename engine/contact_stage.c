@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "ground.h"
-#include "sim_internal.h"
+#include "sim_world.h"
 
 /* Geyer contact. Implicit: the normal and tangential spring-dampers become
  * ODE contact rows whose ERP/CFM (normal) and motion/slip (tangential) make

@@ -7,7 +7,7 @@
  * its located switches) is in sim_step.c, the kinematics in sim_kin.c, the
  * contact stage in contact_stage.c, the snapshot in sim_snapshot.c, the ODE
  * guard and the end of a run in sim_guard.c (what they share:
- * sim_internal.h); each uses only files below it. */
+ * sim_world.h); each uses only files below it. */
 #include "sim.h"
 
 #include <math.h>
@@ -23,7 +23,7 @@
 #include "divergence.h"
 #include "ground.h"
 #include "joint_limits.h"
-#include "sim_internal.h"
+#include "sim_world.h"
 #include "sys.h"
 
 static int ode_ready;

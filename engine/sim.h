@@ -9,6 +9,7 @@
 
 #include "kin.h"
 #include "model.h"
+#include "sim_kin.h"
 #include "state.h"
 
 typedef struct nms_sim nms_sim;
@@ -78,8 +79,7 @@ uint64_t nms_sim_hash(const nms_sim *s);
 /* The bytes nms_sim_hash reads. */
 size_t nms_sim_hashed_bytes(const nms_sim *s);
 
-/* World position and velocity of a named point of a segment. */
-void nms_sim_point(const nms_sim *s, int seg, const double local[2], double pos[2], double vel[2]);
+/* nms_sim_point: sim_kin.h */
 /* Total joint torque of the last step, split into its parts (N m). */
 double nms_sim_joint_torque(const nms_sim *s, int joint);
 double nms_sim_limit_torque(const nms_sim *s, int joint);

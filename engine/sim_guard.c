@@ -3,7 +3,7 @@
 #include <setjmp.h>
 #include <stdio.h>
 
-#include "sim_internal.h"
+#include "sim_world.h"
 
 jmp_buf *nms_ode_jmp;
 char nms_ode_msg[NMS_ODE_MSG_LEN];

@@ -1,11 +1,13 @@
 /* The sim's planar helpers and kinematics: the one place ODE's bodies are
  * read into nms_kin (segment angles and velocities, joint angles and rates,
- * contact points, the sheets' stretch, the centre of mass). */
+ * contact points, the sheets' stretch, the centre of mass), and the bodies'
+ * copy out of and into ODE (the snapshot's and the located switches'). */
 #include <math.h>
 #include <ode/ode.h>
 #include <string.h>
 
-#include "sim_internal.h"
+#include "sim_kin.h"
+#include "sim_world.h"
 
 void nms_rot2(double a, const double p[2], double out[2]) {
   double c = cos(a), s = sin(a);
@@ -178,5 +180,28 @@ void nms_sim_point(const nms_sim *s, int seg, const double local[2], double pos[
     const dReal *w = dBodyGetAngularVel(s->body[seg]);
     vel[0] = v[0] - w[2] * rw[1];
     vel[1] = v[1] + w[2] * rw[0];
+  }
+}
+
+void nms_sim_save_bodies(const nms_sim *s, nms_body_state *body) {
+  for (int i = 0; i < s->m.nseg; i++) {
+    nms_body_state *b = &body[i];
+    memcpy(b->pos, dBodyGetPosition(s->body[i]), sizeof b->pos);
+    memcpy(b->quat, dBodyGetQuaternion(s->body[i]), sizeof b->quat);
+    memcpy(b->vel, dBodyGetLinearVel(s->body[i]), sizeof b->vel);
+    memcpy(b->avel, dBodyGetAngularVel(s->body[i]), sizeof b->avel);
+    b->angle = s->st.body_angle[i];
+  }
+}
+
+void nms_sim_restore_bodies(nms_sim *s, const nms_body_state *body) {
+  for (int i = 0; i < s->m.nseg; i++) {
+    const nms_body_state *b = &body[i];
+    dBodySetPosition(s->body[i], b->pos[0], b->pos[1], b->pos[2]);
+    nms_set_planar_angle(s->body[i], b->angle);
+    dBodySetLinearVel(s->body[i], b->vel[0], b->vel[1], b->vel[2]);
+    dBodySetAngularVel(s->body[i], b->avel[0], b->avel[1], b->avel[2]);
+    dBodySetForce(s->body[i], 0, 0, 0);
+    dBodySetTorque(s->body[i], 0, 0, 0);
   }
 }

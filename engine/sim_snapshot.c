@@ -1,35 +1,14 @@
-/* The snapshot: save, restore and hash of a run (state.h), and the
- * bodies' copy in and out of ODE that they and the located switches use. */
+/* The snapshot: save, restore and hash of a run (state.h); the bodies' copy
+ * in and out of ODE that they share with the located switches is in
+ * sim_kin.c. */
 #include <ode/ode.h>
 #include <setjmp.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "sim_internal.h"
-
-void nms_sim_save_bodies(const nms_sim *s, nms_body_state *body) {
-  for (int i = 0; i < s->m.nseg; i++) {
-    nms_body_state *b = &body[i];
-    memcpy(b->pos, dBodyGetPosition(s->body[i]), sizeof b->pos);
-    memcpy(b->quat, dBodyGetQuaternion(s->body[i]), sizeof b->quat);
-    memcpy(b->vel, dBodyGetLinearVel(s->body[i]), sizeof b->vel);
-    memcpy(b->avel, dBodyGetAngularVel(s->body[i]), sizeof b->avel);
-    b->angle = s->st.body_angle[i];
-  }
-}
-
-void nms_sim_restore_bodies(nms_sim *s, const nms_body_state *body) {
-  for (int i = 0; i < s->m.nseg; i++) {
-    const nms_body_state *b = &body[i];
-    dBodySetPosition(s->body[i], b->pos[0], b->pos[1], b->pos[2]);
-    nms_set_planar_angle(s->body[i], b->angle);
-    dBodySetLinearVel(s->body[i], b->vel[0], b->vel[1], b->vel[2]);
-    dBodySetAngularVel(s->body[i], b->avel[0], b->avel[1], b->avel[2]);
-    dBodySetForce(s->body[i], 0, 0, 0);
-    dBodySetTorque(s->body[i], 0, 0, 0);
-  }
-}
+#include "sim.h"
+#include "sim_world.h"
 
 void nms_sim_save(const nms_sim *s, nms_snapshot *out, double *tail) {
   memset(out, 0, sizeof *out);

@@ -7,7 +7,8 @@
 #include <string.h>
 
 #include "joint_limits.h"
-#include "sim_internal.h"
+#include "sim_kin.h"
+#include "sim_world.h"
 #include "sys.h"
 
 static const double WORLD_ERP = 0.2; /* joint error correction per step (also sim.c's) */

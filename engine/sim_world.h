@@ -1,15 +1,22 @@
-/* What the sim's files share (sim.c, sim_kin.c, contact_stage.c,
- * sim_snapshot.c) and nothing outside them includes: the sim struct, the
- * ODE error guard, and the helpers that cross between them. */
-#ifndef NMS_SIM_INTERNAL_H
-#define NMS_SIM_INTERNAL_H
+/* What the sim's own files share (sim.c, sim_step.c, sim_kin.c,
+ * contact_stage.c, sim_snapshot.c, sim_guard.c) and nothing outside them
+ * includes: the sim struct, the ODE error guard, and the helpers that cross
+ * between them. It sits below sim.h (it does not include it), so the files
+ * below sim.c need not see the public face they sit under. */
+#ifndef NMS_SIM_WORLD_H
+#define NMS_SIM_WORLD_H
 
 #include <ode/ode.h>
 #include <setjmp.h>
 
 #include "actuation.h"
 #include "contact.h"
-#include "sim.h"
+#include "kin.h"
+#include "model.h"
+#include "perturb.h"
+#include "state.h"
+
+typedef struct nms_sim nms_sim; /* as sim.h has it (C11 allows the repeat) */
 
 struct nms_sim {
   nms_model m;
@@ -56,13 +63,10 @@ enum { NMS_ODE_MSG_LEN = 160 };
 extern jmp_buf *nms_ode_jmp;
 extern char nms_ode_msg[NMS_ODE_MSG_LEN];
 
-/* sim.c */
+/* sim_guard.c */
 void nms_sim_end_run(nms_sim *s, int status, const char *why);
-/* one physics (sub-)step h of a step h_full under the torques tau: 1, or 0
- * when ODE ran out of memory */
-int nms_sim_physics(nms_sim *s, const double tau[NMS_MAX_JOINTS], double h, double h_full);
 
-/* sim_kin.c */
+/* sim_kin.c (its public nms_sim_point: sim_kin.h) */
 void nms_rot2(double a, const double p[2], double out[2]);
 /* a point of a segment relative to its CoM, segment frame */
 void nms_rel_com(const nms_segment_def *sd, const double p[2], double out[2]);
@@ -71,22 +75,26 @@ void nms_set_planar_angle(dBodyID b, double a);
 void nms_sim_update_kin(nms_sim *s);
 void nms_sim_kin_point(nms_sim *s, int seg, const double local[2], double pos[2], double vel[2]);
 void nms_sim_seg_axis(nms_sim *s, int i, double u[2]);
+/* the bodies' copy out of and into ODE (the snapshot and the located switches) */
+void nms_sim_save_bodies(const nms_sim *s, nms_body_state *body);
+void nms_sim_restore_bodies(nms_sim *s, const nms_body_state *body);
 
 /* contact_stage.c */
 /* the ground's forces or contact rows of a (sub-)step h */
 void nms_sim_contacts(nms_sim *s, double h);
-/* the physics of a (sub-)step h with its contact switches located;
- * arrived: += contacts that touched down. 1, or 0 when ODE failed */
-int nms_sim_step_located(nms_sim *s, const double tau[NMS_MAX_JOINTS], double h, int *arrived);
-/* contact_stage.c: the contact states after a (sub-)step h (forced: the
+/* the contact states after a (sub-)step h (forced: the
  * contact whose located switch `which` ends it, or -1), the touch-downs;
  * contact c's switching function at the state now, its anchor carried
  * back by the belt over t seconds */
 int nms_sim_contacts_after_step(nms_sim *s, double h, int forced, int which);
 double nms_sim_point_event(const nms_sim *s, int c, int which, double t);
 
-/* sim_snapshot.c */
-void nms_sim_save_bodies(const nms_sim *s, nms_body_state *body);
-void nms_sim_restore_bodies(nms_sim *s, const nms_body_state *body);
+/* sim_step.c */
+/* one physics (sub-)step h of a step h_full under the torques tau: 1, or 0
+ * when ODE ran out of memory */
+int nms_sim_physics(nms_sim *s, const double tau[NMS_MAX_JOINTS], double h, double h_full);
+/* the physics of a (sub-)step h with its contact switches located;
+ * arrived: += contacts that touched down. 1, or 0 when ODE failed */
+int nms_sim_step_located(nms_sim *s, const double tau[NMS_MAX_JOINTS], double h, int *arrived);
 
 #endif
