@@ -9,7 +9,8 @@
 
 #include "actuation.h"
 #include "lua_bind.h"
-#include "lua_sim_internal.h"
+#include "lua_record.h"
+#include "lua_sim_ud.h"
 #include "scene.h"
 
 static void add_col(lua_State *L, lsim *s, const char *name) {

@@ -5,7 +5,7 @@
 #include <lua.h>
 
 #include "lua_bind.h"
-#include "lua_sim_internal.h"
+#include "lua_sim_ud.h"
 
 /* The sim at stack index i. The methods carry the sim metatable as upvalue 1,
  * so the common case is one metatable comparison, not a registry lookup by

@@ -1,8 +1,8 @@
-/* What the sim's binding files share (lua_sim.c, lua_record.c,
- * lua_sim_ud.c) and nothing else includes: the sim userdata and its
- * accessors. */
-#ifndef NMS_LUA_SIM_INTERNAL_H
-#define NMS_LUA_SIM_INTERNAL_H
+/* The sim userdata and its checks (engine/lua_sim_ud.c): what the sim's
+ * binding files share (lua_sim.c, lua_record.c) and nothing else includes;
+ * the other bindings take a sim through lua_bind.h's nms_lua_checksim. */
+#ifndef NMS_LUA_SIM_UD_H
+#define NMS_LUA_SIM_UD_H
 
 #include <lauxlib.h>
 #include <lua.h>
@@ -30,10 +30,5 @@ typedef struct lsim {
 lsim *nms_lua_check_lsim(lua_State *L, int i);
 /* Pushes field `field` of the sim's uservalue table (cb, chan, act). */
 void nms_lua_sim_uv(lua_State *L, int idx, const char *field);
-/* Appends the row of now: standard, actuation and channel columns
- * (lua_record.c; between steps). */
-void nms_lua_record_sample(lua_State *L, int idx, lsim *s);
-/* sim:record, series, columns, write_timeseries, timeseries_file */
-extern const luaL_Reg nms_record_methods[];
 
 #endif
