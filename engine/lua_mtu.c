@@ -225,14 +225,21 @@ static int l_params(lua_State *L) {
   return 1;
 }
 
-/* eval(name, {act=, lce=, lmtu=, overrides}) */
-static int l_eval(lua_State *L) {
+/* The arguments of eval and energy: the muscle named by argument 1 and its
+ * default parameters with the overrides of the table at argument 2. */
+static nmm_muscle muscle_args(lua_State *L, nmm_mtu_params *p) {
   source_here(L);
   nmm_muscle m = (nmm_muscle)nms_lua_check_muscle(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
+  nmm_mtu_default_params(m, p);
+  nms_lua_read_mtu_params(L, 2, p);
+  return m;
+}
+
+/* eval(name, {act=, lce=, lmtu=, overrides}) */
+static int l_eval(lua_State *L) {
   nmm_mtu_params p;
-  nmm_mtu_default_params(m, &p);
-  nms_lua_read_mtu_params(L, 2, &p);
+  muscle_args(L, &p);
   double act = req_number(L, 2, "act");
   double lce = req_number(L, 2, "lce");
   double lmtu = req_number(L, 2, "lmtu");
@@ -310,14 +317,10 @@ const nms_field *nms_umberger_fields(void) { return UMBERGER_FIELDS; }
 
 /* energy(name, {u=, a=, lce=, vce=, Fce=, fl=, overrides}) */
 static int l_energy(lua_State *L) {
-  source_here(L);
-  nmm_muscle m = (nmm_muscle)nms_lua_check_muscle(L, 1);
-  luaL_checktype(L, 2, LUA_TTABLE);
   nmm_mtu_params p;
   nmm_umberger_params up;
-  nmm_mtu_default_params(m, &p);
+  nmm_muscle m = muscle_args(L, &p);
   nmm_umberger_default_params(m, &up);
-  nms_lua_read_mtu_params(L, 2, &p);
 
   /* energy-model overrides */
   for (const nms_field *f = UMBERGER_FIELDS; f->key; f++) nms_field_read_one(L, 2, "", f, &up);
