@@ -33,13 +33,18 @@ double nms_geyer_slide_force(const nms_geyer_ground *g, double v, double fn) {
   return -sgn * g->mu_slide * fn;
 }
 
+/* what lift-off resets under either law */
+static void lift_off(nms_contact_state *c) {
+  c->in_contact = 0;
+  c->mode = NMS_SLIDING;
+  c->steps = 0;
+}
+
 void nms_geyer_latch(const nms_geyer_ground *g, nms_contact_state *c, int touching, double s,
                      double v, double ft, double fn) {
   if (!touching) {
-    /* lift-off: every contact state resets */
-    c->in_contact = 0;
-    c->mode = NMS_SLIDING;
-    c->steps = 0;
+    /* lift-off: every contact state resets, the latch's memory too */
+    lift_off(c);
     c->was_slow = 0;
     c->was_over = 0;
     c->anchor = s;
@@ -73,9 +78,7 @@ void nms_geyer_latch(const nms_geyer_ground *g, nms_contact_state *c, int touchi
 void nms_geyer_drag(const nms_geyer_ground *g, nms_contact_state *c, int touching, double s,
                     double v, double ft, double fn) {
   if (!touching) {
-    c->in_contact = 0;
-    c->mode = NMS_SLIDING;
-    c->steps = 0;
+    lift_off(c);
     return;
   }
   if (c->in_contact) c->steps++;
