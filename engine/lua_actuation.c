@@ -254,56 +254,53 @@ static void read_muscles(lua_State *L, int cfg, nms_actuation *a) {
   lua_pop(L, 1);
 }
 
+/* Pushes cfg[key], a list of at most max `what` or nil, and returns its
+ * length (0 for nil); the caller pops it. */
+static int push_list(lua_State *L, int cfg, const char *key, int max, const char *what) {
+  lua_getfield(L, cfg, key);
+  if (lua_isnil(L, -1)) return 0;
+  if (!lua_istable(L, -1)) nms_field_error(L, key, "must be a list (got %s)", luaL_typename(L, -1));
+  int n = (int)lua_rawlen(L, -1);
+  if (n > max) nms_field_error(L, key, "at most %d %s (got %d)", max, what, n);
+  return n;
+}
+
 static void read_servos(lua_State *L, int cfg, const nms_model *m, nms_actuation *a) {
-  lua_getfield(L, cfg, "servos");
-  if (lua_istable(L, -1)) {
-    int t = lua_gettop(L);
-    int n = (int)lua_rawlen(L, t);
-    if (n > 8) nms_field_error(L, "servos", "at most 8 servos (got %d)", n);
-    for (int i = 0; i < n; i++) {
-      char p[64], f[96];
-      snprintf(p, sizeof p, "servos[%d]", i + 1);
-      lua_rawgeti(L, t, i + 1);
-      int s = lua_gettop(L);
-      nms_servo_def *sv = &a->servo[i];
-      nms_fields_default(SERVO_FIELDS, sv);
-      nms_fields_read(L, s, p, SERVO_FIELDS, sv);
-      sv->cpg_output -= 1; /* 1-based in the table, -1: none */
-      sv->joint = nms_scene_joint_ref(L, m, s, "joint", nms_field_path(f, sizeof f, p, "joint"));
-      lua_pop(L, 1);
-    }
-    a->nservo = n;
-  } else if (!lua_isnil(L, -1)) {
-    nms_field_error(L, "servos", "must be a list (got %s)", luaL_typename(L, -1));
+  int n = push_list(L, cfg, "servos", 8, "servos"), t = lua_gettop(L);
+  for (int i = 0; i < n; i++) {
+    char p[64], f[96];
+    snprintf(p, sizeof p, "servos[%d]", i + 1);
+    lua_rawgeti(L, t, i + 1);
+    int s = lua_gettop(L);
+    nms_servo_def *sv = &a->servo[i];
+    nms_fields_default(SERVO_FIELDS, sv);
+    nms_fields_read(L, s, p, SERVO_FIELDS, sv);
+    sv->cpg_output -= 1; /* 1-based in the table, -1: none */
+    sv->joint = nms_scene_joint_ref(L, m, s, "joint", nms_field_path(f, sizeof f, p, "joint"));
+    lua_pop(L, 1);
   }
+  a->nservo = n;
   lua_pop(L, 1);
 }
 
 /* cables = {{name = "SOL", leg = "l", k = N/m, joints = {{joint = "ankle", r = m,
  *            theta0_deg = x}, ...}}, ...}: nms_lua_read_cable (engine/lua_mtu.c) */
 static void read_cables(lua_State *L, int cfg, nms_actuation *a) {
-  lua_getfield(L, cfg, "cables");
-  if (lua_istable(L, -1)) {
-    int t = lua_gettop(L);
-    int n = (int)lua_rawlen(L, t);
-    if (n > 8) nms_field_error(L, "cables", "at most 8 cable springs (got %d)", n);
-    for (int i = 0; i < n; i++) {
-      char p[64], f[96];
-      snprintf(p, sizeof p, "cables[%d]", i + 1);
-      lua_rawgeti(L, t, i + 1);
-      nms_lua_cable lc;
-      nms_lua_read_cable(L, -1, p, &lc);
-      if (lc.leg < 0) nms_field_error(L, nms_field_path(f, sizeof f, p, "leg"), "missing (\"l\" or \"r\")");
-      nms_cable_def *cd = &a->cable[i];
-      snprintf(cd->name, sizeof cd->name, "%s", lc.name);
-      cd->leg = lc.leg;
-      cd->c = lc.c;
-      lua_pop(L, 1);
-    }
-    a->ncable = n;
-  } else if (!lua_isnil(L, -1)) {
-    nms_field_error(L, "cables", "must be a list (got %s)", luaL_typename(L, -1));
+  int n = push_list(L, cfg, "cables", 8, "cable springs"), t = lua_gettop(L);
+  for (int i = 0; i < n; i++) {
+    char p[64], f[96];
+    snprintf(p, sizeof p, "cables[%d]", i + 1);
+    lua_rawgeti(L, t, i + 1);
+    nms_lua_cable lc;
+    nms_lua_read_cable(L, -1, p, &lc);
+    if (lc.leg < 0) nms_field_error(L, nms_field_path(f, sizeof f, p, "leg"), "missing (\"l\" or \"r\")");
+    nms_cable_def *cd = &a->cable[i];
+    snprintf(cd->name, sizeof cd->name, "%s", lc.name);
+    cd->leg = lc.leg;
+    cd->c = lc.c;
+    lua_pop(L, 1);
   }
+  a->ncable = n;
   lua_pop(L, 1);
 }
 
