@@ -346,17 +346,20 @@ static void slot_finish(lua_State *L, par_slot *s, int status, double timeout_s,
   lua_seti(L, res, s->item);
 }
 
+/* closes both ends of the pipe p after a failure, keeping its errno: -1 */
+static int close_pipe_failed(int p[2]) {
+  int e = errno;
+  close(p[0]);
+  close(p[1]);
+  errno = e;
+  return -1;
+}
+
 pid_t nms_fork_child(int p[2]) {
   pid_t parent = getpid();
   fflush(NULL);
   pid_t pid = fork();
-  if (pid < 0) {
-    int e = errno;
-    close(p[0]);
-    close(p[1]);
-    errno = e;
-    return -1;
-  }
+  if (pid < 0) return close_pipe_failed(p);
   if (pid == 0) {
 #ifdef __linux__
     prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -404,21 +407,9 @@ static int slot_start(lua_State *L, par_job *job, par_slot *s, int fn, int items
                       lua_Integer item) {
   int p[2], pn[2];
   if (pipe(p) < 0) return -1;
-  if (pipe(pn) < 0) {
-    int e = errno;
-    close(p[0]);
-    close(p[1]);
-    errno = e;
-    return -1;
-  }
+  if (pipe(pn) < 0) return close_pipe_failed(p);
   pid_t pid = nms_fork_child(p);
-  if (pid < 0) {
-    int e = errno;
-    close(pn[0]);
-    close(pn[1]);
-    errno = e;
-    return -1;
-  }
+  if (pid < 0) return close_pipe_failed(pn);
   if (pid == 0) {
     /* child: never returns into the parent's Lua code */
     nms_guard_worker();
