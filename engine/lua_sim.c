@@ -245,24 +245,26 @@ static int l_steps(lua_State *L) {
   return 1;
 }
 
-/* A joint given by its id (an integer from sim:joint_id, 1-based) or its name:
- * the id skips the name search, for controllers that run every step. */
+/* The 0-based index of an id argument (an integer 1..n), or -1 when the
+ * argument is no integer (a name). */
+static int id_arg(lua_State *L, int idx, int n, const char *out_of_range) {
+  if (!lua_isinteger(L, idx)) return -1;
+  lua_Integer i = lua_tointeger(L, idx);
+  if (i < 1 || i > n) luaL_argerror(L, idx, out_of_range);
+  return (int)i - 1;
+}
+
+/* A joint or segment given by its id (an integer from sim:joint_id or
+ * sim:segment_id, 1-based) or its name: the id skips the name search, for
+ * controllers that run every step. */
 static int joint_arg(lua_State *L, const nms_model *m, int idx) {
-  if (lua_isinteger(L, idx)) {
-    lua_Integer j = lua_tointeger(L, idx);
-    if (j < 1 || j > m->njoint) luaL_argerror(L, idx, "joint id out of range (see sim:joint_id)");
-    return (int)j - 1;
-  }
-  return find_joint(L, m, idx);
+  int j = id_arg(L, idx, m->njoint, "joint id out of range (see sim:joint_id)");
+  return j >= 0 ? j : find_joint(L, m, idx);
 }
 
 static int segment_arg(lua_State *L, const nms_model *m, int idx) {
-  if (lua_isinteger(L, idx)) {
-    lua_Integer i = lua_tointeger(L, idx);
-    if (i < 1 || i > m->nseg) luaL_argerror(L, idx, "segment id out of range (see sim:segment_id)");
-    return (int)i - 1;
-  }
-  return find_segment(L, m, idx);
+  int i = id_arg(L, idx, m->nseg, "segment id out of range (see sim:segment_id)");
+  return i >= 0 ? i : find_segment(L, m, idx);
 }
 
 /* sim:joint_id(name) -> id (integer), for sim:joint_state and sim:set_torque */
