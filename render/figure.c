@@ -107,7 +107,7 @@ void nmv_figure_example(nmv_figure *f) {
     const double glu[] = {hip[0] - 0.08, hip[1] + 0.08, tx - 0.03, ty};
     const double hfl[] = {hip[0] + 0.07, hip[1] + 0.10, hip[0] + 0.05,
                           hip[1] - 0.03, tx + 0.02,     ty + 0.05};
-    const double act[7] = {s ? 0.8 : 0.05, s ? 0.1 : 0.6,  s ? 0.5 : 0.02, s ? 0.7 : 0.05,
+    const double act[] = {s ? 0.8 : 0.05, s ? 0.1 : 0.6,  s ? 0.5 : 0.02, s ? 0.7 : 0.05,
                            s ? 0.3 : 0.2,  s ? 0.4 : 0.01, s ? 0.02 : 0.9};
     nmv_figure_add_muscle(f, sol, 2, act[0], NMV_MUSCLE, s);
     nmv_figure_add_muscle(f, ta, 3, act[1], NMV_MUSCLE, s);

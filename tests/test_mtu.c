@@ -23,10 +23,10 @@ NMT_TEST(mtu_names) {
 
 NMT_TEST(mtu_default_params) {
   /* geyer2010.md 5.2: F_max, l_opt, v_max, l_slack per muscle */
-  static const double t[7][4] = {{4000, 0.04, 6, 0.26},  {800, 0.06, 12, 0.24},
-                                 {1500, 0.05, 12, 0.40}, {6000, 0.08, 12, 0.23},
-                                 {3000, 0.10, 12, 0.31}, {1500, 0.11, 12, 0.13},
-                                 {2000, 0.11, 12, 0.10}};
+  static const double t[NMM_MUSCLE_COUNT][4] = {{4000, 0.04, 6, 0.26},  {800, 0.06, 12, 0.24},
+                                                {1500, 0.05, 12, 0.40}, {6000, 0.08, 12, 0.23},
+                                                {3000, 0.10, 12, 0.31}, {1500, 0.11, 12, 0.13},
+                                                {2000, 0.11, 12, 0.10}};
   for (int m = 0; m < NMM_MUSCLE_COUNT; m++) {
     nmm_mtu_params p;
     nmm_mtu_default_params((nmm_muscle)m, &p);

@@ -9,8 +9,8 @@
 #include "test.h"
 
 /* §5.2 [MI] F_max (N) and l_opt (m), nmn order SOL TA GAS VAS HAM GLU HFL */
-static const double FMAX[7] = {4000, 800, 1500, 6000, 3000, 1500, 2000};
-static const double LOPT[7] = {0.04, 0.06, 0.05, 0.08, 0.10, 0.11, 0.11};
+static const double FMAX[NMM_MUSCLE_COUNT] = {4000, 800, 1500, 6000, 3000, 1500, 2000};
+static const double LOPT[NMM_MUSCLE_COUNT] = {0.04, 0.06, 0.05, 0.08, 0.10, 0.11, 0.11};
 #define BW 784.8  /* 80 kg · 9.81 [NMM] */
 #define HATW 524.8 /* m_HAT g [SL] */
 #define DT 1e-3
@@ -28,7 +28,7 @@ static nmn_reflex_params P; /* the constants of the last start() */
 static void neutral(nmn_sensors *s, const nmn_gains *g) {
   memset(s, 0, sizeof *s);
   for (int leg = 0; leg < 2; leg++) {
-    for (int m = 0; m < 7; m++) s->lce[leg][m] = LOPT[m];
+    for (int m = 0; m < NMM_MUSCLE_COUNT; m++) s->lce[leg][m] = LOPT[m];
     s->lce[leg][NMN_TA] = g->l_off_TA * LOPT[NMN_TA];
     s->lce[leg][NMN_HFL] = g->l_off_HFL * LOPT[NMN_HFL];
     s->lce[leg][NMN_HAM] = g->l_off_HAM * LOPT[NMN_HAM];
@@ -44,7 +44,7 @@ static void start(nmn_reflex *r, const nmn_gains *g, double dt) {
 
 /* n steps with constant sensors; stim holds the last step's output */
 static void run(nmn_reflex *r, const nmn_gains *g, const nmn_sensors *s, int n,
-                double stim[2][7]) {
+                double stim[2][NMM_MUSCLE_COUNT]) {
   for (int k = 0; k < n; k++) nmn_reflex_step(r, &P, g, s, r == &R2 ? BUF2 : BUF, stim);
 }
 
@@ -128,7 +128,7 @@ NMT_TEST(reflex_gains_check) {
 NMT_TEST(reflex_sol_after_long_delay) {
   nmn_gains g;
   nmn_sensors s;
-  double st[2][7];
+  double st[2][NMM_MUSCLE_COUNT];
   gains(&g);
   neutral(&s, &g);
   s.contact[0] = 1;
@@ -148,7 +148,7 @@ NMT_TEST(reflex_sol_after_long_delay) {
 NMT_TEST(reflex_ta_sol_inhibition) {
   nmn_gains g;
   nmn_sensors s;
-  double st[2][7];
+  double st[2][NMM_MUSCLE_COUNT];
   gains(&g);
   neutral(&s, &g);
   s.contact[0] = 1;
@@ -174,7 +174,7 @@ NMT_TEST(reflex_ta_sol_inhibition) {
 NMT_TEST(reflex_gas_and_clip_high) {
   nmn_gains g;
   nmn_sensors s;
-  double st[2][7];
+  double st[2][NMM_MUSCLE_COUNT];
   gains(&g);
   neutral(&s, &g);
   s.contact[0] = 1;
@@ -186,7 +186,7 @@ NMT_TEST(reflex_gas_and_clip_high) {
   CHECK(st[0][NMN_SOL] == 1.0);
   /* every output of both legs inside [0.01, 1] */
   for (int leg = 0; leg < 2; leg++)
-    for (int m = 0; m < 7; m++) CHECK(st[leg][m] >= 0.01 && st[leg][m] <= 1.0);
+    for (int m = 0; m < NMM_MUSCLE_COUNT; m++) CHECK(st[leg][m] >= 0.01 && st[leg][m] <= 1.0);
 }
 
 /* VAS: 0.09 + 1.15·F_VAS - k_phi·Δφ_k; the knee term only when
@@ -194,7 +194,7 @@ NMT_TEST(reflex_gas_and_clip_high) {
 NMT_TEST(reflex_vas_knee_gate) {
   nmn_gains g;
   nmn_sensors s;
-  double st[2][7];
+  double st[2][NMM_MUSCLE_COUNT];
   gains(&g);
   neutral(&s, &g);
   s.contact[0] = 1;
@@ -225,7 +225,7 @@ NMT_TEST(reflex_vas_knee_gate) {
 NMT_TEST(reflex_hip_paper_wiring) {
   nmn_gains g;
   nmn_sensors s;
-  double st[2][7];
+  double st[2][NMM_MUSCLE_COUNT];
   gains(&g);
   neutral(&s, &g);
   s.contact[0] = 1;
@@ -251,7 +251,7 @@ NMT_TEST(reflex_hip_paper_wiring) {
 NMT_TEST(reflex_hip_simulink_wiring) {
   nmn_gains g;
   nmn_sensors s;
-  double st[2][7];
+  double st[2][NMM_MUSCLE_COUNT];
   gains(&g);
   g.hip_wiring = NMN_WIRING_SIMULINK;
   g.load_norm = NMN_LOAD_HAT;
@@ -284,7 +284,7 @@ NMT_TEST(reflex_hip_simulink_wiring) {
 NMT_TEST(reflex_default_is_simulink) {
   nmn_gains g;
   nmn_sensors s;
-  double st[2][7];
+  double st[2][NMM_MUSCLE_COUNT];
   nmn_gains_default(&g);
   CHECK(g.hip_wiring == NMN_WIRING_SIMULINK && g.load_norm == NMN_LOAD_HAT);
   g.load_tau = 0.0;
@@ -309,7 +309,7 @@ NMT_TEST(reflex_default_is_simulink) {
 NMT_TEST(reflex_load_filter) {
   nmn_gains g;
   nmn_sensors s;
-  double st[2][7];
+  double st[2][NMM_MUSCLE_COUNT];
   gains(&g);
   g.load_tau = 0.020;
   neutral(&s, &g);
@@ -327,7 +327,7 @@ NMT_TEST(reflex_load_filter) {
 NMT_TEST(reflex_swing_laws) {
   nmn_gains g;
   nmn_sensors s;
-  double st[2][7];
+  double st[2][NMM_MUSCLE_COUNT];
   gains(&g);
   neutral(&s, &g);
   for (int leg = 0; leg < 2; leg++) {
@@ -363,7 +363,7 @@ NMT_TEST(reflex_swing_laws) {
 NMT_TEST(reflex_phase_gating) {
   nmn_gains g;
   nmn_sensors s;
-  double st[2][7];
+  double st[2][NMM_MUSCLE_COUNT];
   gains(&g);
   neutral(&s, &g);
   s.F[0][NMN_SOL] = 2000.0;
@@ -397,7 +397,7 @@ NMT_TEST(reflex_phase_gating) {
 NMT_TEST(reflex_dsup_sequence) {
   nmn_gains g;
   nmn_sensors s;
-  double st[2][7];
+  double st[2][NMM_MUSCLE_COUNT];
   gains(&g);
   neutral(&s, &g);
   start(&R, &g, DT);
@@ -434,7 +434,7 @@ NMT_TEST(reflex_dsup_sequence) {
 NMT_TEST(reflex_dsup_simultaneous) {
   nmn_gains g;
   nmn_sensors s;
-  double st[2][7];
+  double st[2][NMM_MUSCLE_COUNT];
   gains(&g);
   neutral(&s, &g);
   start(&R, &g, DT);
@@ -449,7 +449,7 @@ NMT_TEST(reflex_dsup_simultaneous) {
 NMT_TEST(reflex_dsup_terms) {
   nmn_gains g;
   nmn_sensors s;
-  double st[2][7];
+  double st[2][NMM_MUSCLE_COUNT];
   gains(&g);
   neutral(&s, &g);
   for (int leg = 0; leg < 2; leg++) s.F[leg][NMN_VAS] = 3000.0;
@@ -477,7 +477,7 @@ NMT_TEST(reflex_dsup_terms) {
 NMT_TEST(reflex_theta_to_hold) {
   nmn_gains g;
   nmn_sensors s;
-  double st[2][7];
+  double st[2][NMM_MUSCLE_COUNT];
   gains(&g);
   neutral(&s, &g);
   s.contact[0] = 1;
@@ -504,7 +504,7 @@ NMT_TEST(reflex_theta_to_hold) {
 NMT_TEST(reflex_prefill_option) {
   nmn_gains g;
   nmn_sensors s;
-  double st[2][7];
+  double st[2][NMM_MUSCLE_COUNT];
   gains(&g);
   g.load_tau = 0.020;
   g.delay_prefill = 1;
@@ -524,7 +524,7 @@ NMT_TEST(reflex_prefill_option) {
 NMT_TEST(reflex_state_copy_determinism) {
   nmn_gains g;
   nmn_sensors s;
-  double a[2][7], b[2][7];
+  double a[2][NMM_MUSCLE_COUNT], b[2][NMM_MUSCLE_COUNT];
   nmn_gains_default(&g);
   neutral(&s, &g);
   start(&R, &g, DT);
