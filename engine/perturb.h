@@ -4,8 +4,8 @@
  * They are per-run state (plain data, saved, restored and hashed with the
  * rest, engine/state.h nms_snapshot.perturb): a restored snapshot brings back
  * the pushes, belt and ground it was taken with. The hash covers this block
- * only once a perturbation has been used in the run (`used`), so runs without
- * perturbations hash exactly as before the block existed.
+ * only once a perturbation has been used in the run (`used`), so a run without
+ * perturbations hashes as if the block were not there.
  *
  * A push acts during steps [start_step, start_step + nsteps) (nsteps < 0:
  * held until cleared). Its force (N) and torque (N m) are the peak values,

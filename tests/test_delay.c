@@ -64,7 +64,7 @@ NMT_TEST(delay_samples_rounding) {
   CHECK(nmn_delay_samples(0.0014, 1e-3) == 1);
   CHECK(nmn_delay_samples(0.040, 0.05e-3) == 800);
   CHECK(nmn_delay_samples(1.0, 1e-4) == 10000);   /* a bound on memory only: 2^20 */
-  CHECK(nmn_delay_samples(0.020, 7.8125e-6) == 2560); /* past the old 2048 */
+  CHECK(nmn_delay_samples(0.020, 7.8125e-6) == 2560); /* 2560 samples, over 2^11: only memory bounds a line */
   CHECK(nmn_delay_samples(10.0, 1e-6) == -1);        /* 1e7 > 2^20 */
   CHECK(nmn_delay_samples(-0.01, 1e-3) == -1);
   CHECK(nmn_delay_samples(0.01, 0.0) == -1);

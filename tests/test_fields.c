@@ -92,7 +92,7 @@ NMT_TEST(fields_defaults_and_values) {
                " limits = {lo = -0.5, hi = 0.5}}",
             &b, &l, err, sizeof err));
   CHECK(b.k == 0 && b.angle == -45 * (3.14159265358979323846 / 180) && b.pos[0] == 1 && b.pos[1] == -2);
-  CHECK(b.n == 7); /* truncated toward zero, like the C cast it replaced */
+  CHECK(b.n == 7); /* truncated toward zero, as a C cast does */
   CHECK(b.on == 0 && b.mode == 30);
   CHECK(l.lo == -0.5 && l.hi == 0.5);
   /* the range ends: closed ends accepted */
