@@ -41,10 +41,11 @@ $(shell mkdir -p $(BUILD) && (echo '$(MPI_CFLAGS) $(MPI_LIBS)' | cmp -s - $(MPI_
   echo '$(MPI_CFLAGS) $(MPI_LIBS)' > $(MPI_STAMP)))
 $(BUILD)/engine/host/lua_mpi.o: ALL_CFLAGS += $(MPI_CFLAGS)
 $(BUILD)/engine/host/lua_mpi.o: $(MPI_STAMP)
-# The layers (docs/CONVENTIONS.md "The layers"), lowest first: engine/sys
-# (clock, files, the field reader) and muscles (the laws); beside each other
-# engine (the sim, then its Lua bindings engine/lua_*) and render (figure and
-# GL); engine/host (CLI, Lua host, the glue that joins sim and render) on top.
+# The layers (docs/CONVENTIONS.md "The layers"): at the bottom engine/sys
+# (clock, files, number format, the field reader) and muscles (the laws);
+# engine (the sim) on both, its Lua bindings engine/lua_* on it; render
+# (figure, draw list, GL) apart, on nothing of ours; engine/host (CLI, Lua
+# host, the glue that joins sim and render) on top of all.
 # tests/lua/test_layers.lua checks the includes, test_layer_symbols.lua the
 # symbols of the built objects. main.c is the program, the rest is libnms.a.
 LIB_SRC := $(filter-out engine/host/main.c,$(wildcard engine/sys/*.c muscles/*.c engine/*.c render/*.c engine/host/*.c))
