@@ -18,16 +18,21 @@
 
 #define DEG (3.14159265358979323846 / 180.0)
 
-static nmm_attach att(int joint, int law, double r0, double phi_max_deg, double phi_ref_deg,
-                      double rho, double sign) {
+/* one attachment as table 3.1 prints it (angles in degrees) */
+typedef struct att_row {
+  int joint, law;
+  double r0, phi_max_deg, phi_ref_deg, rho, sign;
+} att_row;
+
+static nmm_attach att(const att_row *r) {
   nmm_attach a;
-  a.joint = joint;
-  a.law = law;
-  a.r0 = r0;
-  a.phi_max = phi_max_deg * DEG;
-  a.phi_ref = phi_ref_deg * DEG;
-  a.rho = rho;
-  a.sign = sign;
+  a.joint = r->joint;
+  a.law = r->law;
+  a.r0 = r->r0;
+  a.phi_max = r->phi_max_deg * DEG;
+  a.phi_ref = r->phi_ref_deg * DEG;
+  a.rho = r->rho;
+  a.sign = r->sign;
   a.sin_ref = sin(a.phi_ref - a.phi_max);
   return a;
 }
@@ -35,43 +40,24 @@ static nmm_attach att(int joint, int law, double r0, double phi_max_deg, double 
 void nmm_geometry_default(nmm_muscle m, nmm_geometry *g) {
   enum { A = NMM_JOINT_ANKLE, K = NMM_JOINT_KNEE, H = NMM_JOINT_HIP };
   enum { COS = NMM_LEVER_COS, CON = NMM_LEVER_CONST };
+  /* geyer2010.md table 3.1 (joint, law, r0 m, phi_max deg, phi_ref deg, rho)
+   * with the torque signs of table 3.2: a muscle's attachments */
+  static const struct {
+    int n;
+    att_row a[2];
+  } table[NMM_MUSCLE_COUNT] = {
+      [NMM_SOL] = {1, {{A, COS, 0.05, 110, 80, 0.5, +1}}},
+      [NMM_TA] = {1, {{A, COS, 0.04, 80, 110, 0.7, -1}}},
+      [NMM_GAS] = {2, {{A, COS, 0.05, 110, 80, 0.7, +1}, {K, COS, 0.05, 140, 165, 0.7, -1}}},
+      [NMM_VAS] = {1, {{K, COS, 0.06, 165, 125, 0.7, +1}}},
+      [NMM_HAM] = {2, {{K, COS, 0.05, 180, 180, 0.7, -1}, {H, CON, 0.08, 0, 155, 0.7, +1}}},
+      [NMM_GLU] = {1, {{H, CON, 0.10, 0, 150, 0.5, +1}}},
+      [NMM_HFL] = {1, {{H, CON, 0.10, 0, 180, 0.5, -1}}},
+  };
   memset(g, 0, sizeof *g);
-  /* geyer2010.md table 3.1 (r0 m, phi_max deg, phi_ref deg, rho) with the
-   * torque signs of table 3.2 */
-  switch (m) {
-    case NMM_SOL:
-      g->n = 1;
-      g->a[0] = att(A, COS, 0.05, 110, 80, 0.5, +1);
-      break;
-    case NMM_TA:
-      g->n = 1;
-      g->a[0] = att(A, COS, 0.04, 80, 110, 0.7, -1);
-      break;
-    case NMM_GAS:
-      g->n = 2;
-      g->a[0] = att(A, COS, 0.05, 110, 80, 0.7, +1);
-      g->a[1] = att(K, COS, 0.05, 140, 165, 0.7, -1);
-      break;
-    case NMM_VAS:
-      g->n = 1;
-      g->a[0] = att(K, COS, 0.06, 165, 125, 0.7, +1);
-      break;
-    case NMM_HAM:
-      g->n = 2;
-      g->a[0] = att(K, COS, 0.05, 180, 180, 0.7, -1);
-      g->a[1] = att(H, CON, 0.08, 0, 155, 0.7, +1);
-      break;
-    case NMM_GLU:
-      g->n = 1;
-      g->a[0] = att(H, CON, 0.10, 0, 150, 0.5, +1);
-      break;
-    case NMM_HFL:
-      g->n = 1;
-      g->a[0] = att(H, CON, 0.10, 0, 180, 0.5, -1);
-      break;
-    default:
-      break;
-  }
+  if ((int)m < 0 || m >= NMM_MUSCLE_COUNT) return;
+  g->n = table[m].n;
+  for (int i = 0; i < g->n; i++) g->a[i] = att(&table[m].a[i]);
 }
 
 void nmm_geometry_prepare(nmm_geometry *g) {
