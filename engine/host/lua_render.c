@@ -318,6 +318,62 @@ static void push_xy(lua_State *L, const double p[2]) {
   lua_rawseti(L, -2, 2);
 }
 
+static void set_xy(lua_State *L, const char *key, const double p[2]) {
+  push_xy(L, p);
+  lua_setfield(L, -2, key);
+}
+
+/* the records of the figure's lists, one table each */
+static void push_segment(lua_State *L, const nmv_figure *f, int i) {
+  lua_createtable(L, 0, 4);
+  set_xy(L, "a", f->segments[i].a);
+  set_xy(L, "b", f->segments[i].b);
+  nms_lua_setnum(L, "side", f->segments[i].side);
+}
+
+static void push_joint(lua_State *L, const nmv_figure *f, int i) {
+  lua_createtable(L, 0, 2);
+  set_xy(L, "p", f->joints[i].p);
+  nms_lua_setnum(L, "side", f->joints[i].side);
+}
+
+static void push_muscle(lua_State *L, const nmv_figure *f, int i) {
+  const nmv_muscle *m = &f->muscles[i];
+  lua_createtable(L, 0, 4);
+  lua_createtable(L, m->npoints, 0);
+  for (int k = 0; k < m->npoints; k++) push_xy(L, m->p[k]), lua_rawseti(L, -2, k + 1);
+  lua_setfield(L, -2, "points");
+  nms_lua_setnum(L, "act", m->activation);
+  nms_lua_setnum(L, "kind", m->kind);
+  nms_lua_setnum(L, "side", m->side);
+}
+
+static void push_contact(lua_State *L, const nmv_figure *f, int i) {
+  lua_createtable(L, 0, 2);
+  set_xy(L, "p", f->contacts[i].p);
+  set_xy(L, "f", f->contacts[i].force);
+}
+
+static void push_push(lua_State *L, const nmv_figure *f, int i) {
+  lua_createtable(L, 0, 3);
+  set_xy(L, "p", f->pushes[i].p);
+  set_xy(L, "f", f->pushes[i].force);
+  nms_lua_setnum(L, "torque", f->pushes[i].torque);
+}
+
+static void push_ground(lua_State *L, const nmv_figure *f, int i) { push_xy(L, f->ground[i]); }
+
+/* field key of the table on top: the list of n records push(L, f, i) */
+static void set_list(lua_State *L, const char *key, const nmv_figure *f, int n,
+                     void (*push)(lua_State *, const nmv_figure *, int)) {
+  lua_createtable(L, n, 0);
+  for (int i = 0; i < n; i++) {
+    push(L, f, i);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, key);
+}
+
 /* the figure as a table (the inverse of nmv_figure_from_lua for the fields
  * it sets: segments without thickness, joints without r, muscles' kind as a
  * number) */
@@ -330,55 +386,12 @@ void nmv_figure_to_lua(lua_State *L, const nmv_figure *f) {
     lua_pushstring(L, f->clock);
     lua_setfield(L, -2, "clock");
   }
-  lua_createtable(L, f->nsegments, 0);
-  for (int i = 0; i < f->nsegments; i++) {
-    lua_createtable(L, 0, 4);
-    push_xy(L, f->segments[i].a), lua_setfield(L, -2, "a");
-    push_xy(L, f->segments[i].b), lua_setfield(L, -2, "b");
-    nms_lua_setnum(L, "side", f->segments[i].side);
-    lua_rawseti(L, -2, i + 1);
-  }
-  lua_setfield(L, -2, "segments");
-  lua_createtable(L, f->njoints, 0);
-  for (int i = 0; i < f->njoints; i++) {
-    lua_createtable(L, 0, 2);
-    push_xy(L, f->joints[i].p), lua_setfield(L, -2, "p");
-    nms_lua_setnum(L, "side", f->joints[i].side);
-    lua_rawseti(L, -2, i + 1);
-  }
-  lua_setfield(L, -2, "joints");
-  lua_createtable(L, f->nmuscles, 0);
-  for (int i = 0; i < f->nmuscles; i++) {
-    lua_createtable(L, 0, 4);
-    lua_createtable(L, f->muscles[i].npoints, 0);
-    for (int k = 0; k < f->muscles[i].npoints; k++) push_xy(L, f->muscles[i].p[k]), lua_rawseti(L, -2, k + 1);
-    lua_setfield(L, -2, "points");
-    nms_lua_setnum(L, "act", f->muscles[i].activation);
-    nms_lua_setnum(L, "kind", f->muscles[i].kind);
-    nms_lua_setnum(L, "side", f->muscles[i].side);
-    lua_rawseti(L, -2, i + 1);
-  }
-  lua_setfield(L, -2, "muscles");
-  lua_createtable(L, f->ncontacts, 0);
-  for (int i = 0; i < f->ncontacts; i++) {
-    lua_createtable(L, 0, 2);
-    push_xy(L, f->contacts[i].p), lua_setfield(L, -2, "p");
-    push_xy(L, f->contacts[i].force), lua_setfield(L, -2, "f");
-    lua_rawseti(L, -2, i + 1);
-  }
-  lua_setfield(L, -2, "contacts");
-  lua_createtable(L, f->npushes, 0);
-  for (int i = 0; i < f->npushes; i++) {
-    lua_createtable(L, 0, 3);
-    push_xy(L, f->pushes[i].p), lua_setfield(L, -2, "p");
-    push_xy(L, f->pushes[i].force), lua_setfield(L, -2, "f");
-    nms_lua_setnum(L, "torque", f->pushes[i].torque);
-    lua_rawseti(L, -2, i + 1);
-  }
-  lua_setfield(L, -2, "pushes");
-  lua_createtable(L, f->nground, 0);
-  for (int i = 0; i < f->nground; i++) push_xy(L, f->ground[i]), lua_rawseti(L, -2, i + 1);
-  lua_setfield(L, -2, "ground");
+  set_list(L, "segments", f, f->nsegments, push_segment);
+  set_list(L, "joints", f, f->njoints, push_joint);
+  set_list(L, "muscles", f, f->nmuscles, push_muscle);
+  set_list(L, "contacts", f, f->ncontacts, push_contact);
+  set_list(L, "pushes", f, f->npushes, push_push);
+  set_list(L, "ground", f, f->nground, push_ground);
   if (f->treadmill) {
     lua_createtable(L, 0, 2);
     nms_lua_setnum(L, "speed", f->belt_speed);
@@ -386,7 +399,7 @@ void nmv_figure_to_lua(lua_State *L, const nmv_figure *f) {
     lua_setfield(L, -2, "treadmill");
   }
   lua_createtable(L, 0, 2);
-  push_xy(L, f->camera.center), lua_setfield(L, -2, "center");
+  set_xy(L, "center", f->camera.center);
   nms_lua_setnum(L, "scale", f->camera.m_per_height);
   lua_setfield(L, -2, "camera");
 }
