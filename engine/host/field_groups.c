@@ -1,5 +1,5 @@
 /* Every field table, named as the docs name them: nms.fields and the field
- * lists of docs/SCENES.md come from here (tests/lua/test_fields_doc.lua keeps
+ * lists of docs/SCENES.md come from here (tests/lua/api/test_fields_doc.lua keeps
  * the docs equal to the tables). */
 #include "fields.h"
 #include "lua_host.h"

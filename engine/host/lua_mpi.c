@@ -1,5 +1,5 @@
 /* nms.mpi: MPI primitives for the "mpi" backend of nms.parallel.map (see
- * lua_mpi.h; the protocol is in scripts/nms/mpi_map.lua).
+ * lua_mpi.h; the protocol is in scripts/nms/run/mpi_map.lua).
  *
  * Why so little here: the backend's logic (who gets which item, lost ranks,
  * replicated control flow) is easier to read and test in Lua; C does only

@@ -1,5 +1,5 @@
 /* nms.mpi: the few MPI primitives the "mpi" backend of nms.parallel.map needs
- * (scripts/nms/mpi_map.lua builds the protocol on them). MPI is optional at
+ * (scripts/nms/run/mpi_map.lua builds the protocol on them). MPI is optional at
  * build time: without it (no NMS_HAVE_MPI) the table holds available = false
  * and every other function raises "this nms was built without MPI".
  *
