@@ -31,10 +31,10 @@ local LEG = L_THIGH + L_SHANK + ANKLE_H -- 0.35 m, hip to sole (checked by tests
 -- ---------------------------------------------------------------- masses
 -- Total 2.22 kg (seed), most of it in the trunk: two hip servos
 -- (Dynamixel-class, ~0.08 kg each), controller, battery and frame.
-local M_TRUNK = 1.36   -- kg: 2.22 - 2 (M_THIGH + M_SHANK + M_FOOT)
 local M_THIGH = 0.25   -- kg: the knee servo (~0.08 kg, mounted high on the thigh) + frame
 local M_SHANK = 0.12   -- kg: frame, the SOL/GAS springs and cable guides
 local M_FOOT = 0.06    -- kg: a light foot plate with the ankle pulley
+local M_TRUNK = 2.22 - 2 * (M_THIGH + M_SHANK + M_FOOT) -- kg: the rest (1.36 kg)
 -- centres of mass (local x, m) and inertias about them (kg m^2): slender rods
 -- m l^2 / 12 for thigh and shank, a plate m (l^2 + h^2) / 12 for the foot
 -- (h = ANKLE_H), a box m (h^2 + d^2) / 12 for the trunk (d = 0.10 m deep)
@@ -81,6 +81,8 @@ end
 --         time, up to 5.6 N m), so the engine's ankle power (torque x rate)
 --         includes stop torques that the seed's spring formula does not
 -- range_deg: leaving it ends the run as a fall (a broken pose).
+local ANKLE_STOP_LO = 60  -- deg
+local ANKLE_STOP_HI = 135 -- deg
 local joints = {}
 for _, s in ipairs({ "l", "r" }) do
   local side = s == "l" and "left" or "right"
@@ -92,7 +94,7 @@ for _, s in ipairs({ "l", "r" }) do
     limits_deg = { false, 180 }, range_deg = { 40, 195 } }
   joints[#joints + 1] = { name = "ankle_" .. s, kind = "ankle", leg = side,
     a = "shank_" .. s, pa = "ankle", b = "foot_" .. s, pb = "ankle", offset_deg = 0,
-    limits_deg = { 60, 135 }, range_deg = { 30, 170 } }
+    limits_deg = { ANKLE_STOP_LO, ANKLE_STOP_HI }, range_deg = { 30, 170 } }
 end
 
 -- ---------------------------------------------------------------- boom
@@ -213,8 +215,11 @@ end
 -- the knee is flexed. Knee reference 180 deg (straight): GAS stays slack while
 -- the knee is flexed in swing, loads in stance (knee ~170 deg), and knee
 -- flexion at push-off releases it (the catapult release).
-local K_SOL, K_GAS, R_PULLEY = 4500, 1400, 0.013 -- N/m, N/m, m (seed)
-local PHI_A0, PHI_K0 = 112, 180                   -- deg
+local K_SOL = 4500     -- N/m (seed)
+local K_GAS = 1400     -- N/m (seed)
+local R_PULLEY = 0.013 -- m, ankle and knee pulleys (seed)
+local PHI_A0 = 112     -- deg, both cables taut below it (seed: -22 deg plantar flexion)
+local PHI_K0 = 180     -- deg, the GAS cable's knee reference (not in the seed: a choice)
 local cables = {}
 for _, s in ipairs({ "l", "r" }) do
   cables[#cables + 1] = { name = "SOL", leg = s, k = K_SOL,
