@@ -108,6 +108,11 @@ end
 -- a 2 N m disturbance: a stiff but not rigid boom). It adds no force, only a
 -- pitch torque, and 1e-4 kg.
 local BOOM_PITCH = true
+-- The operator holds the robot on the running belt and lets it go: a
+-- horizontal spring-damper (200 N/m, 20 N s/m) on the trunk towards its
+-- starting place for HOLD_S, faded out over 1 s (scripts/nms/robot.lua
+-- R.start_hold). 0 = released at once.
+local HOLD_S = 3 -- s
 local BOOM_MASS, BOOM_INERTIA = 1e-4, 1e6 -- kg, kg m^2 (the engine's maximum): 60 s of a 1 N m mean torque turn it 0.1 deg
 if BOOM_PITCH then
   segments[#segments + 1] = { name = "boom", mass = BOOM_MASS, inertia = BOOM_INERTIA, length = 0.05,
@@ -179,6 +184,7 @@ local KNEE_SHIFT = -14.5 -- deg added to the NMS-3 knee offset (161 deg, straigh
                         -- -0.27 .. +0.05 deg. Of the other 60 s candidates KNEE_AMP 1.2 had 6 of 8, KNEE_AMP
                         -- 1.2 with KNEE_SHIFT -19 had 4 of 8. HIP_AMP is the sensitive axis: +0.025 falls.
 local CPG_FREQ = 1.0    -- Hz (seed)
+local KNEE_LAG = 0      -- deg, the knees' phase lag behind the hips (the fitted lag is inside the knee pattern)
 
 local function pattern(p, amp, shift)
   return { amp = amp, offset_deg = p.offset_deg + shift, a = p.a, b = p.b }
@@ -232,24 +238,33 @@ end
 -- ---------------------------------------------------------------- initial
 -- The CPG starts locked at theta_l = 0 (left heel strike), theta_r = pi: the
 -- servo targets of that instant are the initial hip and knee angles, the
--- trunk is upright and both feet are flat (each ankle angle follows). The
--- foot that reaches lower (forward kinematics below) stands on the belt, 1 mm
--- up; the other hangs above it and lands within the first step.
+-- trunk is upright and each foot is flat unless that would put its ankle
+-- past a stop (the trailing right foot at the left heel strike: its shank
+-- leans forward by more than the 30 deg dorsiflexion room), then it is
+-- tilted toe-down onto the stop. The lowest contact point (forward
+-- kinematics below) stands on the belt, 1 mm up; the other foot hangs above
+-- and lands within the first step.
 local TH = { l = 0, r = math.pi }
-local init_j, sole_y = {}, {}
+local init_j, low = {}, {}
 for _, s in ipairs({ "l", "r" }) do
   local hip = eval_pattern(NMS_HIP, HIP_AMP, HIP_SHIFT, TH[s])
-  local knee = eval_pattern(NMS_KNEE, KNEE_AMP, KNEE_SHIFT, TH[s])
+  local knee = eval_pattern(NMS_KNEE, KNEE_AMP, KNEE_SHIFT, TH[s] - KNEE_LAG * D2R) -- the knee lags its hip
   -- trunk upright (a_hat = 90): a_thigh = 270 - hip, a_shank = a_thigh - 180 + knee;
-  -- foot flat (a_foot = 0): ankle = a_shank
+  -- foot flat (a_foot = 0) within the stops: ankle = a_shank - a_foot
   local a_th = 270 - hip
   local a_sh = a_th - 180 + knee
-  init_j["hip_" .. s], init_j["knee_" .. s], init_j["ankle_" .. s] = hip, knee, a_sh
-  -- height of the contact centres relative to the hip (m)
-  sole_y[s] = -L_THIGH * math.sin(a_th * D2R) - L_SHANK * math.sin(a_sh * D2R) - (ANKLE_H - R_C)
+  local ankle = math.max(ANKLE_STOP_LO, math.min(ANKLE_STOP_HI, a_sh))
+  local a_ft = a_sh - ankle
+  init_j["hip_" .. s], init_j["knee_" .. s], init_j["ankle_" .. s] = hip, knee, ankle
+  -- heights of the ankle and the contact centres relative to the hip (m)
+  local ay = -L_THIGH * math.sin(a_th * D2R) - L_SHANK * math.sin(a_sh * D2R)
+  local c, sn = math.cos(a_ft * D2R), math.sin(a_ft * D2R)
+  local function pt(px, py) return ay + sn * (px + ANKLE_X) + c * (py - (ANKLE_H - R_C)) end -- foot frame: ball at 0
+  local yb, yh = pt(0, 0), pt(-FOOT_L, 0)
+  low[s] = yb <= yh and { y = yb, point = "ball", angle = a_ft } or { y = yh, point = "heel", angle = a_ft }
 end
 if BOOM_PITCH then init_j.boom = 180 end
-local ROOT = sole_y.l <= sole_y.r and "foot_l" or "foot_r"
+local ROOT = low.l.y <= low.r.y and "l" or "r"
 
 return {
   name = "robot",
@@ -282,7 +297,7 @@ return {
     servos = servos,
     cpg = {
       freq = CPG_FREQ,
-      knee_lag_deg = 0,   -- the knee's lag is inside its Fourier pattern (same phase origin as the hip)
+      knee_lag_deg = KNEE_LAG, -- extra to the lag inside the knee's Fourier pattern (same phase origin as the hip)
       coupling = 4,       -- 1/s, the engine's default: a locked pair converges at 8 /s
       conv = 2,           -- 1/s, amplitude/offset glide (only matters if they are changed)
       outputs = {
@@ -298,9 +313,10 @@ return {
             boom_segment = BOOM_PITCH and "boom" or nil, cpg_freq = CPG_FREQ, cpg_fit = CPG_FIT,
             hip = NMS_HIP, knee = NMS_KNEE, hip_amp = HIP_AMP, knee_amp = KNEE_AMP,
             hip_shift = HIP_SHIFT, knee_shift = KNEE_SHIFT, servo_kp = KP, servo_kv = KV,
-            servo_tau_max = TAU_MAX, servo_omega_max = OMEGA_MAX },
+            servo_tau_max = TAU_MAX, servo_omega_max = OMEGA_MAX,
+            start_hold = { t_s = HOLD_S, ramp_s = 1, k = 200, c = 20 } },
   initial = {
-    root = ROOT, point = "ball", pos = { 0, R_C + 0.001 }, angle_deg = 0, vx = 0,
+    root = "foot_" .. ROOT, point = low[ROOT].point, pos = { 0, R_C + 0.001 }, angle_deg = low[ROOT].angle, vx = 0,
     joints_deg = init_j,
   },
 }

@@ -43,6 +43,9 @@ if rb.boom_segment then
     or { t_on = math.huge, bias_deg = tilt0, lo = tilt0, hi = tilt0 })
 end
 
+-- the operator's hand at the start (scenes/robot.lua robot.start_hold)
+R.start_hold(sim, rb.start_hold)
+
 -- the seed's ankle power from the cable springs (alpha from the engagement
 -- configuration: ankle dorsiflexion below 112 deg, knee flexion below 180 deg)
 local function seed_power(side)

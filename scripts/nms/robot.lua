@@ -212,6 +212,36 @@ function R.speed_match(sim, opts)
   end, every)
   return st
 end
+-- R.start_hold(sim, opts): the operator's hand that holds the robot on the
+-- running belt at the start and lets it go. A horizontal spring-damper on
+-- the trunk's centre of mass towards its starting x, F = -(k (x - x0) + c vx),
+-- at full strength until t_s, then faded out linearly over ramp_s; it is
+-- renewed every `every` steps as a push of that length (sim:push). Without it
+-- the belt drags the standing robot back at up to 1 m/s in its first second,
+-- and whether it finds its gait after that depends on the smallest change of
+-- the scene. opts = {t_s = 3, ramp_s = 1, k = 200 N/m, c = 20 N s/m, every = 10,
+-- segment = "hat"}; t_s = 0 is no hold.
+function R.start_hold(sim, opts)
+  opts = opts or {}
+  local t1, ramp = opts.t_s or 3, opts.ramp_s or 1
+  if t1 <= 0 then return nil end
+  local k, c = opts.k or 200, opts.c or 20
+  local every = opts.every or 10
+  local seg = opts.segment or "hat"
+  local x0 = sim:segment(seg).x
+  local st = { id = nil }
+  local dur = every * sim:dt()
+  sim:on_step(function(s)
+    local t = s:time()
+    if st.id then s:clear_push(st.id); st.id = nil end
+    local w = t < t1 and 1 or math.max(0, 1 - (t - t1) / ramp)
+    if w <= 0 then return end
+    local sg = s:segment(seg)
+    st.id = s:push({ segment = seg, force = { -w * (k * (sg.x - x0) + c * sg.vx), 0 }, duration = dur })
+  end, every)
+  return st
+end
+
 -- The human model's run behind the robot's CPG patterns (scripts/fit_robot_cpg.lua
 -- fits it; scripts/robot.lua plots the robot against it). NMS-3: both
 -- springs (the paper's, nms.muscles.spring defaults) replace GAS and SOL
