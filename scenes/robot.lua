@@ -17,8 +17,8 @@ local D2R = math.pi / 180
 -- ---------------------------------------------------------------- geometry
 local R_C = 0.005          -- m, contact sphere radius at heel and ball: a 5 mm rubber sole pad (the engine's default)
 local ANKLE_H = 0.030      -- m, ankle axis above the sole: room for the 13 mm pulley (26 mm diameter) + 2 mm
-local L_SHANK = 0.160      -- m, ankle -> knee: (0.35 - ANKLE_H) / 2, thigh = shank as in Geyer's model (0.5/0.5 m)
-local L_THIGH = 0.160      -- m, knee -> hip: same reason
+local L_SHANK = (0.35 - ANKLE_H) / 2 -- m, ankle -> knee (0.16 m): thigh = shank as in Geyer's model (0.5/0.5 m)
+local L_THIGH = L_SHANK    -- m, knee -> hip: same reason
 local L_TRUNK = 0.140      -- m, hip -> top of the trunk: 0.49 m height - 0.35 m leg length
 local FOOT_L = 0.100       -- m, heel -> ball contact centres: 0.29 leg lengths (human 0.20 / 0.9 = 0.22);
                            --    a longer foot widens the support under a passive ankle

@@ -150,24 +150,33 @@ if slope10 == nil then
     settle, sim:time())
 end
 -- the ankles' travel after the settling time (both legs) and their stops:
--- the seed's formula counts the springs only, so a stop that engages carries
--- ankle torque the formula does not see (engine_ankle_* includes it)
+-- the seed's formula counts the springs only, so a stop that engages in
+-- stance carries ankle torque the formula does not see (engine_ankle_*
+-- includes it). The dorsiflexion stop (lo) can only engage in stance; the
+-- plantar flexion stop (hi) is where the unloaded foot ends up in swing.
 do
-  local amin, amax, nstop, nall, tstop = math.huge, -math.huge, 0, 0, 0
+  local lo, hi
+  for _, j in ipairs(scene.joints) do
+    if j.name == "ankle_l" and j.limits_deg then lo, hi = j.limits_deg[1], j.limits_deg[2] end
+  end
+  local amin, amax, nall, nlo, nhi, tstop = math.huge, -math.huge, 0, 0, 0, 0
   for _, sd in ipairs({ "l", "r" }) do
     local a, lt = s["ankle_angle_" .. sd .. "_deg"], s["ankle_limit_torque_" .. sd .. "_Nm"]
     for i = 1, n do
       if s.t_s[i] >= settle then
         amin, amax = math.min(amin, a[i]), math.max(amax, a[i])
         nall = nall + 1
-        if lt[i] ~= 0 then nstop = nstop + 1 end
+        if lo and a[i] < lo then nlo = nlo + 1 end
+        if hi and a[i] > hi then nhi = nhi + 1 end
         tstop = math.max(tstop, math.abs(lt[i]))
       end
     end
   end
   if nall > 0 then
     metrics.ankle_min_deg, metrics.ankle_max_deg = amin, amax
-    metrics.ankle_stop_time_pct = 100 * nstop / nall
+    metrics.ankle_stop_time_pct = 100 * (nlo + nhi) / nall
+    metrics.ankle_stop_lo_time_pct = 100 * nlo / nall
+    metrics.ankle_stop_hi_time_pct = 100 * nhi / nall
     metrics.ankle_stop_torque_max_Nm = tstop
   end
 end
@@ -318,7 +327,7 @@ local rows = { { "metric", "robot", "paper" } }
 for _, k in ipairs({ "speed_mps", "froude", "stride_time_s", "ankle_p_max_W_per_kg", "ankle_p_min_W_per_kg",
   "ankle_ppa", "ankle_peak_pct", "engine_ankle_p_max_W_per_kg", "engine_ankle_p_min_W_per_kg", "engine_ankle_ppa",
   "engine_ankle_peak_pct", "toe_off_pct", "ankle_min_deg", "ankle_max_deg", "ankle_stop_time_pct",
-  "ankle_stop_torque_max_Nm", "drift_max_m_per_10s", "drift_trend_m_per_10s", "drift_max_from_t0_m_per_10s" }) do
+  "ankle_stop_lo_time_pct", "ankle_stop_hi_time_pct", "ankle_stop_torque_max_Nm", "drift_max_m_per_10s", "drift_trend_m_per_10s", "drift_max_from_t0_m_per_10s" }) do
   local v = metrics[k]
   rows[#rows + 1] = { k, type(v) == "number" and ("%.3f"):format(v) or "-", paper[k] and tostring(paper[k]) or "" }
 end
