@@ -92,7 +92,7 @@ local status, reason = sim:status()
 -- ---------------------------------------------------------------- metrics
 local function stride_stats(col, side, hs)
   local t, p = s.t_s, s[col]
-  local acc = { pmax = 0, pmin = 0, peak = 0, ppa = 0, n = 0, T = 0 }
+  local acc = { pmax = 0, pmin = 0, peak = 0, trough = 0, ppa = 0, n = 0, T = 0 }
   local j = 1
   for k = 1, #hs - 1 do
     while t[j] < hs[k] do j = j + 1 end
@@ -110,8 +110,9 @@ local function stride_stats(col, side, hs)
     acc.pmax = acc.pmax + p[imax] / mass
     acc.pmin = acc.pmin + p[imin] / mass
     acc.peak = acc.peak + 100 * (t[imax] - hs[k]) / T
+    acc.trough = acc.trough + 100 * (t[imin] - hs[k]) / T
   end
-  for _, key in ipairs({ "pmax", "pmin", "peak", "T" }) do acc[key] = acc[key] / math.max(acc.n, 1) end
+  for _, key in ipairs({ "pmax", "pmin", "peak", "trough", "T" }) do acc[key] = acc[key] / math.max(acc.n, 1) end
   acc.ppa = math.abs(acc.pmax / acc.pmin) -- |mean Pmax / mean Pmin|
   return acc
 end
@@ -128,6 +129,7 @@ if #hs >= 2 then
   metrics.ankle_p_min_W_per_kg = a.pmin
   metrics.ankle_ppa = a.ppa
   metrics.ankle_peak_pct = a.peak
+  metrics.ankle_p_min_pct = a.trough -- when Pmin falls (% of the stride): the catapult's loading, or a foot slap
   metrics.engine_ankle_p_max_W_per_kg = e.pmax
   metrics.engine_ankle_p_min_W_per_kg = e.pmin
   metrics.engine_ankle_ppa = e.ppa
@@ -325,7 +327,7 @@ print(("robot: %s%s, %.1f s simulated, RTF %.1f, state hash %s"):format(status,
   reason and (" (" .. reason .. ")") or "", sim:time(), metrics.rtf, summary.state_hash))
 local rows = { { "metric", "robot", "paper" } }
 for _, k in ipairs({ "speed_mps", "froude", "stride_time_s", "ankle_p_max_W_per_kg", "ankle_p_min_W_per_kg",
-  "ankle_ppa", "ankle_peak_pct", "engine_ankle_p_max_W_per_kg", "engine_ankle_p_min_W_per_kg", "engine_ankle_ppa",
+  "ankle_ppa", "ankle_peak_pct", "ankle_p_min_pct", "engine_ankle_p_max_W_per_kg", "engine_ankle_p_min_W_per_kg", "engine_ankle_ppa",
   "engine_ankle_peak_pct", "toe_off_pct", "ankle_min_deg", "ankle_max_deg", "ankle_stop_time_pct",
   "ankle_stop_lo_time_pct", "ankle_stop_hi_time_pct", "ankle_stop_torque_max_Nm", "drift_max_m_per_10s", "drift_trend_m_per_10s", "drift_max_from_t0_m_per_10s" }) do
   local v = metrics[k]

@@ -190,7 +190,7 @@ local function variant(p)
 end
 
 local MET = { "speed_mps", "froude", "stride_time_s", "ankle_p_max_W_per_kg", "ankle_p_min_W_per_kg", "ankle_ppa",
-  "ankle_peak_pct", "toe_off_pct", "ankle_min_deg", "ankle_max_deg", "ankle_stop_time_pct", "ankle_stop_lo_time_pct",
+  "ankle_peak_pct", "ankle_p_min_pct", "toe_off_pct", "ankle_min_deg", "ankle_max_deg", "ankle_stop_time_pct", "ankle_stop_lo_time_pct",
   "ankle_stop_hi_time_pct", "ankle_stop_torque_max_Nm",
   "drift_max_m_per_10s", "drift_trend_m_per_10s" }
 local function one(p)
