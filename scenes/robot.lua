@@ -15,17 +15,26 @@
 local D2R = math.pi / 180
 
 -- ---------------------------------------------------------------- geometry
-local R_C = 0.005          -- m, contact sphere radius at heel and ball: a 5 mm rubber sole pad (the engine's default)
+local R_C = 0.028          -- m, contact sphere radius at heel and ball: rounded rubber heel and ball pads (rockers,
+                           --    56 mm across), their centres 2 mm below the ankle axis. The foot rolls over them
+                           --    instead of pivoting on a 5 mm pad (the engine's default, used until the ankle was
+                           --    re-fitted): the springs unload into the roll-off, not into a free flick of the
+                           --    light foot, which lowers Pmax (by 0.07 W/kg per mm here) and leaves Pmin alone
+                           --    (scripts/robot_sweep.lua sensitivities: docs/RESULTS.md "The robot")
 local ANKLE_H = 0.030      -- m, ankle axis above the sole: room for the 13 mm pulley (26 mm diameter) + 2 mm
 local L_SHANK = (0.35 - ANKLE_H) / 2 -- m, ankle -> knee (0.16 m): thigh = shank as in Geyer's model (0.5/0.5 m)
 local L_THIGH = L_SHANK    -- m, knee -> hip: same reason
 local L_TRUNK = 0.140      -- m, hip -> top of the trunk: 0.49 m height - 0.35 m leg length
 local FOOT_L = 0.100       -- m, heel -> ball contact centres: 0.29 leg lengths (human 0.20 / 0.9 = 0.22);
                            --    a longer foot widens the support under a passive ankle
-local ANKLE_X = 0.050      -- m, ankle behind the ball: mid-foot (human 0.16 / 0.20 = 80 %). The SOL cable holds the swing
-                           --    foot at >= 22 deg plantar flexion relative to the shank (no dorsiflexor),
-                           --    so the toe hangs down in swing: a 50 mm toe lever (instead of the human-like
-                           --    75 mm) keeps it off the belt (sweep of 0.075/0.06/0.05 m: only <= 0.06 walks)
+local ANKLE_X = 0.025      -- m, ankle behind the ball: the toe lever, a quarter of the foot (human 0.16 / 0.20 =
+                           --    80 %). It sets how much ankle moment the ball can ask of the springs: with the
+                           --    heel up, the body's weight on the ball (~22-28 N) needs 22-28 N x ANKLE_X from
+                           --    SOL + GAS (~1 N m/rad): at 50 mm that is beyond them, and the ankle went onto
+                           --    its 60 deg dorsiflexion stop in every stride (56 deg, 3.5 % of the time, up to
+                           --    5 N m); at 25 mm it stays above 66 deg. Shorter levers also lower |Pmin| and
+                           --    raise Pmax (the heel lifts early, the release is quicker): 23 mm gives PPA 1.8,
+                           --    27 mm 3.6, 25 mm 2.6 (the seed's 2.7)
 local LEG = L_THIGH + L_SHANK + ANKLE_H -- 0.35 m, hip to sole (checked by tests/lua/test_robot.lua)
 
 -- ---------------------------------------------------------------- masses
@@ -76,10 +85,15 @@ end
 --   knee  {false, 180}: a stop at full extension (no hyperextension); targets 83 .. 164 deg
 --         (reached 88 .. 166), silent in walking
 --   ankle {60, 135}: 30 deg dorsiflexion .. 45 deg plantar flexion, the
---         travel of a cable-driven ankle with its pulley; in walking the ankle
---         reaches 56 .. 136 deg: both stops engage (below 60 deg 5.7 % of the
---         time, up to 5.6 N m), so the engine's ankle power (torque x rate)
---         includes stop torques that the seed's spring formula does not
+--         travel of a cable-driven ankle with its pulley. In stance the ankle
+--         stays above 66 deg (ANKLE_X): the dorsiflexion stop is silent, so
+--         the seed's spring formula sees all of the stance ankle torque. In
+--         swing both cables are slack (ankle > 112 deg) and nothing holds the
+--         light foot: the springs' release throws it onto the plantar flexion
+--         stop, where it rests ~12 % of the time (the seed's robot lacks swing
+--         dorsiflexion too). Moving that stop out does not free the foot, it
+--         only lets the toe hang lower: at 145/155/165 deg the foot reaches
+--         146/157/168 deg and the robot no longer keeps up with the belt
 -- range_deg: leaving it ends the run as a fall (a broken pose).
 local ANKLE_STOP_LO = 60  -- deg
 local ANKLE_STOP_HI = 135 -- deg
@@ -147,44 +161,30 @@ local NMS_HIP = { offset_deg = 161.513, a = { -19.312, 8.122, 1.232, -0.461, 0.4
                   b = { 2.284, 4.718, -2.133, 0.860, -0.134, -0.458 } }
 local NMS_KNEE = { offset_deg = 159.479, a = { -3.204, 18.215, 2.621, 0.454, 1.061, -0.243 },
                    b = { 26.423, 2.106, -5.935, -0.356, -0.783, -0.927 } }
-local HIP_AMP = 1.90    -- x the NMS-3 hip excursion (141 .. 196 deg): the robot's stride (0.55 m = 1.57 leg
+local HIP_AMP = 2.00    -- x the NMS-3 hip excursion (141 .. 196 deg): the robot's stride (0.55 m = 1.57 leg
                         --    lengths) is relatively longer than the human model's, and more swing hip
-                        --    flexion lifts the plantar-flexed swing foot (targets 129 .. 209 deg)
-local KNEE_AMP = 1.25   -- x the NMS-3 knee excursion (115 .. 180 deg): swing flexion to ~88 deg for toe
-                        --    clearance (targets 83 .. 164 deg)
-local HIP_SHIFT = 2.0   -- deg added to the NMS-3 hip offset (164 deg)
-local KNEE_SHIFT = -14.5 -- deg added to the NMS-3 knee offset (161 deg, straighter than NMS-ref's 154): a
-                        --    flexed-knee gait (stance mean 155 deg) clears the toe.
-                        -- Re-tuned for the patterns of Geyer's friction and the init file's constants
-                        -- (scripts/robot_sweep.lua, 25 s unless said): the old scaling (1.45, 1.25, -2,
-                        -- -20.5) stood but drifted 1.4 m per 10 s (0.41 m/s on the 0.55 m/s belt);
-                        -- 81 points HIP_AMP 1.35 .. 1.55, KNEE_AMP 1.15 .. 1.35, HIP_SHIFT -4 .. 0,
-                        -- KNEE_SHIFT -22.5 .. -18.5: none walk (fastest 0.45 m/s); 24 points HIP_AMP
-                        -- 1.65 .. 1.85, HIP_SHIFT 0, 2, KNEE_SHIFT -18.5, -16.5: none walk (0.52 m/s);
-                        -- 24 points HIP_AMP 1.8 .. 2.0, KNEE_AMP 1.25, 1.35, HIP_SHIFT 2, 4, KNEE_SHIFT
-                        -- -16.5, -14.5: 3 walk, all at 1.9. At 60 s: KNEE_AMP 1.35, HIP_SHIFT 4 keeps up
-                        -- (0.548 m/s, drift 0.06 m per 10 s) but peaks at 64 % of the stride; this one
-                        -- (1.25, 2) peaks at 53 % (the seed's 55 %; PPA 2.49, the other 2.32) and trails
-                        -- the belt by 0.12 m per 10 s over 60 s (0.537 m/s; 0.04 over 25 s). The
-                        -- sweeps before, on the earlier patterns:
-                        -- Re-tuned for these patterns by scripts/robot_sweep.lua (variants of this file,
-                        -- scripts/robot.lua, speed matching on; "walks" = no fall and drift < 0.1 m per
-                        -- 10 s after 5 s, worst 10 s window and trend):
-                        --   15 s: HIP_AMP 1.45 .. 1.75, KNEE_AMP 1.2 .. 1.4, HIP_SHIFT -2 .. 4, KNEE_SHIFT
-                        --     -22 .. -16 (144 points): 7 walk, 35 stand but drift, 102 fall;
-                        --   30 s: HIP_AMP 1.45 .. 1.65 (step 0.05), KNEE_AMP 1.15 .. 1.3, HIP_SHIFT -2 .. 0,
-                        --     KNEE_SHIFT -22 .. -16 (300 points): 37 walk, 23 of them at HIP_AMP 1.45
-                        --     (1.5: 1, 1.55: 3, 1.6: 7, 1.65: 3 of 60 each);
-                        --   30 s: HIP_AMP 1.35 .. 1.45, HIP_SHIFT -4, -3 (72 points): 9 walk, 7 at 1.45;
-                        --     HIP_AMP 1.35 and 1.4 are too slow (the boom's tilt saturates, carried back).
-                        -- Lower amplitudes walk too slowly (0.49 m/s at x1.3/x1.1), higher ones fall or stop
-                        -- stepping and ride the belt off. 60 s, this point and its 8 nearest neighbours
-                        -- (HIP_AMP +-0.025, KNEE_AMP +-0.05, shifts +-0.5 deg): 7 of 8 walk (HIP_AMP 1.475
-                        -- falls at 3.6 s); the drift is 0.003 m per 10 s with the boom's tilt within
-                        -- -0.27 .. +0.05 deg. Of the other 60 s candidates KNEE_AMP 1.2 had 6 of 8, KNEE_AMP
-                        -- 1.2 with KNEE_SHIFT -19 had 4 of 8. HIP_AMP is the sensitive axis: +0.025 falls.
+                        --    flexion lifts the plantar-flexed swing foot (targets 124 .. 221 deg; the servo
+                        --    reaches 125 .. 193)
+local KNEE_AMP = 1.15   -- x the NMS-3 knee excursion (115 .. 180 deg): swing flexion to ~95 deg for toe
+                        --    clearance (targets 88 .. 166 deg, reached 95 .. 169)
+local HIP_SHIFT = 2.75  -- deg added to the NMS-3 hip offset (164 deg)
+local KNEE_SHIFT = -15.0 -- deg added to the NMS-3 knee offset (161 deg, straighter than NMS-ref's 154): a
+                        --    flexed-knee gait clears the toe.
+                        -- Re-fitted with the foot (ANKLE_X, R_C) for the seed's ankle power
+                        -- (scripts/robot_sweep.lua, speed matching on, the start hold; docs/RESULTS.md
+                        -- "The robot" has the sensitivities): 200 + 150 Latin-hypercube points (25 s) over
+                        -- the CPG scaling, ANKLE_X, R_C, KNEE_LAG, OMEGA_MAX, TAU_MAX, M_FOOT, PHI_K0 and
+                        -- FOOT_L, the 73 that walked re-run for 60 s, then one lever at a time around the
+                        -- best. This point changes only the CPG scaling and the foot (ANKLE_X, R_C); 21 of
+                        -- its 24 one-step neighbours (60 s) walk, all 8 CPG neighbours (HIP_AMP +-0.05,
+                        -- KNEE_AMP +-0.05, HIP_SHIFT +-1, KNEE_SHIFT +-1) keep Pmax 2.76 .. 2.98 W/kg,
+                        -- Pmin -1.00 .. -1.16, peak 55.6 .. 56.1 %.
+                        -- Before (5 mm pads, 50 mm toe lever) the scaling was x1.90, x1.25, +2, -14.5 deg
+                        -- (3 of 129 sweep points walked, all at HIP_AMP 1.9): 0.537 m/s, Pmax 4.30,
+                        -- Pmin -1.72 W/kg, PPA 2.49, peak 53.4 %, the ankle on both stops (56 .. 136 deg).
 local CPG_FREQ = 1.0    -- Hz (seed)
-local KNEE_LAG = 0      -- deg, the knees' phase lag behind the hips (the fitted lag is inside the knee pattern)
+local KNEE_LAG = 0      -- deg, the knees' phase lag behind the hips on top of the lag inside the knee pattern
+                        --    (+-2 deg: Pmin -1.26 / -0.89 W/kg, PPA 2.21 / 3.43; the fit's own lag is kept)
 
 local function pattern(p, amp, shift)
   return { amp = amp, offset_deg = p.offset_deg + shift, a = p.a, b = p.b }

@@ -93,23 +93,30 @@ if ok then
   end
   T.check("ankle PPA > 1", (mt.ankle_ppa or 0) > 1, tostring(mt.ankle_ppa))
   T.check("speed within 0.05 m/s of the belt", math.abs((mt.speed_mps or 0) - 0.55) < 0.05, tostring(mt.speed_mps))
-  -- the paper's robot (seed): peak at 55 % of the stride, PPA 2.7, Fr 0.09;
-  -- bands wide enough for the 10 s run (4 analysed strides), narrow enough
-  -- to catch a different gait (the NMS-ref patterns peaked at 65 %). Measured
-  -- with the seed_ref NMS-3 patterns (scenes/robot.lua), 10 s run: peak 55.0 %,
-  -- PPA 2.46, Froude 0.088, Pmax 3.92 W/kg, Pmin -1.59 W/kg, speed 0.551 m/s
-  -- (60 s: 54.9 %, 2.46, 0.088, 3.90, -1.59, 0.550)
-  T.check("ankle peak 50 .. 60 % of the stride (paper 55)", mt.ankle_peak_pct > 50 and mt.ankle_peak_pct < 60,
+  -- the paper's robot (seed): Pmax 3.0 W/kg, Pmin -1.1 W/kg, PPA 2.7, peak at
+  -- 55 % of the stride, Fr 0.09. Measured (scenes/robot.lua, 10 s run, 4
+  -- strides after the 5 s start-up): Pmax 2.81, Pmin -1.22 (the first strides
+  -- after the start hold; -1.09 over 60 s), PPA 2.30 (2.64 over 60 s), peak
+  -- 56.2 %, Froude 0.085, 0.542 m/s, ankle 66.0 .. 135.9 deg. The bands hold
+  -- the 10 s run and the seed's robot +-10 % where they overlap; the scaling
+  -- before the ankle re-fit (Pmax 4.15, Pmin -1.73, ankle down to 55.8 deg on
+  -- its stop) fails four of them.
+  T.check("ankle Pmax 2.7 .. 3.3 W/kg (paper 3.0 +-10 %)",
+    mt.ankle_p_max_W_per_kg > 2.7 and mt.ankle_p_max_W_per_kg < 3.3, tostring(mt.ankle_p_max_W_per_kg))
+  T.check("ankle Pmin -1.35 .. -0.99 W/kg (paper -1.1; 10 s: -1.22)",
+    mt.ankle_p_min_W_per_kg > -1.35 and mt.ankle_p_min_W_per_kg < -0.99, tostring(mt.ankle_p_min_W_per_kg))
+  T.check("ankle PPA 2.1 .. 2.97 (paper 2.7; 10 s: 2.30)", mt.ankle_ppa > 2.1 and mt.ankle_ppa < 2.97,
+    tostring(mt.ankle_ppa))
+  T.check("ankle peak 52 .. 60.5 % of the stride (paper 55)", mt.ankle_peak_pct > 52 and mt.ankle_peak_pct < 60.5,
     tostring(mt.ankle_peak_pct))
-  T.check("ankle PPA 2.2 .. 3.2 (paper 2.7)", mt.ankle_ppa > 2.2 and mt.ankle_ppa < 3.2, tostring(mt.ankle_ppa))
   T.check("Froude 0.08 .. 0.10 (paper 0.09)", mt.froude > 0.08 and mt.froude < 0.10, tostring(mt.froude))
-  -- Pmax is 38 % above the paper's 3.0 W/kg with these patterns (the patterns
-  -- before Geyer's friction gave 3.92, the old model's 3.57): a band around
-  -- the measurement, not the paper
-  T.check("ankle Pmax 3.4 .. 4.4 W/kg (measured 4.15 in 10 s, paper 3.0)",
-    mt.ankle_p_max_W_per_kg > 3.4 and mt.ankle_p_max_W_per_kg < 4.4, tostring(mt.ankle_p_max_W_per_kg))
-  T.check("ankle Pmin -2.0 .. -1.2 W/kg (measured -1.73 in 10 s, paper -1.1)",
-    mt.ankle_p_min_W_per_kg > -2.0 and mt.ankle_p_min_W_per_kg < -1.2, tostring(mt.ankle_p_min_W_per_kg))
+  -- the seed's formula counts the springs only: in stance the ankle must
+  -- stay off its dorsiflexion stop (60 deg), so that no stop torque carries
+  -- load the formula does not see
+  T.check("ankle stays above 62 deg (dorsiflexion stop 60)", (mt.ankle_min_deg or 0) > 62, tostring(mt.ankle_min_deg))
+  T.check("no time on the dorsiflexion stop", mt.ankle_stop_lo_time_pct == 0, tostring(mt.ankle_stop_lo_time_pct))
+  T.near("engine ankle Pmax = the seed formula's within 5 % (no stop torque in stance)",
+    mt.engine_ankle_p_max_W_per_kg, mt.ankle_p_max_W_per_kg, 0.05 * mt.ankle_p_max_W_per_kg)
   T.check("summary names the CPG source", tostring(summary.robot.cpg_source):find("NMS%-3") ~= nil,
     tostring(summary.robot.cpg_source))
   T.check("summary carries NMS-3's stride", type(summary.nms3) == "table" and (summary.nms3.strides or 0) >= 10,
