@@ -80,10 +80,10 @@ end
 
 -- ---------------------------------------------------------------- joints
 -- Mechanical stops (limits_deg, soft stops of stiffness limits.k):
---   hip   {90, 220}: 90 deg flexion .. 40 deg extension, outside the CPG's
---         targets (129 .. 209 deg; the servo reaches 131 .. 191), silent in walking
---   knee  {false, 180}: a stop at full extension (no hyperextension); targets 83 .. 164 deg
---         (reached 88 .. 166), silent in walking
+--   hip   {90, 220}: 90 deg flexion .. 40 deg extension; the CPG's targets
+--         (124 .. 221 deg) touch it, the servo reaches 125 .. 193: silent in walking
+--   knee  {false, 180}: a stop at full extension (no hyperextension); targets 85 .. 167 deg
+--         (reached 94 .. 170), silent in walking
 --   ankle {60, 135}: 30 deg dorsiflexion .. 45 deg plantar flexion, the
 --         travel of a cable-driven ankle with its pulley. In stance the ankle
 --         stays above 66 deg (ANKLE_X): the dorsiflexion stop is silent, so
@@ -163,10 +163,9 @@ local NMS_KNEE = { offset_deg = 159.479, a = { -3.204, 18.215, 2.621, 0.454, 1.0
                    b = { 26.423, 2.106, -5.935, -0.356, -0.783, -0.927 } }
 local HIP_AMP = 2.00    -- x the NMS-3 hip excursion (141 .. 196 deg): the robot's stride (0.55 m = 1.57 leg
                         --    lengths) is relatively longer than the human model's, and more swing hip
-                        --    flexion lifts the plantar-flexed swing foot (targets 124 .. 221 deg; the servo
-                        --    reaches 125 .. 193)
-local KNEE_AMP = 1.15   -- x the NMS-3 knee excursion (115 .. 180 deg): swing flexion to ~95 deg for toe
-                        --    clearance (targets 88 .. 166 deg, reached 95 .. 169)
+                        --    flexion lifts the plantar-flexed swing foot (targets 124 .. 221 deg)
+local KNEE_AMP = 1.20   -- x the NMS-3 knee excursion (115 .. 180 deg): swing flexion to ~93 deg for toe
+                        --    clearance (targets 85 .. 167 deg)
 local HIP_SHIFT = 2.75  -- deg added to the NMS-3 hip offset (164 deg)
 local KNEE_SHIFT = -15.0 -- deg added to the NMS-3 knee offset (161 deg, straighter than NMS-ref's 154): a
                         --    flexed-knee gait clears the toe.
@@ -175,10 +174,11 @@ local KNEE_SHIFT = -15.0 -- deg added to the NMS-3 knee offset (161 deg, straigh
                         -- "The robot" has the sensitivities): 200 + 150 Latin-hypercube points (25 s) over
                         -- the CPG scaling, ANKLE_X, R_C, KNEE_LAG, OMEGA_MAX, TAU_MAX, M_FOOT, PHI_K0 and
                         -- FOOT_L, the 73 that walked re-run for 60 s, then one lever at a time around the
-                        -- best. This point changes only the CPG scaling and the foot (ANKLE_X, R_C); 21 of
-                        -- its 24 one-step neighbours (60 s) walk, all 8 CPG neighbours (HIP_AMP +-0.05,
-                        -- KNEE_AMP +-0.05, HIP_SHIFT +-1, KNEE_SHIFT +-1) keep Pmax 2.76 .. 2.98 W/kg,
-                        -- Pmin -1.00 .. -1.16, peak 55.6 .. 56.1 %.
+                        -- best. This point changes only the CPG scaling and the foot (ANKLE_X, R_C); all 24
+                        -- of its one-step neighbours (60 s) walk, the 8 CPG neighbours (HIP_AMP +-0.05,
+                        -- KNEE_AMP +-0.05, HIP_SHIFT +-1, KNEE_SHIFT +-1) keep Pmax 2.85 .. 3.04 W/kg,
+                        -- Pmin -1.03 .. -1.21, PPA 2.34 .. 2.96, peak 55.5 .. 56.0 %. KNEE_AMP 1.20 rather
+                        -- than 1.15 (equally close to the seed at 0.5 ms): it also walks at half the step.
                         -- Before (5 mm pads, 50 mm toe lever) the scaling was x1.90, x1.25, +2, -14.5 deg
                         -- (3 of 129 sweep points walked, all at HIP_AMP 1.9): 0.537 m/s, Pmax 4.30,
                         -- Pmin -1.72 W/kg, PPA 2.49, peak 53.4 %, the ankle on both stops (56 .. 136 deg).
@@ -270,8 +270,12 @@ return {
   name = "robot",
   dt = 0.0005,          -- s: servo loop (sqrt(kp kv / I) ~ 90 rad/s) and contact (sqrt(k / m) ~ 180 rad/s)
                         --    get > 30 steps per period (the human scene now steps 0.125 ms). At half the
-                        --    step (0.25 ms) the robot walks 60 s too: 0.551 m/s, Pmax 3.80 W/kg, Pmin
-                        --    -1.58, PPA 2.41, peak 54.8 %, drift 0.013 m per 10 s
+                        --    step (0.25 ms) the robot walks 60 s too: 0.546 m/s, Pmax 2.70 W/kg, Pmin
+                        --    -0.86 (at 43 % of the stride: the springs' loading; at 0.5 ms Pmin is a heel
+                        --    slap at 19 %, -1.13, and the loading reaches -0.85), PPA 3.13, peak 54.6 %,
+                        --    ankle 66.7 .. 135.5 deg, drift 0.071 m per 10 s. Of the 8 CPG neighbours at
+                        --    0.25 ms only KNEE_AMP 1.25 walks as well (the others trail the belt, 0.45 ..
+                        --    0.54 m/s, with KNEE_AMP 1.15 as the centre): the gait is not step-converged
   gravity = 9.81,
   segments = segments,
   joints = joints,

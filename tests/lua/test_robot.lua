@@ -94,20 +94,18 @@ if ok then
   T.check("ankle PPA > 1", (mt.ankle_ppa or 0) > 1, tostring(mt.ankle_ppa))
   T.check("speed within 0.05 m/s of the belt", math.abs((mt.speed_mps or 0) - 0.55) < 0.05, tostring(mt.speed_mps))
   -- the paper's robot (seed): Pmax 3.0 W/kg, Pmin -1.1 W/kg, PPA 2.7, peak at
-  -- 55 % of the stride, Fr 0.09. Measured (scenes/robot.lua, 10 s run, 4
-  -- strides after the 5 s start-up): Pmax 2.81, Pmin -1.22 (the first strides
-  -- after the start hold; -1.09 over 60 s), PPA 2.30 (2.64 over 60 s), peak
-  -- 56.2 %, Froude 0.085, 0.542 m/s, ankle 66.0 .. 135.9 deg. The bands hold
-  -- the 10 s run and the seed's robot +-10 % where they overlap; the scaling
-  -- before the ankle re-fit (Pmax 4.15, Pmin -1.73, ankle down to 55.8 deg on
-  -- its stop) fails four of them.
-  T.check("ankle Pmax 2.7 .. 3.3 W/kg (paper 3.0 +-10 %)",
+  -- 55 % of the stride, Fr 0.09; the bands are the seed's +-10 %. Measured
+  -- (scenes/robot.lua, 10 s run, 4 strides after the 5 s start-up): Pmax
+  -- 2.97, Pmin -1.12, PPA 2.64, peak 55.8 %, Froude 0.088, 0.550 m/s, ankle
+  -- 66.0 .. 136.0 deg (60 s: 2.95, -1.13, 2.62, 55.8 %, 0.551 m/s). The scaling
+  -- before the ankle re-fit (Pmax 4.15, Pmin -1.73, PPA 2.40, ankle down to
+  -- 55.8 deg on its stop) fails four of them.
+  T.check("ankle Pmax 2.7 .. 3.3 W/kg (paper 3.0)",
     mt.ankle_p_max_W_per_kg > 2.7 and mt.ankle_p_max_W_per_kg < 3.3, tostring(mt.ankle_p_max_W_per_kg))
-  T.check("ankle Pmin -1.35 .. -0.99 W/kg (paper -1.1; 10 s: -1.22)",
-    mt.ankle_p_min_W_per_kg > -1.35 and mt.ankle_p_min_W_per_kg < -0.99, tostring(mt.ankle_p_min_W_per_kg))
-  T.check("ankle PPA 2.1 .. 2.97 (paper 2.7; 10 s: 2.30)", mt.ankle_ppa > 2.1 and mt.ankle_ppa < 2.97,
-    tostring(mt.ankle_ppa))
-  T.check("ankle peak 52 .. 60.5 % of the stride (paper 55)", mt.ankle_peak_pct > 52 and mt.ankle_peak_pct < 60.5,
+  T.check("ankle Pmin -1.21 .. -0.99 W/kg (paper -1.1)",
+    mt.ankle_p_min_W_per_kg > -1.21 and mt.ankle_p_min_W_per_kg < -0.99, tostring(mt.ankle_p_min_W_per_kg))
+  T.check("ankle PPA 2.43 .. 2.97 (paper 2.7)", mt.ankle_ppa > 2.43 and mt.ankle_ppa < 2.97, tostring(mt.ankle_ppa))
+  T.check("ankle peak 49.5 .. 60.5 % of the stride (paper 55)", mt.ankle_peak_pct > 49.5 and mt.ankle_peak_pct < 60.5,
     tostring(mt.ankle_peak_pct))
   T.check("Froude 0.08 .. 0.10 (paper 0.09)", mt.froude > 0.08 and mt.froude < 0.10, tostring(mt.froude))
   -- the seed's formula counts the springs only: in stance the ankle must
