@@ -19,7 +19,7 @@ local R_C = 0.028          -- m, contact sphere radius at heel and ball: rounded
                            --    56 mm across), their centres 2 mm below the ankle axis. The foot rolls over them
                            --    instead of pivoting on a 5 mm pad (the engine's default, used until the ankle was
                            --    re-fitted): the springs unload into the roll-off, not into a free flick of the
-                           --    light foot, which lowers Pmax (by 0.07 W/kg per mm here) and leaves Pmin alone
+                           --    light foot, which lowers Pmax (by ~0.08 W/kg per mm here) and leaves Pmin alone
                            --    (scripts/robot_sweep.lua sensitivities: docs/RESULTS.md "The robot")
 local ANKLE_H = 0.030      -- m, ankle axis above the sole: room for the 13 mm pulley (26 mm diameter) + 2 mm
 local L_SHANK = (0.35 - ANKLE_H) / 2 -- m, ankle -> knee (0.16 m): thigh = shank as in Geyer's model (0.5/0.5 m)
@@ -31,9 +31,9 @@ local ANKLE_X = 0.025      -- m, ankle behind the ball: the toe lever, a quarter
                            --    80 %). It sets how much ankle moment the ball can ask of the springs: with the
                            --    heel up, the body's weight on the ball (~22-28 N) needs 22-28 N x ANKLE_X from
                            --    SOL + GAS (~1 N m/rad): at 50 mm that is beyond them, and the ankle went onto
-                           --    its 60 deg dorsiflexion stop in every stride (56 deg, 3.5 % of the time, up to
-                           --    5 N m); at 25 mm it stays above 66 deg. Shorter levers also lower |Pmin| and
-                           --    raise Pmax (the heel lifts early, the release is quicker): 23 mm gives PPA 1.8,
+                           --    its 60 deg dorsiflexion stop in every stride (55.8 deg, 4.7 % of the time, up
+                           --    to 5.6 N m); at 25 mm it stays above 66 deg. Shorter levers also lower |Pmin| and
+                           --    raise Pmax (the heel lifts early, the release is quicker): 23 mm gives PPA 2.0,
                            --    27 mm 3.6, 25 mm 2.6 (the seed's 2.7)
 local LEG = L_THIGH + L_SHANK + ANKLE_H -- 0.35 m, hip to sole (checked by tests/lua/test_robot.lua)
 
@@ -90,10 +90,11 @@ end
 --         the seed's spring formula sees all of the stance ankle torque. In
 --         swing both cables are slack (ankle > 112 deg) and nothing holds the
 --         light foot: the springs' release throws it onto the plantar flexion
---         stop, where it rests ~12 % of the time (the seed's robot lacks swing
+--         stop, where it rests ~13 % of the time (the seed's robot lacks swing
 --         dorsiflexion too). Moving that stop out does not free the foot, it
 --         only lets the toe hang lower: at 145/155/165 deg the foot reaches
 --         146/157/168 deg and the robot no longer keeps up with the belt
+--         (measured with KNEE_AMP 1.15)
 -- range_deg: leaving it ends the run as a fall (a broken pose).
 local ANKLE_STOP_LO = 60  -- deg
 local ANKLE_STOP_HI = 135 -- deg
@@ -184,7 +185,7 @@ local KNEE_SHIFT = -15.0 -- deg added to the NMS-3 knee offset (161 deg, straigh
                         -- Pmin -1.72 W/kg, PPA 2.49, peak 53.4 %, the ankle on both stops (56 .. 136 deg).
 local CPG_FREQ = 1.0    -- Hz (seed)
 local KNEE_LAG = 0      -- deg, the knees' phase lag behind the hips on top of the lag inside the knee pattern
-                        --    (+-2 deg: Pmin -1.26 / -0.89 W/kg, PPA 2.21 / 3.43; the fit's own lag is kept)
+                        --    (+2 / -2 deg: Pmin -1.23 / -0.91 W/kg, PPA 2.35 / 3.44; the fit's own lag is kept)
 
 local function pattern(p, amp, shift)
   return { amp = amp, offset_deg = p.offset_deg + shift, a = p.a, b = p.b }

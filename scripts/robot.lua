@@ -1,6 +1,7 @@
 -- The bipedal robot on the treadmill: scenes/robot.lua, CPG-driven
 -- hip and knee servos, passive SOL/GAS cable ankles, belt 0.55 m/s, the
--- boom's pitch constraint and the speed-matching rule of scripts/nms/robot.lua.
+-- boom's pitch constraint, the speed-matching rule and the operator's hand at
+-- the start (scenes/robot.lua robot.start_hold) of scripts/nms/robot.lua.
 --   nms run scripts/robot.lua [-D duration=60] [-D frames=0|1] [-D speed_match=1]
 --                             [-D tilt_deg=0] [-D settle=5] [-D plots=1] [-D scene=robot|PATH]
 --                             [-D compare=1]

@@ -16,6 +16,8 @@
 --                                       fit = {source = "nms3"|"nms_ref", gains =, duration_s =, scene_overrides =}
 --                                       (scenes/robot.lua's robot.cpg_fit), run and recorded
 --   R.toe_off_pct(s, side, hs)          mean toe-off (% of the stride) over the strides hs
+--   R.speed_match(sim, opts)            the treadmill's speed-matching rule (the boom's pitch set point)
+--   R.start_hold(sim, opts)             the operator's hand at the start: a faded-out horizontal hold
 local R = {}
 
 local pi = math.pi
