@@ -15,26 +15,35 @@
 local D2R = math.pi / 180
 
 -- ---------------------------------------------------------------- geometry
-local R_C = 0.005          -- m, contact sphere radius at heel and ball: a 5 mm rubber sole pad (the engine's default)
+local R_C = 0.028          -- m, contact sphere radius at heel and ball: rounded rubber heel and ball pads (rockers,
+                           --    56 mm across), their centres 2 mm below the ankle axis. The foot rolls over them
+                           --    instead of pivoting on a 5 mm pad (the engine's default, used until the ankle was
+                           --    re-fitted): the springs unload into the roll-off, not into a free flick of the
+                           --    light foot, which lowers Pmax (by ~0.08 W/kg per mm here) and leaves Pmin alone
+                           --    (scripts/robot_sweep.lua sensitivities: docs/RESULTS.md "The robot")
 local ANKLE_H = 0.030      -- m, ankle axis above the sole: room for the 13 mm pulley (26 mm diameter) + 2 mm
-local L_SHANK = 0.160      -- m, ankle -> knee: (0.35 - ANKLE_H) / 2, thigh = shank as in Geyer's model (0.5/0.5 m)
-local L_THIGH = 0.160      -- m, knee -> hip: same reason
+local L_SHANK = (0.35 - ANKLE_H) / 2 -- m, ankle -> knee (0.16 m): thigh = shank as in Geyer's model (0.5/0.5 m)
+local L_THIGH = L_SHANK    -- m, knee -> hip: same reason
 local L_TRUNK = 0.140      -- m, hip -> top of the trunk: 0.49 m height - 0.35 m leg length
 local FOOT_L = 0.100       -- m, heel -> ball contact centres: 0.29 leg lengths (human 0.20 / 0.9 = 0.22);
                            --    a longer foot widens the support under a passive ankle
-local ANKLE_X = 0.050      -- m, ankle behind the ball: mid-foot (human 0.16 / 0.20 = 80 %). The SOL cable holds the swing
-                           --    foot at >= 22 deg plantar flexion relative to the shank (no dorsiflexor),
-                           --    so the toe hangs down in swing: a 50 mm toe lever (instead of the human-like
-                           --    75 mm) keeps it off the belt (sweep of 0.075/0.06/0.05 m: only <= 0.06 walks)
-local LEG = L_THIGH + L_SHANK + ANKLE_H -- 0.35 m, hip to sole (checked by tests/lua/test_robot.lua)
+local ANKLE_X = 0.025      -- m, ankle behind the ball: the toe lever, a quarter of the foot (human 0.16 / 0.20 =
+                           --    80 %). It sets how much ankle moment the ball can ask of the springs: with the
+                           --    heel up, the body's weight on the ball (~22-28 N) needs 22-28 N x ANKLE_X from
+                           --    SOL + GAS (~1 N m/rad): at 50 mm that is beyond them, and the ankle went onto
+                           --    its 60 deg dorsiflexion stop in every stride (55.8 deg, 4.7 % of the time, up
+                           --    to 5.6 N m); at 25 mm it stays above 66 deg. Shorter levers also lower |Pmin| and
+                           --    raise Pmax (the heel lifts early, the release is quicker): 23 mm gives PPA 2.0,
+                           --    27 mm 3.6, 25 mm 2.6 (the seed's 2.7)
+local LEG = L_THIGH + L_SHANK + ANKLE_H -- 0.35 m, hip to sole (checked by tests/lua/studies/test_robot.lua)
 
 -- ---------------------------------------------------------------- masses
 -- Total 2.22 kg (seed), most of it in the trunk: two hip servos
 -- (Dynamixel-class, ~0.08 kg each), controller, battery and frame.
-local M_TRUNK = 1.36   -- kg: 2.22 - 2 (M_THIGH + M_SHANK + M_FOOT)
 local M_THIGH = 0.25   -- kg: the knee servo (~0.08 kg, mounted high on the thigh) + frame
 local M_SHANK = 0.12   -- kg: frame, the SOL/GAS springs and cable guides
 local M_FOOT = 0.06    -- kg: a light foot plate with the ankle pulley
+local M_TRUNK = 2.22 - 2 * (M_THIGH + M_SHANK + M_FOOT) -- kg: the rest (1.36 kg)
 -- centres of mass (local x, m) and inertias about them (kg m^2): slender rods
 -- m l^2 / 12 for thigh and shank, a plate m (l^2 + h^2) / 12 for the foot
 -- (h = ANKLE_H), a box m (h^2 + d^2) / 12 for the trunk (d = 0.10 m deep)
@@ -71,16 +80,24 @@ end
 
 -- ---------------------------------------------------------------- joints
 -- Mechanical stops (limits_deg, soft stops of stiffness limits.k):
---   hip   {90, 220}: 90 deg flexion .. 40 deg extension, outside the CPG's
---         targets (129 .. 209 deg; the servo reaches 131 .. 191), silent in walking
---   knee  {false, 180}: a stop at full extension (no hyperextension); targets 83 .. 164 deg
---         (reached 88 .. 166), silent in walking
+--   hip   {90, 220}: 90 deg flexion .. 40 deg extension; the CPG's targets
+--         (124 .. 221 deg) touch it, the servo reaches 125 .. 193: silent in walking
+--   knee  {false, 180}: a stop at full extension (no hyperextension); targets 85 .. 167 deg
+--         (reached 94 .. 170), silent in walking
 --   ankle {60, 135}: 30 deg dorsiflexion .. 45 deg plantar flexion, the
---         travel of a cable-driven ankle with its pulley; in walking the ankle
---         reaches 56 .. 136 deg: both stops engage (below 60 deg 5.7 % of the
---         time, up to 5.6 N m), so the engine's ankle power (torque x rate)
---         includes stop torques that the seed's spring formula does not
+--         travel of a cable-driven ankle with its pulley. In stance the ankle
+--         stays above 66 deg (ANKLE_X): the dorsiflexion stop is silent, so
+--         the seed's spring formula sees all of the stance ankle torque. In
+--         swing both cables are slack (ankle > 112 deg) and nothing holds the
+--         light foot: the springs' release throws it onto the plantar flexion
+--         stop, where it rests ~13 % of the time (the seed's robot lacks swing
+--         dorsiflexion too). Moving that stop out does not free the foot, it
+--         only lets the toe hang lower: at 145/155/165 deg the foot reaches
+--         146/157/168 deg and the robot no longer keeps up with the belt
+--         (measured with KNEE_AMP 1.15)
 -- range_deg: leaving it ends the run as a fall (a broken pose).
+local ANKLE_STOP_LO = 60  -- deg
+local ANKLE_STOP_HI = 135 -- deg
 local joints = {}
 for _, s in ipairs({ "l", "r" }) do
   local side = s == "l" and "left" or "right"
@@ -92,7 +109,7 @@ for _, s in ipairs({ "l", "r" }) do
     limits_deg = { false, 180 }, range_deg = { 40, 195 } }
   joints[#joints + 1] = { name = "ankle_" .. s, kind = "ankle", leg = side,
     a = "shank_" .. s, pa = "ankle", b = "foot_" .. s, pb = "ankle", offset_deg = 0,
-    limits_deg = { 60, 135 }, range_deg = { 30, 170 } }
+    limits_deg = { ANKLE_STOP_LO, ANKLE_STOP_HI }, range_deg = { 30, 170 } }
 end
 
 -- ---------------------------------------------------------------- boom
@@ -106,6 +123,11 @@ end
 -- a 2 N m disturbance: a stiff but not rigid boom). It adds no force, only a
 -- pitch torque, and 1e-4 kg.
 local BOOM_PITCH = true
+-- The operator holds the robot on the running belt and lets it go: a
+-- horizontal spring-damper (200 N/m, 20 N s/m) on the trunk towards its
+-- starting place for HOLD_S, faded out over 1 s (scripts/nms/model/biped_robot.lua
+-- R.start_hold). 0 = released at once.
+local HOLD_S = 3 -- s
 local BOOM_MASS, BOOM_INERTIA = 1e-4, 1e6 -- kg, kg m^2 (the engine's maximum): 60 s of a 1 N m mean torque turn it 0.1 deg
 if BOOM_PITCH then
   segments[#segments + 1] = { name = "boom", mass = BOOM_MASS, inertia = BOOM_INERTIA, length = 0.05,
@@ -140,43 +162,30 @@ local NMS_HIP = { offset_deg = 161.513, a = { -19.312, 8.122, 1.232, -0.461, 0.4
                   b = { 2.284, 4.718, -2.133, 0.860, -0.134, -0.458 } }
 local NMS_KNEE = { offset_deg = 159.479, a = { -3.204, 18.215, 2.621, 0.454, 1.061, -0.243 },
                    b = { 26.423, 2.106, -5.935, -0.356, -0.783, -0.927 } }
-local HIP_AMP = 1.90    -- x the NMS-3 hip excursion (141 .. 196 deg): the robot's stride (0.55 m = 1.57 leg
+local HIP_AMP = 2.00    -- x the NMS-3 hip excursion (141 .. 196 deg): the robot's stride (0.55 m = 1.57 leg
                         --    lengths) is relatively longer than the human model's, and more swing hip
-                        --    flexion lifts the plantar-flexed swing foot (targets 129 .. 209 deg)
-local KNEE_AMP = 1.25   -- x the NMS-3 knee excursion (115 .. 180 deg): swing flexion to ~88 deg for toe
-                        --    clearance (targets 83 .. 164 deg)
-local HIP_SHIFT = 2.0   -- deg added to the NMS-3 hip offset (164 deg)
-local KNEE_SHIFT = -14.5 -- deg added to the NMS-3 knee offset (161 deg, straighter than NMS-ref's 154): a
-                        --    flexed-knee gait (stance mean 155 deg) clears the toe.
-                        -- Re-tuned for the patterns of Geyer's friction and the init file's constants
-                        -- (scripts/robot_sweep.lua, 25 s unless said): the old scaling (1.45, 1.25, -2,
-                        -- -20.5) stood but drifted 1.4 m per 10 s (0.41 m/s on the 0.55 m/s belt);
-                        -- 81 points HIP_AMP 1.35 .. 1.55, KNEE_AMP 1.15 .. 1.35, HIP_SHIFT -4 .. 0,
-                        -- KNEE_SHIFT -22.5 .. -18.5: none walk (fastest 0.45 m/s); 24 points HIP_AMP
-                        -- 1.65 .. 1.85, HIP_SHIFT 0, 2, KNEE_SHIFT -18.5, -16.5: none walk (0.52 m/s);
-                        -- 24 points HIP_AMP 1.8 .. 2.0, KNEE_AMP 1.25, 1.35, HIP_SHIFT 2, 4, KNEE_SHIFT
-                        -- -16.5, -14.5: 3 walk, all at 1.9. At 60 s: KNEE_AMP 1.35, HIP_SHIFT 4 keeps up
-                        -- (0.548 m/s, drift 0.06 m per 10 s) but peaks at 64 % of the stride; this one
-                        -- (1.25, 2) peaks at 53 % (the seed's 55 %; PPA 2.49, the other 2.32) and trails
-                        -- the belt by 0.12 m per 10 s over 60 s (0.537 m/s; 0.04 over 25 s). The
-                        -- sweeps before, on the earlier patterns:
-                        -- Re-tuned for these patterns by scripts/robot_sweep.lua (variants of this file,
-                        -- scripts/robot.lua, speed matching on; "walks" = no fall and drift < 0.1 m per
-                        -- 10 s after 5 s, worst 10 s window and trend):
-                        --   15 s: HIP_AMP 1.45 .. 1.75, KNEE_AMP 1.2 .. 1.4, HIP_SHIFT -2 .. 4, KNEE_SHIFT
-                        --     -22 .. -16 (144 points): 7 walk, 35 stand but drift, 102 fall;
-                        --   30 s: HIP_AMP 1.45 .. 1.65 (step 0.05), KNEE_AMP 1.15 .. 1.3, HIP_SHIFT -2 .. 0,
-                        --     KNEE_SHIFT -22 .. -16 (300 points): 37 walk, 23 of them at HIP_AMP 1.45
-                        --     (1.5: 1, 1.55: 3, 1.6: 7, 1.65: 3 of 60 each);
-                        --   30 s: HIP_AMP 1.35 .. 1.45, HIP_SHIFT -4, -3 (72 points): 9 walk, 7 at 1.45;
-                        --     HIP_AMP 1.35 and 1.4 are too slow (the boom's tilt saturates, carried back).
-                        -- Lower amplitudes walk too slowly (0.49 m/s at x1.3/x1.1), higher ones fall or stop
-                        -- stepping and ride the belt off. 60 s, this point and its 8 nearest neighbours
-                        -- (HIP_AMP +-0.025, KNEE_AMP +-0.05, shifts +-0.5 deg): 7 of 8 walk (HIP_AMP 1.475
-                        -- falls at 3.6 s); the drift is 0.003 m per 10 s with the boom's tilt within
-                        -- -0.27 .. +0.05 deg. Of the other 60 s candidates KNEE_AMP 1.2 had 6 of 8, KNEE_AMP
-                        -- 1.2 with KNEE_SHIFT -19 had 4 of 8. HIP_AMP is the sensitive axis: +0.025 falls.
+                        --    flexion lifts the plantar-flexed swing foot (targets 124 .. 221 deg)
+local KNEE_AMP = 1.20   -- x the NMS-3 knee excursion (115 .. 180 deg): swing flexion to ~93 deg for toe
+                        --    clearance (targets 85 .. 167 deg)
+local HIP_SHIFT = 2.75  -- deg added to the NMS-3 hip offset (164 deg)
+local KNEE_SHIFT = -15.0 -- deg added to the NMS-3 knee offset (161 deg, straighter than NMS-ref's 154): a
+                        --    flexed-knee gait clears the toe.
+                        -- Re-fitted with the foot (ANKLE_X, R_C) for the seed's ankle power
+                        -- (scripts/robot_sweep.lua, speed matching on, the start hold; docs/RESULTS.md
+                        -- "The robot" has the sensitivities): 200 + 150 Latin-hypercube points (25 s) over
+                        -- the CPG scaling, ANKLE_X, R_C, KNEE_LAG, OMEGA_MAX, TAU_MAX, M_FOOT, PHI_K0 and
+                        -- FOOT_L, the 73 that walked re-run for 60 s, then one lever at a time around the
+                        -- best. This point changes only the CPG scaling and the foot (ANKLE_X, R_C); all 24
+                        -- of its one-step neighbours (60 s) walk, the 8 CPG neighbours (HIP_AMP +-0.05,
+                        -- KNEE_AMP +-0.05, HIP_SHIFT +-1, KNEE_SHIFT +-1) keep Pmax 2.85 .. 3.04 W/kg,
+                        -- Pmin -1.03 .. -1.21, PPA 2.34 .. 2.96, peak 55.5 .. 56.0 %. KNEE_AMP 1.20 rather
+                        -- than 1.15 (equally close to the seed at 0.5 ms): it also walks at half the step.
+                        -- Before (5 mm pads, 50 mm toe lever) the scaling was x1.90, x1.25, +2, -14.5 deg
+                        -- (3 of 129 sweep points walked, all at HIP_AMP 1.9): 0.537 m/s, Pmax 4.30,
+                        -- Pmin -1.72 W/kg, PPA 2.49, peak 53.4 %, the ankle on both stops (56 .. 136 deg).
 local CPG_FREQ = 1.0    -- Hz (seed)
+local KNEE_LAG = 0      -- deg, the knees' phase lag behind the hips on top of the lag inside the knee pattern
+                        --    (+2 / -2 deg: Pmin -1.23 / -0.91 W/kg, PPA 2.35 / 3.44; the fit's own lag is kept)
 
 local function pattern(p, amp, shift)
   return { amp = amp, offset_deg = p.offset_deg + shift, a = p.a, b = p.b }
@@ -213,8 +222,11 @@ end
 -- the knee is flexed. Knee reference 180 deg (straight): GAS stays slack while
 -- the knee is flexed in swing, loads in stance (knee ~170 deg), and knee
 -- flexion at push-off releases it (the catapult release).
-local K_SOL, K_GAS, R_PULLEY = 4500, 1400, 0.013 -- N/m, N/m, m (seed)
-local PHI_A0, PHI_K0 = 112, 180                   -- deg
+local K_SOL = 4500     -- N/m (seed)
+local K_GAS = 1400     -- N/m (seed)
+local R_PULLEY = 0.013 -- m, ankle and knee pulleys (seed)
+local PHI_A0 = 112     -- deg, both cables taut below it (seed: -22 deg plantar flexion)
+local PHI_K0 = 180     -- deg, the GAS cable's knee reference (not in the seed: a choice)
 local cables = {}
 for _, s in ipairs({ "l", "r" }) do
   cables[#cables + 1] = { name = "SOL", leg = s, k = K_SOL,
@@ -227,31 +239,44 @@ end
 -- ---------------------------------------------------------------- initial
 -- The CPG starts locked at theta_l = 0 (left heel strike), theta_r = pi: the
 -- servo targets of that instant are the initial hip and knee angles, the
--- trunk is upright and both feet are flat (each ankle angle follows). The
--- foot that reaches lower (forward kinematics below) stands on the belt, 1 mm
--- up; the other hangs above it and lands within the first step.
+-- trunk is upright and each foot is flat unless that would put its ankle
+-- past a stop (the trailing right foot at the left heel strike: its shank
+-- leans forward by more than the 30 deg dorsiflexion room), then it is
+-- tilted toe-down onto the stop. The lowest contact point (forward
+-- kinematics below) stands on the belt, 1 mm up; the other foot hangs above
+-- and lands within the first step.
 local TH = { l = 0, r = math.pi }
-local init_j, sole_y = {}, {}
+local init_j, low = {}, {}
 for _, s in ipairs({ "l", "r" }) do
   local hip = eval_pattern(NMS_HIP, HIP_AMP, HIP_SHIFT, TH[s])
-  local knee = eval_pattern(NMS_KNEE, KNEE_AMP, KNEE_SHIFT, TH[s])
+  local knee = eval_pattern(NMS_KNEE, KNEE_AMP, KNEE_SHIFT, TH[s] - KNEE_LAG * D2R) -- the knee lags its hip
   -- trunk upright (a_hat = 90): a_thigh = 270 - hip, a_shank = a_thigh - 180 + knee;
-  -- foot flat (a_foot = 0): ankle = a_shank
+  -- foot flat (a_foot = 0) within the stops: ankle = a_shank - a_foot
   local a_th = 270 - hip
   local a_sh = a_th - 180 + knee
-  init_j["hip_" .. s], init_j["knee_" .. s], init_j["ankle_" .. s] = hip, knee, a_sh
-  -- height of the contact centres relative to the hip (m)
-  sole_y[s] = -L_THIGH * math.sin(a_th * D2R) - L_SHANK * math.sin(a_sh * D2R) - (ANKLE_H - R_C)
+  local ankle = math.max(ANKLE_STOP_LO, math.min(ANKLE_STOP_HI, a_sh))
+  local a_ft = a_sh - ankle
+  init_j["hip_" .. s], init_j["knee_" .. s], init_j["ankle_" .. s] = hip, knee, ankle
+  -- heights of the ankle and the contact centres relative to the hip (m)
+  local ay = -L_THIGH * math.sin(a_th * D2R) - L_SHANK * math.sin(a_sh * D2R)
+  local c, sn = math.cos(a_ft * D2R), math.sin(a_ft * D2R)
+  local function pt(px, py) return ay + sn * (px + ANKLE_X) + c * (py - (ANKLE_H - R_C)) end -- foot frame: ball at 0
+  local yb, yh = pt(0, 0), pt(-FOOT_L, 0)
+  low[s] = yb <= yh and { y = yb, point = "ball", angle = a_ft } or { y = yh, point = "heel", angle = a_ft }
 end
 if BOOM_PITCH then init_j.boom = 180 end
-local ROOT = sole_y.l <= sole_y.r and "foot_l" or "foot_r"
+local ROOT = low.l.y <= low.r.y and "l" or "r"
 
 return {
   name = "robot",
   dt = 0.0005,          -- s: servo loop (sqrt(kp kv / I) ~ 90 rad/s) and contact (sqrt(k / m) ~ 180 rad/s)
                         --    get > 30 steps per period (the human scene now steps 0.125 ms). At half the
-                        --    step (0.25 ms) the robot walks 60 s too: 0.551 m/s, Pmax 3.80 W/kg, Pmin
-                        --    -1.58, PPA 2.41, peak 54.8 %, drift 0.013 m per 10 s
+                        --    step (0.25 ms) the robot walks 60 s too: 0.546 m/s, Pmax 2.70 W/kg, Pmin
+                        --    -0.86 (at 43 % of the stride: the springs' loading; at 0.5 ms Pmin is a heel
+                        --    slap at 19 %, -1.13, and the loading reaches -0.85), PPA 3.13, peak 54.6 %,
+                        --    ankle 66.7 .. 135.5 deg, drift 0.071 m per 10 s. Of the 8 CPG neighbours at
+                        --    0.25 ms only KNEE_AMP 1.25 walks as well (the others trail the belt, 0.45 ..
+                        --    0.54 m/s, with KNEE_AMP 1.15 as the centre): the gait is not step-converged
   gravity = 9.81,
   segments = segments,
   joints = joints,
@@ -277,7 +302,7 @@ return {
     servos = servos,
     cpg = {
       freq = CPG_FREQ,
-      knee_lag_deg = 0,   -- the knee's lag is inside its Fourier pattern (same phase origin as the hip)
+      knee_lag_deg = KNEE_LAG, -- extra to the lag inside the knee's Fourier pattern (same phase origin as the hip)
       coupling = 4,       -- 1/s, the engine's default: a locked pair converges at 8 /s
       conv = 2,           -- 1/s, amplitude/offset glide (only matters if they are changed)
       outputs = {
@@ -293,9 +318,10 @@ return {
             boom_segment = BOOM_PITCH and "boom" or nil, cpg_freq = CPG_FREQ, cpg_fit = CPG_FIT,
             hip = NMS_HIP, knee = NMS_KNEE, hip_amp = HIP_AMP, knee_amp = KNEE_AMP,
             hip_shift = HIP_SHIFT, knee_shift = KNEE_SHIFT, servo_kp = KP, servo_kv = KV,
-            servo_tau_max = TAU_MAX, servo_omega_max = OMEGA_MAX },
+            servo_tau_max = TAU_MAX, servo_omega_max = OMEGA_MAX,
+            start_hold = { t_s = HOLD_S, ramp_s = 1, k = 200, c = 20 } },
   initial = {
-    root = ROOT, point = "ball", pos = { 0, R_C + 0.001 }, angle_deg = 0, vx = 0,
+    root = "foot_" .. ROOT, point = low[ROOT].point, pos = { 0, R_C + 0.001 }, angle_deg = low[ROOT].angle, vx = 0,
     joints_deg = init_j,
   },
 }

@@ -1,6 +1,7 @@
 -- The bipedal robot on the treadmill: scenes/robot.lua, CPG-driven
 -- hip and knee servos, passive SOL/GAS cable ankles, belt 0.55 m/s, the
--- boom's pitch constraint and the speed-matching rule of scripts/nms/model/biped_robot.lua.
+-- boom's pitch constraint, the speed-matching rule and the operator's hand at
+-- the start (scenes/robot.lua robot.start_hold) of scripts/nms/model/biped_robot.lua.
 --   nms run scripts/robot.lua [-D duration=60] [-D frames=0|1] [-D speed_match=1]
 --                             [-D tilt_deg=0] [-D settle=5] [-D plots=1] [-D scene=robot|PATH]
 --                             [-D compare=1]
@@ -42,6 +43,9 @@ if rb.boom_segment then
   sm = R.speed_match(sim, matching and { t_on = settle, bias_deg = tilt0 }
     or { t_on = math.huge, bias_deg = tilt0, lo = tilt0, hi = tilt0 })
 end
+
+-- the operator's hand at the start (scenes/robot.lua robot.start_hold)
+R.start_hold(sim, rb.start_hold)
 
 -- the seed's ankle power from the cable springs (alpha from the engagement
 -- configuration: ankle dorsiflexion below 112 deg, knee flexion below 180 deg)
@@ -89,7 +93,7 @@ local status, reason = sim:status()
 -- ---------------------------------------------------------------- metrics
 local function stride_stats(col, side, hs)
   local t, p = s.t_s, s[col]
-  local acc = { pmax = 0, pmin = 0, peak = 0, ppa = 0, n = 0, T = 0 }
+  local acc = { pmax = 0, pmin = 0, peak = 0, trough = 0, ppa = 0, n = 0, T = 0 }
   local j = 1
   for k = 1, #hs - 1 do
     while t[j] < hs[k] do j = j + 1 end
@@ -107,8 +111,9 @@ local function stride_stats(col, side, hs)
     acc.pmax = acc.pmax + p[imax] / mass
     acc.pmin = acc.pmin + p[imin] / mass
     acc.peak = acc.peak + 100 * (t[imax] - hs[k]) / T
+    acc.trough = acc.trough + 100 * (t[imin] - hs[k]) / T
   end
-  for _, key in ipairs({ "pmax", "pmin", "peak", "T" }) do acc[key] = acc[key] / math.max(acc.n, 1) end
+  for _, key in ipairs({ "pmax", "pmin", "peak", "trough", "T" }) do acc[key] = acc[key] / math.max(acc.n, 1) end
   acc.ppa = math.abs(acc.pmax / acc.pmin) -- |mean Pmax / mean Pmin|
   return acc
 end
@@ -125,6 +130,7 @@ if #hs >= 2 then
   metrics.ankle_p_min_W_per_kg = a.pmin
   metrics.ankle_ppa = a.ppa
   metrics.ankle_peak_pct = a.peak
+  metrics.ankle_p_min_pct = a.trough -- when Pmin falls (% of the stride): the catapult's loading, or a foot slap
   metrics.engine_ankle_p_max_W_per_kg = e.pmax
   metrics.engine_ankle_p_min_W_per_kg = e.pmin
   metrics.engine_ankle_ppa = e.ppa
@@ -145,6 +151,37 @@ if slope10 == nil then
   metrics.drift_trend_m_per_10s = nms.json.null
   metrics_notes.drift_trend_m_per_10s = ("needs samples after the settling time (-D settle=%g s): the run is %g s"):format(
     settle, sim:time())
+end
+-- the ankles' travel after the settling time (both legs) and their stops:
+-- the seed's formula counts the springs only, so a stop that engages in
+-- stance carries ankle torque the formula does not see (engine_ankle_*
+-- includes it). The dorsiflexion stop (lo) can only engage in stance; the
+-- plantar flexion stop (hi) is where the unloaded foot ends up in swing.
+do
+  local lo, hi
+  for _, j in ipairs(scene.joints) do
+    if j.name == "ankle_l" and j.limits_deg then lo, hi = j.limits_deg[1], j.limits_deg[2] end
+  end
+  local amin, amax, nall, nlo, nhi, tstop = math.huge, -math.huge, 0, 0, 0, 0
+  for _, sd in ipairs({ "l", "r" }) do
+    local a, lt = s["ankle_angle_" .. sd .. "_deg"], s["ankle_limit_torque_" .. sd .. "_Nm"]
+    for i = 1, n do
+      if s.t_s[i] >= settle then
+        amin, amax = math.min(amin, a[i]), math.max(amax, a[i])
+        nall = nall + 1
+        if lo and a[i] < lo then nlo = nlo + 1 end
+        if hi and a[i] > hi then nhi = nhi + 1 end
+        tstop = math.max(tstop, math.abs(lt[i]))
+      end
+    end
+  end
+  if nall > 0 then
+    metrics.ankle_min_deg, metrics.ankle_max_deg = amin, amax
+    metrics.ankle_stop_time_pct = 100 * (nlo + nhi) / nall
+    metrics.ankle_stop_lo_time_pct = 100 * nlo / nall
+    metrics.ankle_stop_hi_time_pct = 100 * nhi / nall
+    metrics.ankle_stop_torque_max_Nm = tstop
+  end
 end
 local worst0 = R.drift(s.t_s, s.hat_x_m, 10, 0)
 metrics.drift_max_from_t0_m_per_10s = worst0
@@ -291,8 +328,9 @@ print(("robot: %s%s, %.1f s simulated, RTF %.1f, state hash %s"):format(status,
   reason and (" (" .. reason .. ")") or "", sim:time(), metrics.rtf, summary.state_hash))
 local rows = { { "metric", "robot", "paper" } }
 for _, k in ipairs({ "speed_mps", "froude", "stride_time_s", "ankle_p_max_W_per_kg", "ankle_p_min_W_per_kg",
-  "ankle_ppa", "ankle_peak_pct", "engine_ankle_p_max_W_per_kg", "engine_ankle_p_min_W_per_kg", "engine_ankle_ppa",
-  "engine_ankle_peak_pct", "toe_off_pct", "drift_max_m_per_10s", "drift_trend_m_per_10s", "drift_max_from_t0_m_per_10s" }) do
+  "ankle_ppa", "ankle_peak_pct", "ankle_p_min_pct", "engine_ankle_p_max_W_per_kg", "engine_ankle_p_min_W_per_kg", "engine_ankle_ppa",
+  "engine_ankle_peak_pct", "toe_off_pct", "ankle_min_deg", "ankle_max_deg", "ankle_stop_time_pct",
+  "ankle_stop_lo_time_pct", "ankle_stop_hi_time_pct", "ankle_stop_torque_max_Nm", "drift_max_m_per_10s", "drift_trend_m_per_10s", "drift_max_from_t0_m_per_10s" }) do
   local v = metrics[k]
   rows[#rows + 1] = { k, type(v) == "number" and ("%.3f"):format(v) or "-", paper[k] and tostring(paper[k]) or "" }
 end
