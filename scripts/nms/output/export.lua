@@ -307,30 +307,60 @@ end
 
 local function v3(x, y, z) return ("%s %s %s"):format(fmt(x), fmt(y), fmt(z or 0)) end
 
--- X.osim(path, opts) -> path: nms's own 9-DOF skeleton as an OpenSim 4 model
--- (opts.scene = "human"): the HAT as "pelvis" (its frame origin where
--- gait10dof18musc has it, the hips at (-0.0707, -0.0661)), each leg's thigh
--- (the two halves of Geyer's split thigh welded into one body: the load
--- sheet's 5 mm is not a DOF here), shank and foot as femur_<s>, tibia_<s>,
--- calcn_<s>; joints ground_pelvis (pelvis_tilt, pelvis_tx, pelvis_ty), hip_<s>,
--- knee_<s>, ankle_<s> (PinJoints about z) with gait10dof18musc's coordinate
--- names and signs, so X.mot drives it; at all coordinates 0 the HAT, thighs
--- and shanks point straight up/down and the feet forward. Masses and Izz are
--- nms's; the model is planar, so Ixx = Iyy = Izz (a physical tensor: the
--- triangle inequality holds). The feet's contact points (heel, ball) are
--- ContactSpheres of radius 1 cm on calcn_<s>.
-function X.osim(path, opts)
-  opts = opts or {}
-  local sc = X.scene_table(opts.scene or "human")
+-- A segment of the scene by name (seg: name -> segment), the error blamed on
+-- X.osim's caller: need_seg is called only from osim_bodies, which X.osim calls
+-- (need_seg 1, osim_bodies 2, X.osim 3, its caller 4)
+local function need_seg(seg, n)
+  if not seg[n] then error(("export.osim: the scene has no segment '%s'"):format(n), 4) end
+  return seg[n]
+end
+
+-- a segment's point as a distance along its axis from a reference point
+local function along(sg, name) return (sg.points[name] or error(("export.osim: %s has no point '%s'"):format(sg.name, name)))[1] end
+
+-- the thigh of side s: one body from the hip down to the knee (both halves of
+-- a split thigh merged); its frame origin at the hip, th.knee the knee below it
+local function thigh_body(seg, s)
+  local lo, up = seg["thigh_" .. s], seg["thigh_top_" .. s]
+  local th = { name = "femur_" .. s }
+  if up then
+    -- lower: knee at 0, cut at +0.4; upper: cut at 0, hip at +0.1 (along the axis, up)
+    local cut_lo, knee = along(lo, "cut"), along(lo, "knee")
+    local cut_up, hip = along(up, "cut"), along(up, "hip")
+    local len = (cut_lo - knee) + (hip - cut_up)
+    local y_lo = (lo.com[1] - knee) - len        -- CoM heights below the hip (frame origin)
+    local y_up = (cut_lo - knee) + (up.com[1] - cut_up) - len
+    local m = lo.mass + up.mass
+    local yc = (lo.mass * y_lo + up.mass * y_up) / m
+    th.mass, th.com = m, { 0, yc }
+    th.I = lo.inertia + lo.mass * (y_lo - yc) ^ 2 + up.inertia + up.mass * (y_up - yc) ^ 2
+    th.knee = -len
+  else
+    local knee, hip = along(lo, "knee"), along(lo, "hip")
+    th.mass, th.I, th.com, th.knee = lo.mass, lo.inertia, { 0, (lo.com[1] - knee) - (hip - knee) }, -(hip - knee)
+  end
+  return th
+end
+
+-- the shank sh of side s: frame origin at the knee, tib.ankle the ankle below it
+local function tibia_body(sh, s)
+  local sk, sa = along(sh, "knee"), along(sh, "ankle")
+  return { name = "tibia_" .. s, mass = sh.mass, I = sh.inertia, com = { 0, (sh.com[1] - sk) }, ankle = -(sk - sa) }
+end
+
+-- the foot ft of side s: frame origin at the ankle, its heel and ball forward of it
+local function calcn_body(ft, s)
+  local fa = along(ft, "ankle")
+  return { name = "calcn_" .. s, mass = ft.mass, I = ft.inertia, com = { ft.com[1] - fa, 0 },
+    heel = along(ft, "heel") - fa, ball = along(ft, "ball") - fa }
+end
+
+-- the bodies of scene table sc in the model's order (pelvis, then per side
+-- femur, tibia, calcn), and legs[s] = {femur =, tibia =, calcn =}
+local function osim_bodies(sc)
   local seg = {}
   for _, sg in ipairs(sc.segments) do seg[sg.name] = sg end
-  local function need_seg(n)
-    if not seg[n] then error(("export.osim: the scene has no segment '%s'"):format(n), 3) end
-    return seg[n]
-  end
-  local hat = need_seg("hat")
-  -- a segment's points and CoM as distances along its axis from a reference point
-  local function along(sg, name) return (sg.points[name] or error(("export.osim: %s has no point '%s'"):format(sg.name, name)))[1] end
+  local hat = need_seg(seg, "hat")
   local bodies = {}
   -- HAT: axis up from the hip; frame origin = hip + PELVIS_HIP
   local hx, hy = -X.PELVIS_HIP[1], -X.PELVIS_HIP[2]
@@ -338,37 +368,19 @@ function X.osim(path, opts)
     com = { hx, hy + (hat.com[1] - along(hat, "hip")) }, from = "hat" }
   local legs = {}
   for _, s in ipairs(SIDES) do
-    -- the thigh: one body from the hip down to the knee (both halves merged)
-    local lo, up = seg["thigh_" .. s], seg["thigh_top_" .. s]
-    local th = { name = "femur_" .. s }
-    if up then
-      -- lower: knee at 0, cut at +0.4; upper: cut at 0, hip at +0.1 (along the axis, up)
-      local cut_lo, knee = along(lo, "cut"), along(lo, "knee")
-      local cut_up, hip = along(up, "cut"), along(up, "hip")
-      local len = (cut_lo - knee) + (hip - cut_up)
-      local y_lo = (lo.com[1] - knee) - len        -- CoM heights below the hip (frame origin)
-      local y_up = (cut_lo - knee) + (up.com[1] - cut_up) - len
-      local m = lo.mass + up.mass
-      local yc = (lo.mass * y_lo + up.mass * y_up) / m
-      th.mass, th.com = m, { 0, yc }
-      th.I = lo.inertia + lo.mass * (y_lo - yc) ^ 2 + up.inertia + up.mass * (y_up - yc) ^ 2
-      th.knee = -len
-    else
-      local knee, hip = along(lo, "knee"), along(lo, "hip")
-      th.mass, th.I, th.com, th.knee = lo.mass, lo.inertia, { 0, (lo.com[1] - knee) - (hip - knee) }, -(hip - knee)
-    end
-    local sh = need_seg("shank_" .. s)
-    local sk, sa = along(sh, "knee"), along(sh, "ankle")
-    local tib = { name = "tibia_" .. s, mass = sh.mass, I = sh.inertia, com = { 0, (sh.com[1] - sk) }, ankle = -(sk - sa) }
-    local ft = need_seg("foot_" .. s)
-    local fa = along(ft, "ankle")
-    local cal = { name = "calcn_" .. s, mass = ft.mass, I = ft.inertia, com = { ft.com[1] - fa, 0 },
-      heel = along(ft, "heel") - fa, ball = along(ft, "ball") - fa }
+    local th = thigh_body(seg, s)
+    local tib = tibia_body(need_seg(seg, "shank_" .. s), s)
+    local cal = calcn_body(need_seg(seg, "foot_" .. s), s)
     bodies[#bodies + 1] = th
     bodies[#bodies + 1] = tib
     bodies[#bodies + 1] = cal
     legs[s] = { femur = th, tibia = tib, calcn = cal }
   end
+  return bodies, legs
+end
+
+-- the <Body> elements of the BodySet
+local function bodies_xml(bodies)
   local B = {}
   for _, b in ipairs(bodies) do
     B[#B + 1] = ([[
@@ -378,8 +390,12 @@ function X.osim(path, opts)
 					<inertia>%s %s %s 0 0 0</inertia>
 				</Body>]]):format(b.name, fmt(b.mass), v3(b.com[1], b.com[2]), fmt(b.I), fmt(b.I), fmt(b.I))
   end
-  local function coord(name, lo, hi, default)
-    return ([[
+  return B
+end
+
+-- a joint's <Coordinate> (range lo..hi, default_value default or 0)
+local function coord_xml(name, lo, hi, default)
+  return ([[
 						<Coordinate name="%s">
 							<default_value>%s</default_value>
 							<default_speed_value>0</default_speed_value>
@@ -387,28 +403,34 @@ function X.osim(path, opts)
 							<clamped>false</clamped>
 							<locked>false</locked>
 						</Coordinate>]]):format(name, fmt(default or 0), fmt(lo), fmt(hi))
-  end
-  local function frame(name, parent, x, y, z)
-    return ([[
+end
+
+-- a joint's <PhysicalOffsetFrame> at (x, y, z) in parent
+local function frame_xml(name, parent, x, y, z)
+  return ([[
 						<PhysicalOffsetFrame name="%s">
 							<socket_parent>%s</socket_parent>
 							<translation>%s</translation>
 							<orientation>0 0 0</orientation>
 						</PhysicalOffsetFrame>]]):format(name, parent, v3(x, y, z))
-  end
-  local function axis(name, coordname, ax, linear)
-    local fn = linear and "<LinearFunction name=\"function\">\n\t\t\t\t\t\t\t\t<coefficients>1 0</coefficients>\n\t\t\t\t\t\t\t</LinearFunction>"
-      or "<Constant name=\"function\">\n\t\t\t\t\t\t\t\t<value>0</value>\n\t\t\t\t\t\t\t</Constant>"
-    return ([[
+end
+
+-- a <TransformAxis> of a CustomJoint: about or along ax, linear in coordname, or constant 0
+local function axis_xml(name, coordname, ax, linear)
+  local fn = linear and "<LinearFunction name=\"function\">\n\t\t\t\t\t\t\t\t<coefficients>1 0</coefficients>\n\t\t\t\t\t\t\t</LinearFunction>"
+    or "<Constant name=\"function\">\n\t\t\t\t\t\t\t\t<value>0</value>\n\t\t\t\t\t\t\t</Constant>"
+  return ([[
 						<TransformAxis name="%s">
 							<coordinates>%s</coordinates>
 							<axis>%s</axis>
 							%s
 						</TransformAxis>]]):format(name, coordname or "", ax, fn)
-  end
-  local J = {}
+end
+
+-- the ground_pelvis CustomJoint: pelvis_tilt about z, pelvis_tx and pelvis_ty along x and y
+local function ground_pelvis_xml()
   local rad = math.rad
-  J[#J + 1] = ([[
+  return ([[
 				<CustomJoint name="ground_pelvis">
 					<socket_parent_frame>ground_offset</socket_parent_frame>
 					<socket_child_frame>pelvis_offset</socket_child_frame>
@@ -429,13 +451,17 @@ function X.osim(path, opts)
 %s
 %s
 					</SpatialTransform>
-				</CustomJoint>]]):format(coord("pelvis_tilt", rad(-90), rad(90)), coord("pelvis_tx", -5, 1000),
-    coord("pelvis_ty", -1, 3, 1.066), frame("ground_offset", "/ground", 0, 0, 0), frame("pelvis_offset", "/bodyset/pelvis", 0, 0, 0),
-    axis("rotation1", "pelvis_tilt", "0 0 1", true), axis("rotation2", nil, "1 0 0"), axis("rotation3", nil, "0 1 0"),
-    axis("translation1", "pelvis_tx", "1 0 0", true), axis("translation2", "pelvis_ty", "0 1 0", true),
-    axis("translation3", nil, "0 0 1"))
-  local function pin(name, cname, lo, hi, parent, pname, px, py, pz, child, cx, cy)
-    return ([[
+				</CustomJoint>]]):format(coord_xml("pelvis_tilt", rad(-90), rad(90)), coord_xml("pelvis_tx", -5, 1000),
+    coord_xml("pelvis_ty", -1, 3, 1.066), frame_xml("ground_offset", "/ground", 0, 0, 0), frame_xml("pelvis_offset", "/bodyset/pelvis", 0, 0, 0),
+    axis_xml("rotation1", "pelvis_tilt", "0 0 1", true), axis_xml("rotation2", nil, "1 0 0"), axis_xml("rotation3", nil, "0 1 0"),
+    axis_xml("translation1", "pelvis_tx", "1 0 0", true), axis_xml("translation2", "pelvis_ty", "0 1 0", true),
+    axis_xml("translation3", nil, "0 0 1"))
+end
+
+-- a PinJoint (about z) of coordinate cname, its parent frame pname at (px, py, pz) in parent
+-- and its child frame at (cx, cy) in child
+local function pin_xml(name, cname, lo, hi, parent, pname, px, py, pz, child, cx, cy)
+  return ([[
 				<PinJoint name="%s">
 					<socket_parent_frame>%s_offset</socket_parent_frame>
 					<socket_child_frame>%s_offset</socket_child_frame>
@@ -446,18 +472,29 @@ function X.osim(path, opts)
 %s
 %s
 					</frames>
-				</PinJoint>]]):format(name, pname, child, coord(cname, lo, hi), frame(pname .. "_offset", "/bodyset/" .. parent, px, py, pz),
-      frame(child .. "_offset", "/bodyset/" .. child, cx, cy, 0))
-  end
+				</PinJoint>]]):format(name, pname, child, coord_xml(cname, lo, hi), frame_xml(pname .. "_offset", "/bodyset/" .. parent, px, py, pz),
+    frame_xml(child .. "_offset", "/bodyset/" .. child, cx, cy, 0))
+end
+
+-- the JointSet's joints: ground_pelvis, then per side (r, l) hip, knee, ankle
+local function joints_xml(legs)
+  local rad = math.rad
+  local hx, hy = -X.PELVIS_HIP[1], -X.PELVIS_HIP[2]
+  local J = { ground_pelvis_xml() }
   for _, s in ipairs({ "r", "l" }) do
     local z = s == "r" and 0.0835 or -0.0835
     local L = legs[s]
-    J[#J + 1] = pin("hip_" .. s, "hip_flexion_" .. s, rad(-120), rad(120), "pelvis", "pelvis_hip_" .. s, hx, hy, z, "femur_" .. s, 0, 0)
-    J[#J + 1] = pin("knee_" .. s, "knee_angle_" .. s, rad(-120), rad(10), "femur_" .. s, "femur_knee_" .. s, 0, L.femur.knee, 0,
+    J[#J + 1] = pin_xml("hip_" .. s, "hip_flexion_" .. s, rad(-120), rad(120), "pelvis", "pelvis_hip_" .. s, hx, hy, z, "femur_" .. s, 0, 0)
+    J[#J + 1] = pin_xml("knee_" .. s, "knee_angle_" .. s, rad(-120), rad(10), "femur_" .. s, "femur_knee_" .. s, 0, L.femur.knee, 0,
       "tibia_" .. s, 0, 0)
-    J[#J + 1] = pin("ankle_" .. s, "ankle_angle_" .. s, rad(-90), rad(90), "tibia_" .. s, "tibia_ankle_" .. s, 0, L.tibia.ankle, 0,
+    J[#J + 1] = pin_xml("ankle_" .. s, "ankle_angle_" .. s, rad(-90), rad(90), "tibia_" .. s, "tibia_ankle_" .. s, 0, L.tibia.ankle, 0,
       "calcn_" .. s, 0, 0)
   end
+  return J
+end
+
+-- the ContactSpheres: heel and ball of each foot
+local function contacts_xml(legs)
   local C = {}
   for _, s in ipairs({ "r", "l" }) do
     for _, pt in ipairs({ "heel", "ball" }) do
@@ -470,6 +507,26 @@ function X.osim(path, opts)
 				</ContactSphere>]]):format(pt, s, s, v3(legs[s].calcn[pt], 0))
     end
   end
+  return C
+end
+
+-- X.osim(path, opts) -> path: nms's own 9-DOF skeleton as an OpenSim 4 model
+-- (opts.scene = "human"): the HAT as "pelvis" (its frame origin where
+-- gait10dof18musc has it, the hips at (-0.0707, -0.0661)), each leg's thigh
+-- (the two halves of Geyer's split thigh welded into one body: the load
+-- sheet's 5 mm is not a DOF here), shank and foot as femur_<s>, tibia_<s>,
+-- calcn_<s>; joints ground_pelvis (pelvis_tilt, pelvis_tx, pelvis_ty), hip_<s>,
+-- knee_<s>, ankle_<s> (PinJoints about z) with gait10dof18musc's coordinate
+-- names and signs, so X.mot drives it; at all coordinates 0 the HAT, thighs
+-- and shanks point straight up/down and the feet forward. Masses and Izz are
+-- nms's; the model is planar, so Ixx = Iyy = Izz (a physical tensor: the
+-- triangle inequality holds). The feet's contact points (heel, ball) are
+-- ContactSpheres of radius 1 cm on calcn_<s>.
+function X.osim(path, opts)
+  opts = opts or {}
+  local sc = X.scene_table(opts.scene or "human")
+  local bodies, legs = osim_bodies(sc)
+  local B, J, C = bodies_xml(bodies), joints_xml(legs), contacts_xml(legs)
   local xml = ([[<?xml version="1.0" encoding="UTF-8" ?>
 <OpenSimDocument Version="40000">
 	<Model name="%s">
