@@ -153,151 +153,188 @@ local function fork_map(fn, items, opts, workers)
   return nms.parallel.fork_map(fn, items, { workers = workers, timeout_s = opts.timeout_s })
 end
 
-local function master_map(fn, items, opts)
+-- with no other rank: the master evaluates every item itself (fork backend)
+local function solo_map(fn, items, opts)
   local n = #items
   local st = S.stats
-  if S.size == 1 then
-    local t0 = nms.parallel.now()
-    local r, e, nf = fork_map(fn, items, opts, opts.workers or 1)
-    st.evals, st.local_evals = st.evals + n, st.local_evals + n
-    st.eval_s = st.eval_s + (nms.parallel.now() - t0)
-    return r, e, nf
-  end
-  local m = mpi()
-  local now = nms.parallel.now
+  local t0 = nms.parallel.now()
+  local r, e, nf = fork_map(fn, items, opts, opts.workers or 1)
+  st.evals, st.local_evals = st.evals + n, st.local_evals + n
+  st.eval_s = st.eval_s + (nms.parallel.now() - t0)
+  return r, e, nf
+end
+
+-- The master's state of one map call: its number, the items' hash, the
+-- options' timeout, heartbeat and lost_after, the results so far (res, errs,
+-- have, nfailed, ndone), the queue of items to hand out (queue from qh on)
+-- and W[r] per worker: state "wait" (no READY yet) | "ready" | "lost";
+-- tasks: the items sent to it and not yet answered, oldest first. Each worker
+-- holds up to `depth` items (default 2): the next one waits in its queue
+-- while it evaluates, so the round trip to the master is not on the critical
+-- path. The DONE of the last call goes out first.
+local function new_call(items, opts)
+  local n = #items
   S.call = S.call + 1
-  local call = S.call
+  local C = { call = S.call, items = items, n = n }
   flush_done()
-  local h = items_hash(items)
-  local timeout = opts.timeout_s or 0
-  local lost_after = opts.lost_after_s or S.lost_after_s
-  local beat = lost_after / 5
-  local res, errs, have, nfailed, ndone = {}, {}, {}, 0, 0
-  local queue, qh = {}, 1
-  for i = 1, n do queue[i] = i end
-  -- W[r]: state "wait" (no READY yet) | "ready" | "lost"; tasks: the items
-  -- sent to it and not yet answered, oldest first. Each worker holds up to
-  -- `depth` items (default 2): the next one waits in its queue while it
-  -- evaluates, so the round trip to the master is not on the critical path.
-  local depth = opts.prefetch or 2
-  local W = {}
-  local t = now()
+  C.h = items_hash(items)
+  C.timeout = opts.timeout_s or 0
+  C.lost_after = opts.lost_after_s or S.lost_after_s
+  C.beat = C.lost_after / 5
+  C.res, C.errs, C.have, C.nfailed, C.ndone = {}, {}, {}, 0, 0
+  C.queue, C.qh = {}, 1
+  for i = 1, n do C.queue[i] = i end
+  C.depth = opts.prefetch or 2
+  C.W = {}
+  local t = nms.parallel.now()
   for r = 1, S.size - 1 do
-    W[r] = { state = S.lost[r] and "lost" or "wait", heard = t, tasks = {} }
+    C.W[r] = { state = S.lost[r] and "lost" or "wait", heard = t, tasks = {} }
   end
-  local function store(i, ok, bytes)
-    if have[i] then return end
-    have[i] = true
-    ndone = ndone + 1
-    if ok then
-      local v = ser.decode(bytes)
-      if type(v) ~= "table" then
-        res[i], errs[i], nfailed = false, "corrupt result from worker", nfailed + 1
-      else
-        res[i] = v[1]
-      end
+  return C
+end
+
+-- item i's answer (ok: bytes are its serialised result, else the error); the
+-- first answer of an item counts, a later one is the same value
+local function store(C, i, ok, bytes)
+  if C.have[i] then return end
+  C.have[i] = true
+  C.ndone = C.ndone + 1
+  if ok then
+    local v = ser.decode(bytes)
+    if type(v) ~= "table" then
+      C.res[i], C.errs[i], C.nfailed = false, "corrupt result from worker", C.nfailed + 1
     else
-      res[i], errs[i], nfailed = false, bytes, nfailed + 1
+      C.res[i] = v[1]
+    end
+  else
+    C.res[i], C.errs[i], C.nfailed = false, bytes, C.nfailed + 1
+  end
+end
+
+-- rank r is given up: its undelivered items go back into the queue
+local function give_up(C, r, why)
+  local st = S.stats
+  local w = C.W[r]
+  for _, i in ipairs(w.tasks) do
+    if not C.have[i] then
+      C.queue[#C.queue + 1] = i
+      st.requeued = st.requeued + 1
     end
   end
-  local function give_up(r, why)
-    local w = W[r]
-    for _, i in ipairs(w.tasks) do
-      if not have[i] then
-        queue[#queue + 1] = i
-        st.requeued = st.requeued + 1
+  w.state, w.tasks = "lost", {}
+  S.lost[r] = true
+  mpi().mark_lost(r)
+  st.lost = st.lost + 1
+  io.stderr:write(("mpi: rank %d lost (%s); its work goes to the others\n"):format(r, why))
+end
+
+-- hands out work: queued items nobody has delivered yet, to every ready
+-- worker up to depth; returns how many workers are not lost
+local function hand_out(C)
+  local m, now = mpi(), nms.parallel.now
+  local alive = 0
+  for r = 1, S.size - 1 do
+    local w = C.W[r]
+    if w.state ~= "lost" then alive = alive + 1 end
+    while w.state == "ready" and #w.tasks < C.depth do
+      while C.qh <= #C.queue and C.have[C.queue[C.qh]] do C.qh = C.qh + 1 end
+      if C.qh > #C.queue then break end
+      local i = C.queue[C.qh]
+      C.qh = C.qh + 1
+      m.send(r, TASK, string.pack("<i8i8dd", C.call, i, C.timeout, C.beat))
+      if #w.tasks == 0 then w.heard = now() end
+      w.tasks[#w.tasks + 1] = i
+    end
+  end
+  return alive
+end
+
+-- nobody left: the master evaluates what remains itself
+local function finish_locally(C, fn, opts)
+  local rest, idx = {}, {}
+  for i = 1, C.n do
+    if not C.have[i] then rest[#rest + 1], idx[#idx + 1] = C.items[i], i end
+  end
+  local r, e = fork_map(fn, rest, opts, 1)
+  for k, i in ipairs(idx) do
+    C.have[i] = true
+    C.ndone = C.ndone + 1
+    C.res[i], C.errs[i] = r[k], e[k]
+    if e[k] ~= nil then C.nfailed = C.nfailed + 1 end
+  end
+  S.stats.local_evals = S.stats.local_evals + #idx
+end
+
+-- one message of rank src received at time t: READY (its items' hash must be
+-- rank 0's) or RESULT; a message of another call is dropped
+local function on_message(C, src, tag, data, t)
+  local w = C.W[src]
+  local c = string.unpack("<i8", data)
+  if w and w.state ~= "lost" then w.heard = t end
+  if c == C.call and w and w.state ~= "lost" then
+    if tag == READY then
+      local _, wh = string.unpack("<i8i8", data)
+      if wh ~= C.h then
+        error(("mpi: rank %d reached map call %d with other items than rank 0 (hash %d vs %d): "
+          .. "every rank must make the same calls with the same items, which holds when the "
+          .. "script's control flow depends only on map results"):format(src, C.call, wh, C.h), 0)
+      end
+      if w.state == "wait" then w.state = "ready" end
+    elseif tag == RESULT then
+      local _, i, ok = string.unpack("<i8i8B", data)
+      store(C, i, ok == 1, data:sub(18))
+      for k, j in ipairs(w.tasks) do
+        if j == i then
+          table.remove(w.tasks, k)
+          break
+        end
       end
     end
-    w.state, w.tasks = "lost", {}
-    S.lost[r] = true
-    mpi().mark_lost(r)
-    st.lost = st.lost + 1
-    io.stderr:write(("mpi: rank %d lost (%s); its work goes to the others\n"):format(r, why))
+  elseif c == C.call and w and tag == RESULT then
+    -- a rank given up answers after all: the value is the same
+    local _, i, ok = string.unpack("<i8i8B", data)
+    store(C, i, ok == 1, data:sub(18))
   end
+end
+
+-- lost at time t: silent for lost_after with work, or never ready for 6 x lost_after
+local function check_lost(C, t)
+  for r = 1, S.size - 1 do
+    local w = C.W[r]
+    if w.state == "ready" and #w.tasks > 0 and t - w.heard > C.lost_after then
+      give_up(C, r, ("silent for %.1f s while evaluating item %d"):format(t - w.heard, w.tasks[1]))
+    elseif w.state == "wait" and t - w.heard > 6 * C.lost_after then
+      give_up(C, r, ("not at map call %d after %.1f s"):format(C.call, t - w.heard))
+    end
+  end
+end
+
+local function master_map(fn, items, opts)
+  if S.size == 1 then return solo_map(fn, items, opts) end
+  local m = mpi()
+  local st = S.stats
+  local C = new_call(items, opts)
   local c_map, c_recv = os.clock(), 0.0
-  while ndone < n do
-    -- hand out work: queued items nobody has delivered yet
-    local alive = 0
-    for r = 1, S.size - 1 do
-      local w = W[r]
-      if w.state ~= "lost" then alive = alive + 1 end
-      while w.state == "ready" and #w.tasks < depth do
-        while qh <= #queue and have[queue[qh]] do qh = qh + 1 end
-        if qh > #queue then break end
-        local i = queue[qh]
-        qh = qh + 1
-        m.send(r, TASK, string.pack("<i8i8dd", call, i, timeout, beat))
-        if #w.tasks == 0 then w.heard = now() end
-        w.tasks[#w.tasks + 1] = i
-      end
-    end
-    if alive == 0 then
-      -- nobody left: the master evaluates what remains itself
-      local rest, idx = {}, {}
-      for i = 1, n do
-        if not have[i] then rest[#rest + 1], idx[#idx + 1] = items[i], i end
-      end
-      local r, e = fork_map(fn, rest, opts, 1)
-      for k, i in ipairs(idx) do
-        have[i] = true
-        ndone = ndone + 1
-        res[i], errs[i] = r[k], e[k]
-        if e[k] ~= nil then nfailed = nfailed + 1 end
-      end
-      st.local_evals = st.local_evals + #idx
+  while C.ndone < C.n do
+    if hand_out(C) == 0 then
+      finish_locally(C, fn, opts)
       break
     end
     -- one message, or a look at the clock
     local c0 = os.clock()
-    local src, tag, data = m.recv(math.min(0.5, beat))
+    local src, tag, data = m.recv(math.min(0.5, C.beat))
     c_recv = c_recv + (os.clock() - c0)
-    t = now()
-    if src then
-      local w = W[src]
-      local c = string.unpack("<i8", data)
-      if w and w.state ~= "lost" then w.heard = t end
-      if c == call and w and w.state ~= "lost" then
-        if tag == READY then
-          local _, wh = string.unpack("<i8i8", data)
-          if wh ~= h then
-            error(("mpi: rank %d reached map call %d with other items than rank 0 (hash %d vs %d): "
-              .. "every rank must make the same calls with the same items, which holds when the "
-              .. "script's control flow depends only on map results"):format(src, call, wh, h), 0)
-          end
-          if w.state == "wait" then w.state = "ready" end
-        elseif tag == RESULT then
-          local _, i, ok = string.unpack("<i8i8B", data)
-          store(i, ok == 1, data:sub(18))
-          for k, j in ipairs(w.tasks) do
-            if j == i then
-              table.remove(w.tasks, k)
-              break
-            end
-          end
-        end
-      elseif c == call and w and tag == RESULT then
-        -- a rank given up answers after all: the value is the same
-        local _, i, ok = string.unpack("<i8i8B", data)
-        store(i, ok == 1, data:sub(18))
-      end
-    end
-    -- lost: silent for lost_after with work, or never ready for 6 x lost_after
-    for r = 1, S.size - 1 do
-      local w = W[r]
-      if w.state == "ready" and #w.tasks > 0 and t - w.heard > lost_after then
-        give_up(r, ("silent for %.1f s while evaluating item %d"):format(t - w.heard, w.tasks[1]))
-      elseif w.state == "wait" and t - w.heard > 6 * lost_after then
-        give_up(r, ("not at map call %d after %.1f s"):format(call, t - w.heard))
-      end
-    end
+    local t = nms.parallel.now()
+    if src then on_message(C, src, tag, data, t) end
+    check_lost(C, t)
   end
   -- the master's own CPU: handling messages and handing out work (c_map
   -- minus the waits in recv), the waits' polling separately
   st.handle_cpu_s = st.handle_cpu_s + (os.clock() - c_map) - c_recv
   st.recv_cpu_s = st.recv_cpu_s + c_recv
-  st.evals = st.evals + n
-  S.pending_done = string.pack("<i8", call) .. ser.encode({ res = res, errs = errs, nfailed = nfailed, n = n })
-  return res, errs, nfailed
+  st.evals = st.evals + C.n
+  S.pending_done = string.pack("<i8", C.call) .. ser.encode({ res = C.res, errs = C.errs, nfailed = C.nfailed, n = C.n })
+  return C.res, C.errs, C.nfailed
 end
 
 local function worker_map(fn, items, opts)
