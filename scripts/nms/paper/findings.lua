@@ -97,117 +97,134 @@ end
 -- the tolerances (nms.paper.data.FINDING_TOL)
 E.FINDING_TOL = P.FINDING_TOL
 
+-- Each finding below is a function (results, tol) -> {id, text, held = bool,
+-- detail}, the list FINDINGS in the order E.findings reports them.
+
+-- true if every configuration of keys walked with a number for every metric
+-- of fields; else false and why not
+local function need(results, keys, fields)
+  for _, k in ipairs(keys) do
+    local r = results[k]
+    local name = by[k] and by[k].name or k
+    if not r then return false, name .. " was not run" end
+    if not r.walked then return false, name .. " " .. R.status(r) end
+    for _, f in ipairs(fields or {}) do
+      if type(r.metrics and r.metrics[f]) ~= "number" then return false, name .. " has no " .. f end
+    end
+  end
+  return true
+end
+
+local function finding(id, text, ok, detail) return { id = id, text = text, held = ok and true or false, detail = detail } end
+
+-- 1. all four walk
+local function all_walk(results)
+  local bad = {}
+  for _, c in ipairs(P.CONFIGS) do
+    local r = results[c.key]
+    if not (r and r.walked) then bad[#bad + 1] = c.name .. " " .. (r and R.status(r) or "not run") end
+  end
+  local dur = results.ref and results.ref.duration_s
+  return finding("all_walk", "all four configurations walk" .. (dur and (" the full %g s"):format(dur) or ""),
+    #bad == 0, #bad == 0 and "NMS-ref, NMS-1, NMS-2, NMS-3 walked" or table.concat(bad, "; "))
+end
+
+-- 2. metabolic order
+local function metab_order(results)
+  local keys = { "ref", "nms1", "nms2", "nms3" }
+  local ok, why = need(results, keys, { "metabolic_w_per_kg" })
+  local detail = why
+  if ok then
+    local v = {}
+    for i, k in ipairs(keys) do v[i] = results[k].metrics.metabolic_w_per_kg end
+    ok = v[1] > v[2] and v[2] > v[3] and v[3] > v[4]
+    detail = ("E_metab %s > %s > %s > %s W/kg (paper 5.9 > 5.5 > 5.3 > 4.7)"):format(
+      fmtnum(v[1]), fmtnum(v[2]), fmtnum(v[3]), fmtnum(v[4]))
+    if not ok then detail = detail .. ": order violated" end
+  end
+  return finding("metab_order", "metabolic cost falls NMS-ref > NMS-1 > NMS-2 > NMS-3", ok, detail)
+end
+
+-- 3. about 20 % for NMS-3
+local function metab_drop_nms3(results, tol)
+  local ok, why = need(results, { "ref", "nms3" }, { "metabolic_w_per_kg" })
+  local detail = why
+  if ok then
+    local drop = 1 - results.nms3.metrics.metabolic_w_per_kg / results.ref.metrics.metabolic_w_per_kg
+    ok = drop >= tol.metab_drop_nms3[1] and drop <= tol.metab_drop_nms3[2]
+    detail = ("NMS-3 %.1f %% below NMS-ref (paper 20 %%; held within %.0f..%.0f %%)"):format(100 * drop,
+      100 * tol.metab_drop_nms3[1], 100 * tol.metab_drop_nms3[2])
+  end
+  return finding("metab_drop_nms3", "metabolic cost of NMS-3 about 20 % below NMS-ref", ok, detail)
+end
+
+-- NMS-2's and NMS-3's value over NMS-ref's, get(key) the value; nil if one is missing
+local function ratios(get)
+  local a, b, c = get("ref"), get("nms2"), get("nms3")
+  if not (a and b and c) then return nil end
+  return b / a, c / a
+end
+
+-- 4. Pmax of NMS-2 and NMS-3 about 1.8 x NMS-ref, at the sixth step and in the steady gait
+local function pmax_ratio(results, tol)
+  local ok, why = need(results, { "ref", "nms2", "nms3" }, { "ankle_p_max_W" })
+  local detail = why
+  if ok then
+    local lo, hi = tol.pmax_ratio[1], tol.pmax_ratio[2]
+    local s2, s3 = ratios(function(k) return results[k].metrics.ankle_p_max_W end)
+    local t2, t3 = ratios(function(k) return results[k].steady and results[k].steady.ankle_p_max_W end)
+    local function inb(x) return x and x >= lo and x <= hi end
+    ok = inb(s2) and inb(s3) and inb(t2) and inb(t3)
+    detail = ("Pmax NMS-2 / NMS-ref %.2f, NMS-3 / NMS-ref %.2f at the sixth step; %s in the steady gait " ..
+      "(paper 1.83, 1.93; held within %.1f..%.1f)"):format(s2, s3,
+      t2 and ("%.2f, %.2f"):format(t2, t3) or "not measured (the run is too short for the steady strides)", lo, hi)
+  end
+  return finding("pmax_ratio", "Pmax of NMS-2 and NMS-3 about 1.8 x NMS-ref (sixth step and steady gait)", ok, detail)
+end
+
+-- 5. double hump: NMS-2 and NMS-3 only, interrupted in the first half of the final double support
+local function double_hump(results)
+  local ok, why = need(results, { "ref", "nms1", "nms2", "nms3" }, { "ankle_double_hump" })
+  local detail = why
+  if ok then
+    local parts = {}
+    ok = true
+    for _, k in ipairs({ "ref", "nms1", "nms2", "nms3" }) do
+      local m = results[k].metrics
+      local want = (k == "nms2" or k == "nms3")
+      local has = m.ankle_double_hump == 1
+      local early = m.ankle_hump_early_ds == 1
+      local good = want and (has and early) or (not want and not has)
+      ok = ok and good
+      local txt = has and (("yes, dip at %s %% (final double support %s..%s %%)"):format(fmtnum(m.ankle_hump_dip_pct, 1),
+        fmtnum(m.contra_strike_pct, 1), fmtnum(m.toe_off_pct, 1))) or "no"
+      parts[#parts + 1] = by[k].name .. " " .. txt
+    end
+    detail = table.concat(parts, "; ")
+  end
+  return finding("double_hump", "a double-hump push-off in NMS-2 and NMS-3 only, interrupted in the first half of the final double support",
+    ok, detail)
+end
+
+-- 6. NMS-ref and NMS-1 push off before the human's 45 %
+local function ref_apo_early(results, tol)
+  local ok, why = need(results, { "ref", "nms1" }, { "apo_onset_pct" })
+  local detail = why
+  if ok then
+    local a, b = results.ref.metrics.apo_onset_pct, results.nms1.metrics.apo_onset_pct
+    ok = a < tol.ref_apo_onset_max_pct and b < tol.ref_apo_onset_max_pct
+    detail = ("push-off starts at %.1f %% (NMS-ref) and %.1f %% (NMS-1) of the stride (paper 37, 40 %%; human 45 %%)"):format(a, b)
+  end
+  return finding("ref_apo_early", "the NMS-ref and NMS-1 push-off starts before the human's 45 % of the stride", ok, detail)
+end
+
+local FINDINGS = { all_walk, metab_order, metab_drop_nms3, pmax_ratio, double_hump, ref_apo_early }
+
 -- E.findings(results) -> list of {id, text, held = bool, detail}
 function E.findings(results, tol)
   tol = tol or E.FINDING_TOL
   local F = {}
-  local function need(keys, fields)
-    for _, k in ipairs(keys) do
-      local r = results[k]
-      local name = by[k] and by[k].name or k
-      if not r then return false, name .. " was not run" end
-      if not r.walked then return false, name .. " " .. R.status(r) end
-      for _, f in ipairs(fields or {}) do
-        if type(r.metrics and r.metrics[f]) ~= "number" then return false, name .. " has no " .. f end
-      end
-    end
-    return true
-  end
-  local function add(id, text, ok, detail) F[#F + 1] = { id = id, text = text, held = ok and true or false, detail = detail } end
-  local function m(k, f) return results[k].metrics[f] end
-
-  -- 1. all four walk
-  do
-    local bad = {}
-    for _, c in ipairs(P.CONFIGS) do
-      local r = results[c.key]
-      if not (r and r.walked) then bad[#bad + 1] = c.name .. " " .. (r and R.status(r) or "not run") end
-    end
-    local dur = results.ref and results.ref.duration_s
-    add("all_walk", "all four configurations walk" .. (dur and (" the full %g s"):format(dur) or ""),
-      #bad == 0, #bad == 0 and "NMS-ref, NMS-1, NMS-2, NMS-3 walked" or table.concat(bad, "; "))
-  end
-  -- 2. metabolic order
-  do
-    local keys = { "ref", "nms1", "nms2", "nms3" }
-    local ok, why = need(keys, { "metabolic_w_per_kg" })
-    local detail = why
-    if ok then
-      local v = {}
-      for i, k in ipairs(keys) do v[i] = m(k, "metabolic_w_per_kg") end
-      ok = v[1] > v[2] and v[2] > v[3] and v[3] > v[4]
-      detail = ("E_metab %s > %s > %s > %s W/kg (paper 5.9 > 5.5 > 5.3 > 4.7)"):format(
-        fmtnum(v[1]), fmtnum(v[2]), fmtnum(v[3]), fmtnum(v[4]))
-      if not ok then detail = detail .. ": order violated" end
-    end
-    add("metab_order", "metabolic cost falls NMS-ref > NMS-1 > NMS-2 > NMS-3", ok, detail)
-  end
-  -- 3. about 20 % for NMS-3
-  do
-    local ok, why = need({ "ref", "nms3" }, { "metabolic_w_per_kg" })
-    local detail = why
-    if ok then
-      local drop = 1 - m("nms3", "metabolic_w_per_kg") / m("ref", "metabolic_w_per_kg")
-      ok = drop >= tol.metab_drop_nms3[1] and drop <= tol.metab_drop_nms3[2]
-      detail = ("NMS-3 %.1f %% below NMS-ref (paper 20 %%; held within %.0f..%.0f %%)"):format(100 * drop,
-        100 * tol.metab_drop_nms3[1], 100 * tol.metab_drop_nms3[2])
-    end
-    add("metab_drop_nms3", "metabolic cost of NMS-3 about 20 % below NMS-ref", ok, detail)
-  end
-  -- 4. Pmax of NMS-2 and NMS-3 about 1.8 x NMS-ref, at the sixth step and in the steady gait
-  do
-    local ok, why = need({ "ref", "nms2", "nms3" }, { "ankle_p_max_W" })
-    local detail = why
-    if ok then
-      local lo, hi = tol.pmax_ratio[1], tol.pmax_ratio[2]
-      local function ratios(get)
-        local a, b, c = get("ref"), get("nms2"), get("nms3")
-        if not (a and b and c) then return nil end
-        return b / a, c / a
-      end
-      local s2, s3 = ratios(function(k) return m(k, "ankle_p_max_W") end)
-      local t2, t3 = ratios(function(k) return results[k].steady and results[k].steady.ankle_p_max_W end)
-      local function inb(x) return x and x >= lo and x <= hi end
-      ok = inb(s2) and inb(s3) and inb(t2) and inb(t3)
-      detail = ("Pmax NMS-2 / NMS-ref %.2f, NMS-3 / NMS-ref %.2f at the sixth step; %s in the steady gait " ..
-        "(paper 1.83, 1.93; held within %.1f..%.1f)"):format(s2, s3,
-        t2 and ("%.2f, %.2f"):format(t2, t3) or "not measured (the run is too short for the steady strides)", lo, hi)
-    end
-    add("pmax_ratio", "Pmax of NMS-2 and NMS-3 about 1.8 x NMS-ref (sixth step and steady gait)", ok, detail)
-  end
-  -- 5. double hump: NMS-2 and NMS-3 only, interrupted in the first half of the final double support
-  do
-    local ok, why = need({ "ref", "nms1", "nms2", "nms3" }, { "ankle_double_hump" })
-    local detail = why
-    if ok then
-      local parts = {}
-      ok = true
-      for _, k in ipairs({ "ref", "nms1", "nms2", "nms3" }) do
-        local want = (k == "nms2" or k == "nms3")
-        local has = m(k, "ankle_double_hump") == 1
-        local early = m(k, "ankle_hump_early_ds") == 1
-        local good = want and (has and early) or (not want and not has)
-        ok = ok and good
-        local txt = has and (("yes, dip at %s %% (final double support %s..%s %%)"):format(fmtnum(m(k, "ankle_hump_dip_pct"), 1),
-          fmtnum(m(k, "contra_strike_pct"), 1), fmtnum(m(k, "toe_off_pct"), 1))) or "no"
-        parts[#parts + 1] = by[k].name .. " " .. txt
-      end
-      detail = table.concat(parts, "; ")
-    end
-    add("double_hump", "a double-hump push-off in NMS-2 and NMS-3 only, interrupted in the first half of the final double support",
-      ok, detail)
-  end
-  -- 6. NMS-ref and NMS-1 push off before the human's 45 %
-  do
-    local ok, why = need({ "ref", "nms1" }, { "apo_onset_pct" })
-    local detail = why
-    if ok then
-      local a, b = m("ref", "apo_onset_pct"), m("nms1", "apo_onset_pct")
-      ok = a < tol.ref_apo_onset_max_pct and b < tol.ref_apo_onset_max_pct
-      detail = ("push-off starts at %.1f %% (NMS-ref) and %.1f %% (NMS-1) of the stride (paper 37, 40 %%; human 45 %%)"):format(a, b)
-    end
-    add("ref_apo_early", "the NMS-ref and NMS-1 push-off starts before the human's 45 % of the stride", ok, detail)
-  end
+  for _, f in ipairs(FINDINGS) do F[#F + 1] = f(results, tol) end
   return F
 end
 
