@@ -68,12 +68,11 @@ local function tidy(p)
   return p
 end
 
--- what is wrong with a scene table, as "<file>: <field>: <problem>", or nil.
--- Resolves a script scene's script into sc.script_path. opts.update: an
--- expected block that pins no metric is not an error (--update pins them).
-function G.check(sc, path, opts)
-  path = path or sc.path or "scene"
-  local function bad(field, msg) return ("%s: %s: %s"):format(path, field, msg) end
+-- The checks of G.check, in its order. Each returns what is wrong, or nil;
+-- bad(field, msg) is "<file>: <field>: <msg>".
+
+-- a field a scene does not have
+local function check_fields(sc, path)
   local unknown = {}
   for _, k in ipairs(nms.sorted_keys(sc)) do
     if not FIELDS[k] and k ~= "path" and k ~= "script_path" then unknown[#unknown + 1] = tostring(k) end
@@ -83,12 +82,39 @@ function G.check(sc, path, opts)
     return ("%s: unknown field%s %s (a scene has %s)"):format(path, #unknown > 1 and "s" or "",
       table.concat(unknown, ", "), table.concat(known, ", "))
   end
+end
+
+-- name and description
+local function check_names(sc, bad)
   if sc.name ~= nil and (type(sc.name) ~= "string" or sc.name == "") then
     return bad("name", "must be a non-empty string (got " .. show(sc.name) .. ")")
   end
   if sc.description ~= nil and type(sc.description) ~= "string" then
     return bad("description", "must be a string (got " .. show(sc.description) .. ")")
   end
+end
+
+-- a script scene's script: absolute, or beside the scene file, else under the
+-- nms home; found, it is sc.script_path
+local function resolve_script(sc, path, bad)
+  if type(sc.script) ~= "string" or sc.script == "" then
+    return bad("script", ('a scene of runner "script" needs script = "path/to/script.lua" (got %s)'):format(show(sc.script)))
+  end
+  if sc.script:sub(1, 1) == "/" then
+    if not is_file(sc.script) then return bad("script", ("no such file %s"):format(sc.script)) end
+    sc.script_path = sc.script
+  else
+    local here, home = tidy(dir_of(path) .. "/" .. sc.script), tidy(nms.home .. "/" .. sc.script)
+    if is_file(here) then sc.script_path = here
+    elseif is_file(home) then sc.script_path = home
+    else
+      return bad("script", ("no such file %s (looked for %s and %s)"):format(sc.script, here, home))
+    end
+  end
+end
+
+-- the runner, and what it runs: a configuration or a script
+local function check_runner(sc, path, bad)
   local runner = sc.runner or "experiment"
   if runner ~= "experiment" and runner ~= "script" then
     return bad("runner", ('must be "experiment" or "script" (got %s)'):format(show(sc.runner)))
@@ -101,21 +127,12 @@ function G.check(sc, path, opts)
       return bad("config", ("must name a configuration (%s) (got %s)"):format(table.concat(keys, ", "), show(key)))
     end
   else
-    if type(sc.script) ~= "string" or sc.script == "" then
-      return bad("script", ('a scene of runner "script" needs script = "path/to/script.lua" (got %s)'):format(show(sc.script)))
-    end
-    if sc.script:sub(1, 1) == "/" then
-      if not is_file(sc.script) then return bad("script", ("no such file %s"):format(sc.script)) end
-      sc.script_path = sc.script
-    else
-      local here, home = tidy(dir_of(path) .. "/" .. sc.script), tidy(nms.home .. "/" .. sc.script)
-      if is_file(here) then sc.script_path = here
-      elseif is_file(home) then sc.script_path = home
-      else
-        return bad("script", ("no such file %s (looked for %s and %s)"):format(sc.script, here, home))
-      end
-    end
+    return resolve_script(sc, path, bad)
   end
+end
+
+-- the run's options and its wall-clock limit
+local function check_run(sc, bad)
   if sc.run ~= nil then
     if type(sc.run) ~= "table" then return bad("run", "must be a table of options (got " .. show(sc.run) .. ")") end
     for _, k in ipairs(nms.sorted_keys(sc.run)) do
@@ -131,19 +148,41 @@ function G.check(sc, path, opts)
   if sc.timeout_s ~= nil and not (finite(sc.timeout_s) and sc.timeout_s > 0) then
     return bad("timeout_s", "must be a number of seconds > 0 (got " .. show(sc.timeout_s) .. ")")
   end
-  if sc.tolerances ~= nil then
-    if type(sc.tolerances) ~= "table" then
-      return bad("tolerances", "must be a table {default = tol_rel, <metric> = tol_rel} (got " .. show(sc.tolerances) .. ")")
-    end
-    for _, k in ipairs(nms.sorted_keys(sc.tolerances)) do
-      local v = sc.tolerances[k]
-      if type(k) ~= "string" then return bad("tolerances", show(k) .. ": a key is a metric name or default") end
-      if not (finite(v) and v >= 0) then
-        return bad("tolerances." .. k, "must be a number >= 0 (a relative tolerance; got " .. show(v) .. ")")
-      end
+end
+
+-- the tolerances by metric name
+local function check_tolerances(sc, bad)
+  if sc.tolerances == nil then return nil end
+  if type(sc.tolerances) ~= "table" then
+    return bad("tolerances", "must be a table {default = tol_rel, <metric> = tol_rel} (got " .. show(sc.tolerances) .. ")")
+  end
+  for _, k in ipairs(nms.sorted_keys(sc.tolerances)) do
+    local v = sc.tolerances[k]
+    if type(k) ~= "string" then return bad("tolerances", show(k) .. ": a key is a metric name or default") end
+    if not (finite(v) and v >= 0) then
+      return bad("tolerances." .. k, "must be a number >= 0 (a relative tolerance; got " .. show(v) .. ")")
     end
   end
-  local ex = sc.expected
+end
+
+-- each pinned metric of expected.metrics: {value, tol_rel}
+local function check_pinned(metrics, bad)
+  for _, k in ipairs(nms.sorted_keys(metrics or {})) do
+    local m, f = metrics[k], "expected.metrics." .. tostring(k)
+    if type(k) ~= "string" then return bad("expected.metrics", show(k) .. ": a metric name is a string") end
+    if type(m) ~= "table" then return bad(f, "must be {value, tol_rel} (got " .. show(m) .. ")") end
+    if not finite(m[1]) then return bad(f .. "[1]", "the pinned value must be a finite number (got " .. show(m[1]) .. ")") end
+    if m[2] ~= nil and not (finite(m[2]) and m[2] >= 0) then
+      return bad(f .. "[2]", "the tolerance must be a number >= 0 (got " .. show(m[2]) .. ")")
+    end
+    for kk in pairs(m) do
+      if kk ~= 1 and kk ~= 2 then return bad(f, "must be {value, tol_rel} (has " .. show(kk) .. ")") end
+    end
+  end
+end
+
+-- the expected block: its fields, and at least one pinned metric unless opts.update
+local function check_expected(ex, bad, opts)
   if ex == nil then return nil end
   if type(ex) ~= "table" then return bad("expected", "must be a table (got " .. show(ex) .. ")") end
   for _, k in ipairs(nms.sorted_keys(ex)) do
@@ -165,19 +204,17 @@ function G.check(sc, path, opts)
       ("pins no metric (%s); run nms regress --update on this file to pin the run's metrics"):format(
         next(ex) == nil and "an empty table" or "no metrics"))
   end
-  for _, k in ipairs(nms.sorted_keys(ex.metrics or {})) do
-    local m, f = ex.metrics[k], "expected.metrics." .. tostring(k)
-    if type(k) ~= "string" then return bad("expected.metrics", show(k) .. ": a metric name is a string") end
-    if type(m) ~= "table" then return bad(f, "must be {value, tol_rel} (got " .. show(m) .. ")") end
-    if not finite(m[1]) then return bad(f .. "[1]", "the pinned value must be a finite number (got " .. show(m[1]) .. ")") end
-    if m[2] ~= nil and not (finite(m[2]) and m[2] >= 0) then
-      return bad(f .. "[2]", "the tolerance must be a number >= 0 (got " .. show(m[2]) .. ")")
-    end
-    for kk in pairs(m) do
-      if kk ~= 1 and kk ~= 2 then return bad(f, "must be {value, tol_rel} (has " .. show(kk) .. ")") end
-    end
-  end
-  return nil
+  return check_pinned(ex.metrics, bad)
+end
+
+-- what is wrong with a scene table, as "<file>: <field>: <problem>", or nil.
+-- Resolves a script scene's script into sc.script_path. opts.update: an
+-- expected block that pins no metric is not an error (--update pins them).
+function G.check(sc, path, opts)
+  path = path or sc.path or "scene"
+  local function bad(field, msg) return ("%s: %s: %s"):format(path, field, msg) end
+  return check_fields(sc, path) or check_names(sc, bad) or check_runner(sc, path, bad) or check_run(sc, bad)
+    or check_tolerances(sc, bad) or check_expected(sc.expected, bad, opts)
 end
 
 -- one scene file: the table it returns with path and name, or
