@@ -222,7 +222,9 @@ static void reflex_sensors(const nms_actuation *a, const nms_model *m, const nms
 }
 
 /* the human: reflexes -> MTUs/springs -> torques, over a (sub-)step of h s;
- * the reflexes run only on a step's first call (first = 1) */
+ * the reflexes run only on a step's first call (first = the reflex steps
+ * to take: 1, or a variable step's ticks of dt, sensors held; its first
+ * stimulation is the step's; 0 on later sub-steps) */
 static int muscle_torques(const nms_actuation *a, const nms_model *m, const nms_ground_def *ground,
                           const nms_kin *k,
                           nms_state *st, double *tail, nms_act_work *w, double tau[NMS_MAX_JOINTS],
@@ -240,6 +242,8 @@ static int muscle_torques(const nms_actuation *a, const nms_model *m, const nms_
     nmn_sensors sn;
     reflex_sensors(a, m, ground, st, k, any, fy, &sn);
     nmn_reflex_step(&as->reflex, &a->reflex_params, &a->gains, &sn, tail, stim);
+    double later[2][NMM_MUSCLE_COUNT];
+    for (int i = 1; i < first; i++) nmn_reflex_step(&as->reflex, &a->reflex_params, &a->gains, &sn, tail, later);
   } else {
     for (int l = 0; l < 2; l++)
       for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++) stim[l][mu] = NMN_STIM_MIN;
@@ -363,14 +367,27 @@ int nms_actuation_torques_sub(const nms_actuation *a, const nms_model *m,
   return 0;
 }
 
+int nms_actuation_torques_ticks(const nms_actuation *a, const nms_model *m, const nms_ground_def *ground,
+                                const nms_kin *k, nms_state *st, double *tail, nms_act_work *w,
+                                double tau[NMS_MAX_JOINTS], int ticks, char *why, int whylen) {
+  double h = ticks == 1 ? m->dt : ticks * m->dt;
+  if (a->muscles && muscle_torques(a, m, ground, k, st, tail, w, tau, h, ticks, why, whylen)) return -1;
+  if (a->nservo || a->ncable) robot_torques(a, m, k, &st->act, tau);
+  return 0;
+}
+
 void nms_actuation_after_step(const nms_actuation *a, const nms_model *m, nms_state *st) {
+  nms_actuation_after_step_h(a, m, st, m->dt);
+}
+
+void nms_actuation_after_step_h(const nms_actuation *a, const nms_model *m, nms_state *st, double h) {
   nms_act_state *as = &st->act;
   double p = 0;
   for (int l = 0; l < 2; l++)
     for (int mu = 0; mu < NMM_MUSCLE_COUNT; mu++)
       if (a->mtu[l][mu].present) p += as->metab[l][mu];
   as->metab_W = p;
-  as->metab_J += p * m->dt;
+  as->metab_J += p * h;
   for (int l = 0; l < 2; l++) {
     int any, heel, ball;
     double fy;

@@ -132,8 +132,18 @@ int nms_actuation_torques_sub(const nms_actuation *a, const nms_model *m,
                               const nms_ground_def *ground, const nms_kin *k,
                               nms_state *st, double *tail, nms_act_work *w,
                               double tau[NMS_MAX_JOINTS], double h, int first, char *why, int whylen);
+/* A variable step (numerics.adaptive) of ticks steps of dt, h = ticks dt:
+ * the reflexes take `ticks` steps of dt on the sensors of the step's start
+ * (their delay lines stay on the dt grid), the MTUs one step of h under the
+ * first stimulation. ticks = 1 is nms_actuation_torques. The robot's CPG
+ * steps once, by dt (the robot is not run with a variable step). */
+int nms_actuation_torques_ticks(const nms_actuation *a, const nms_model *m, const nms_ground_def *ground,
+                                const nms_kin *k, nms_state *st, double *tail, nms_act_work *w,
+                                double tau[NMS_MAX_JOINTS], int ticks, char *why, int whylen);
 /* After each step, with the new contacts: energy, touch-downs. */
 void nms_actuation_after_step(const nms_actuation *a, const nms_model *m, nms_state *st);
+/* The same after a step of h s (a variable step). */
+void nms_actuation_after_step_h(const nms_actuation *a, const nms_model *m, nms_state *st, double h);
 /* Recorded columns: up to max names (owned by a); returns the count.
  * nms_actuation_sample writes that many values of the state st. */
 int nms_actuation_columns(const nms_actuation *a, const char **names, int max);

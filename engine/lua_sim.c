@@ -115,11 +115,17 @@ static int l_gc(lua_State *L) {
 
 /* ---- stepping ---- */
 
+/* a multiple of `every` steps of dt in (step - len, step]: with the fixed
+ * step (len 1) step % every == 0; a variable step (numerics.adaptive)
+ * advances len = 2^k steps of dt at once */
+static int crossed(int64_t step, int len, int every) { return step % every < len; }
+
 static int run_callbacks(lua_State *L, lsim *s, int64_t step) {
   if (!s->ncb) return 0;
+  int len = nms_sim_last_ticks(s->sim);
   nms_lua_sim_uv(L, 1, "cb");
   for (int i = 0; i < s->ncb; i++) {
-    if (step % s->cb_every[i]) continue;
+    if (!crossed(step, len, s->cb_every[i])) continue;
     lua_rawgeti(L, -1, i + 1);
     lua_pushvalue(L, 1);
     lua_call(L, 1, 1);
@@ -150,12 +156,13 @@ static void check_interrupt(lua_State *L, lsim *s) {
 /* one step with callbacks and recording: 0 while the run goes on, 1 once it
  * has ended (fall, divergence), 2 when a callback returned "stop" (no step
  * was taken) */
-static int step_once(lua_State *L, lsim *s) {
+static int step_once(lua_State *L, lsim *s, int64_t limit) {
   if (s->sampling) luaL_error(L, "sim: a recording channel may not step the sim");
   const nms_state *st = nms_sim_state(s->sim);
   if (run_callbacks(L, s, st->step)) return 2;
-  int ended = nms_sim_step(s->sim);
-  if (s->recording && (st->step % s->rec_every == 0 || ended)) nms_lua_record_sample(L, 1, s);
+  int ended = nms_sim_step_to(s->sim, limit);
+  if (s->recording && (crossed(st->step, nms_sim_last_ticks(s->sim), s->rec_every) || ended))
+    nms_lua_record_sample(L, 1, s);
   return ended;
 }
 
@@ -190,7 +197,7 @@ static int l_step(lua_State *L) {
   lua_Integer n = luaL_optinteger(L, 2, 1);
   for (lua_Integer i = 0; i < n; i++) {
     check_interrupt(L, s);
-    if (step_once(L, s)) break;
+    if (step_once(L, s, INT64_MAX)) break;
   }
   lua_pushboolean(L, nms_sim_state(s->sim)->status == NMS_RUNNING);
   return 1;
@@ -209,7 +216,7 @@ static int l_run(lua_State *L) {
   int r = 0;
   while (nms_sim_state(s->sim)->step < target) {
     check_interrupt(L, s);
-    if ((r = step_once(L, s))) break;
+    if ((r = step_once(L, s, target))) break;
   }
   lua_pushboolean(L, nms_sim_state(s->sim)->status == NMS_RUNNING);
   return 1;
@@ -238,6 +245,11 @@ static int l_time(lua_State *L) {
 }
 static int l_dt(lua_State *L) {
   lua_pushnumber(L, nms_sim_model(nms_lua_check_lsim(L, 1)->sim)->dt);
+  return 1;
+}
+/* sim:step_size() -> h of the last step's physics steps, s (dt unless numerics.adaptive) */
+static int l_step_size(lua_State *L) {
+  lua_pushnumber(L, nms_sim_step_size(nms_lua_check_lsim(L, 1)->sim));
   return 1;
 }
 static int l_steps(lua_State *L) {
@@ -588,6 +600,31 @@ static void push_state_sizes(lua_State *L, const nms_sim *sim) {
   lua_setfield(L, -2, "delay_samples");
 }
 
+/* stats().adaptive: the variable step's counters (sim.h nms_adapt_stats);
+ * accepted_at[k + 1]: accepted steps of h = dt 2^k */
+static void push_adapt_stats(lua_State *L, const nms_sim *sim) {
+  const nms_adapt_stats *a = nms_sim_adapt_stats(sim);
+  const nms_model *m = nms_sim_model(sim);
+  lua_createtable(L, 0, 10);
+  nms_lua_setint(L, "accepted", a->accepted);
+  nms_lua_setint(L, "rejected", a->rejected);
+  nms_lua_setint(L, "forced", a->forced);
+  nms_lua_setint(L, "rejected_touchdown", a->rejected_touchdown);
+  nms_lua_setint(L, "rejected_switch", a->rejected_switch);
+  nms_lua_setint(L, "single", a->single);
+  nms_lua_setint(L, "physics_steps", a->physics);
+  nms_lua_setnum(L, "max_err", a->max_err);
+  nms_lua_setnum(L, "h_min", m->dt);
+  nms_lua_setnum(L, "h_max", m->numerics.adaptive.h_max);
+  lua_createtable(L, m->numerics.adaptive.levels + 1, 0);
+  for (int k = 0; k <= m->numerics.adaptive.levels; k++) {
+    lua_pushinteger(L, (lua_Integer)a->accepted_at[k]);
+    lua_rawseti(L, -2, k + 1);
+  }
+  lua_setfield(L, -2, "accepted_at");
+  lua_setfield(L, -2, "adaptive");
+}
+
 static int l_stats(lua_State *L) {
   lsim *s = nms_lua_check_lsim(L, 1);
   if (!lua_isnoneornil(L, 2)) { /* sim:stats{time_ode = bool} */
@@ -617,6 +654,7 @@ static int l_stats(lua_State *L) {
   lua_setfield(L, -2, "ode_steps");
   push_state_sizes(L, s->sim);
   lua_setfield(L, -2, "state");
+  if (nms_sim_model(s->sim)->numerics.adaptive.on) push_adapt_stats(L, s->sim);
   return 1;
 }
 
@@ -688,6 +726,7 @@ static const luaL_Reg sim_methods[] = {
     {"step", l_step},         {"run", l_run},
     {"on_step", l_on_step},   {"time", l_time},
     {"dt", l_dt},             {"steps", l_steps},
+    {"step_size", l_step_size},
     {"joint", l_joint},       {"segment", l_segment},
     {"point", l_point},       {"com", l_com},
     {"contacts", l_contacts}, {"set_torque", l_set_torque},

@@ -108,6 +108,14 @@ typedef struct nms_numerics_def {
   int refine_muscles; /* 1: the MTUs (not the reflexes) are sub-stepped with the physics */
   int delays;         /* reflex delay lines: 0 "step", 1 "mid", 2 "mid_all" (nmn_gains.delay_mid) */
   int contact_frac;   /* contact_timing: 0 "step" (a flag), 1 "fraction" (nmn_gains.contact_frac) */
+  /* numerics.adaptive: a variable, error-controlled step h = h_min 2^k,
+   * h_min = the scene's dt (engine/sim_adaptive.c, docs/NUMERICS.md) */
+  struct {
+    int on;            /* the table was given */
+    double rtol, atol; /* error per component <= rtol |y| + atol */
+    double h_max;      /* s, dt 2^levels */
+    int levels;        /* log2(h_max / dt) */
+  } adaptive;
 } nms_numerics_def;
 
 typedef struct nms_initial_def {

@@ -59,7 +59,7 @@ static const int JOINT_ROWS_VALUES[] = {NMS_JOINTS_HINGE, NMS_JOINTS_POINT};
 static const nms_field SCENE_FIELDS[] = {
     {.key = "name", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .doc = "the model's name (in `summary.json` as `model`)", .def_doc = "`\"scene\"`"},
     {.key = "description", .type = NMS_FT_STRING, .offset = NMS_NO_OFFSET, .doc = "free text"},
-    {.key = "dt", .type = NMS_FT_NUMBER, .offset = offsetof(nms_model, dt), .def = 0.0005, .lo = 1e-6, .hi = 0.01, .unit = "s", .doc = "the fixed step"},
+    {.key = "dt", .type = NMS_FT_NUMBER, .offset = offsetof(nms_model, dt), .def = 0.0005, .lo = 1e-8, .hi = 0.01, .unit = "s", .doc = "the fixed step (with numerics.adaptive: the smallest step)"},
     {.key = "gravity", .type = NMS_FT_NUMBER, .offset = offsetof(nms_model, gravity), .def = 9.81, .lo = 0, .hi = 100, .unit = "m/s^2", .doc = "gravity, towards -y"},
     NMS_F_BOOL("planar_joints", nms_model, planar_joints, 1, "a Plane2D joint on every body"),
     NMS_F_ENUM("joint_rows", nms_model, joint_rows, 0, JOINT_ROWS_NAMES, JOINT_ROWS_VALUES,
@@ -195,7 +195,22 @@ static const nms_field NUMERICS_FIELDS[] = {
     NMS_F_BOOL("refine_muscles", nms_numerics_def, refine_muscles, 0, "sub-step the MTUs (not the reflexes) with the physics"),
     NMS_F_ENUM("delays", nms_numerics_def, delays, 0, DELAYS_NAMES, NULL, "when the reflex delay lines are sampled"),
     NMS_F_ENUM("contact_timing", nms_numerics_def, contact_frac, 0, CONTACT_TIMING_NAMES, NULL, "a contact flag per step, or the fraction of the step in contact"),
+    NMS_F_SUB("adaptive", "a variable, error-controlled step (below; absent: the fixed step dt)"),
     NMS_F_END};
+
+/* numerics.adaptive (engine/sim_adaptive.c): the steps are h_min 2^k up to h_max */
+#define ADAPT(m) offsetof(nms_numerics_def, adaptive.m)
+static const nms_field ADAPTIVE_FIELDS[] = {
+    {.key = "rtol", .type = NMS_FT_NUMBER, .offset = ADAPT(rtol), .def = 1e-3, .lo = 0, .hi = 1, .flags = NMS_FF_LO_OPEN, .unit = "",
+     .doc = "relative tolerance of each state component's error per step"},
+    {.key = "atol", .type = NMS_FT_NUMBER, .offset = ADAPT(atol), .def = 1e-4, .lo = 0, .hi = 1e3, .flags = NMS_FF_LO_OPEN, .unit = "",
+     .doc = "absolute tolerance (in the component's SI unit)"},
+    {.key = "h_min", .type = NMS_FT_NUMBER, .offset = NMS_NO_OFFSET, .lo = 1e-9, .hi = 1, .unit = "s", .def_doc = "the scene's dt",
+     .doc = "the smallest step: the scene's dt (the grid of the delay lines and the step counter)"},
+    {.key = "h_max", .type = NMS_FT_NUMBER, .offset = ADAPT(h_max), .def = NAN, .lo = 1e-9, .hi = 1, .unit = "s", .flags = NMS_FF_REQUIRED,
+     .doc = "the largest step: the scene's dt times a power of 2 (at most 2^16)"},
+    NMS_F_END};
+#undef ADAPT
 
 const nms_field *nms_scene_fields(void) { return SCENE_FIELDS; }
 const nms_field *nms_segment_fields(void) { return SEGMENT_FIELDS; }
@@ -207,6 +222,7 @@ const nms_field *nms_limits_fields(void) { return LIMITS_FIELDS; }
 const nms_field *nms_fall_fields(void) { return FALL_FIELDS; }
 const nms_field *nms_initial_fields(void) { return INITIAL_FIELDS; }
 const nms_field *nms_numerics_fields(void) { return NUMERICS_FIELDS; }
+const nms_field *nms_adaptive_fields(void) { return ADAPTIVE_FIELDS; }
 
 /* ---- lists and references ---- */
 
@@ -525,6 +541,30 @@ static void read_limits_fall(lua_State *L, int sidx, nms_model *m) {
   if (m->fall.hat_segment < 0) m->fall.hat_segment = nms_model_find_segment(m, "hat");
 }
 
+/* numerics.adaptive at the top of the stack: h_min must be the scene's dt,
+ * h_max dt times a power of 2; what a variable step cannot follow is refused */
+static void read_adaptive(lua_State *L, nms_model *m) {
+  nms_numerics_def *n = &m->numerics;
+  nms_fields_default(ADAPTIVE_FIELDS, n);
+  nms_fields_read(L, -1, "numerics.adaptive", ADAPTIVE_FIELDS, n);
+  n->adaptive.on = 1;
+  double h_min = nms_field_number(L, -1, "h_min", "numerics.adaptive.h_min", m->dt, 1e-9, 1, 0);
+  if (h_min != m->dt)
+    nms_field_error(L, "numerics.adaptive.h_min", "must be the scene's dt %g s, the grid of the steps (got %g s)", m->dt, h_min);
+  double r = n->adaptive.h_max / m->dt;
+  int k = 0;
+  while (k < 16 && ldexp(1.0, k) < r) k++;
+  if (n->adaptive.h_max < h_min)
+    nms_field_error(L, "numerics.adaptive.h_max", "must not be below h_min %g s (got %g s)", h_min, n->adaptive.h_max);
+  if (ldexp(m->dt, k) != n->adaptive.h_max)
+    nms_field_error(L, "numerics.adaptive.h_max", "must be h_min %g s times a power of 2, at most 2^16 (got %g s)",
+                    m->dt, n->adaptive.h_max);
+  n->adaptive.levels = k;
+  if (n->refine > 1) nms_field_error(L, "numerics.refine", "must be 1 with numerics.adaptive (got %d)", n->refine);
+  if (n->contact_frac) nms_field_error(L, "numerics.contact_timing", "must be \"step\" with numerics.adaptive");
+  if (n->delays) nms_field_error(L, "numerics.delays", "must be \"step\" with numerics.adaptive");
+}
+
 /* numerics = {muscle_lead = 0..1, muscle_substeps = n, muscle_solver = "bracket"|"newton",
  *             refine = n, refine_window_s = s} (engine/model.h nms_numerics_def) */
 static void read_numerics(lua_State *L, int sidx, nms_model *m) {
@@ -533,6 +573,10 @@ static void read_numerics(lua_State *L, int sidx, nms_model *m) {
   n->muscle_solver = -1;
   if (!push_table(L, sidx, "numerics", "numerics", 0)) return;
   nms_fields_read(L, -1, "numerics", NUMERICS_FIELDS, n);
+  if (push_table(L, -1, "adaptive", "numerics.adaptive", 0)) {
+    read_adaptive(L, m);
+    lua_pop(L, 1);
+  }
   lua_pop(L, 1);
 }
 

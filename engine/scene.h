@@ -31,6 +31,7 @@ const nms_field *nms_limits_fields(void);
 const nms_field *nms_fall_fields(void);
 const nms_field *nms_initial_fields(void);
 const nms_field *nms_numerics_fields(void);
+const nms_field *nms_adaptive_fields(void);
 
 /* The file being read, for messages (set by nms_scene_read; the same as
  * nms_field_set_source). */

@@ -249,6 +249,17 @@ static int guarded_build(nms_sim *s, const double alpha[], double origin[][2]) {
   return 0;
 }
 
+/* numerics.adaptive: the window of the delay samples a variable step puts
+ * back (sim_adaptive.c), as long as the tail (+ 1: never NULL), allocated
+ * with it, never inside a step */
+static int adapt_window(nms_sim *s) {
+  if (!s->m.numerics.adaptive.on) return 0;
+  double *w = realloc(s->adapt_work.win, (size_t)(s->ntail + 1) * sizeof *w);
+  if (!w) return -1;
+  s->adapt_work.win = w;
+  return 0;
+}
+
 nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen) {
   ode_init_once();
   nms_sim *s = calloc(1, sizeof *s);
@@ -272,6 +283,11 @@ nms_sim *nms_sim_create(const nms_model *m, char *err, int errlen) {
     return NULL;
   }
 
+  if (adapt_window(s)) {
+    snprintf(err, (size_t)errlen, "out of memory");
+    nms_sim_destroy(s);
+    return NULL;
+  }
   nms_sim_update_kin(s);
   for (int c = 0; c < m->ncontact; c++) {
     double n[2], t[2], depth, sc;
@@ -298,6 +314,7 @@ void nms_sim_destroy(nms_sim *s) {
     if (s->world) dWorldDestroy(s->world);
   }
   nms_ode_jmp = NULL;
+  free(s->adapt_work.win);
   free(s->tail);
   free(s);
 }
@@ -333,6 +350,10 @@ int nms_sim_set_actuation(nms_sim *s, struct nms_actuation *a) {
   s->tail = t;
   s->ntail = n;
   if (a) nms_actuation_init_state(a, &s->m, &s->kin, &s->st, s->tail);
+  if (adapt_window(s)) {
+    s->act = NULL;
+    return -1;
+  }
   return 0;
 }
 int nms_sim_tail_len(const nms_sim *s) { return s->ntail; }
@@ -435,20 +456,21 @@ static int refine_count(nms_sim *s) {
  * nms_ode_msg), or -2 when the actuation stage failed (message in act_why,
  * before any physics of the step); n_out: the sub-steps taken,
  * arrived_out: contacts that touched down */
-static int ode_step(nms_sim *s, int *n_out, int *arrived_out, char *act_why, int whylen) {
+static int ode_step(nms_sim *s, int ticks, int *n_out, int *arrived_out, char *act_why, int whylen) {
   const nms_model *m = &s->m;
   jmp_buf jb;
   nms_ode_jmp = &jb;
   if (setjmp(jb)) return -1;
   /* the muscle layer once per step; the physics in n sub-steps under its
-   * torques (n = 1 unless a touch-down is being refined) */
+   * torques (n = 1 unless a touch-down is being refined; a variable step of
+   * ticks > 1 is never refined, scene.c) */
   int n = refine_count(s);
-  double h = n > 1 ? m->dt / n : m->dt;
+  double h = n > 1 ? m->dt / n : ticks == 1 ? m->dt : ticks * m->dt;
   int sub_muscles = n > 1 && m->numerics.refine_muscles;
   double tau[NMS_MAX_JOINTS] = {0};
   if (s->act && !sub_muscles &&
-      nms_actuation_torques(s->act, m, &s->ground, &s->kin, &s->st, s->tail, &s->act_work, tau, act_why,
-                            whylen)) {
+      nms_actuation_torques_ticks(s->act, m, &s->ground, &s->kin, &s->st, s->tail, &s->act_work, tau, ticks,
+                                  act_why, whylen)) {
     nms_ode_jmp = NULL;
     return -2;
   }
@@ -474,12 +496,16 @@ static int ode_step(nms_sim *s, int *n_out, int *arrived_out, char *act_why, int
   return 1;
 }
 
-int nms_sim_step(nms_sim *s) {
+/* One step of ticks steps of dt (1: the fixed step; more: a variable
+ * step). The public steps, nms_sim_step and nms_sim_step_to, are above it
+ * in sim_adaptive.c. */
+int nms_sim_step_ticks(nms_sim *s, int ticks) {
   if (s->st.status != NMS_RUNNING) return 1;
   const nms_model *m = &s->m;
+  double hstep = ticks == 1 ? m->dt : ticks * m->dt;
   int n = 1, arrived = 0;
   char act_why[sizeof s->st.fall_reason];
-  int r = ode_step(s, &n, &arrived, act_why, (int)sizeof act_why);
+  int r = ode_step(s, ticks, &n, &arrived, act_why, (int)sizeof act_why);
   if (r == -2) {
     nms_sim_end_run(s, NMS_DIVERGED, act_why);
     return 1;
@@ -495,14 +521,15 @@ int nms_sim_step(nms_sim *s) {
     nms_sim_end_run(s, NMS_DIVERGED, "ODE step failed (out of memory)");
     return 1;
   }
-  s->st.step++;
-  s->st.belt_pos += s->ground.belt_speed * m->dt;
+  s->st.step += ticks;
+  s->adapt.last_ticks = ticks;
+  s->st.belt_pos += s->ground.belt_speed * hstep;
   if (m->numerics.refine > 1) {
     if (s->st.refine_left > 0) s->st.refine_left--;
     if (arrived) s->st.refine_left = (int)ceil(m->numerics.refine_window / m->dt);
     s->refined_steps += n > 1;
   }
-  if (s->act) nms_actuation_after_step(s->act, m, &s->st);
+  if (s->act) nms_actuation_after_step_h(s->act, m, &s->st, hstep);
   /* the whole state, before the fall checks: a blown-up state is a
    * divergence, not a joint that "left its range" */
   char why[sizeof s->st.fall_reason];

@@ -29,6 +29,17 @@ double nms_sim_time(const nms_sim *s); /* step * dt, s */
 /* Advances one fixed step. Returns 0, or 1 once the run has ended (fall or
  * a non-finite state; see the state's fall fields). */
 int nms_sim_step(nms_sim *s);
+/* One step that ends at tick (step count) `limit` at the latest: the fixed
+ * step (nms_sim_step), or with numerics.adaptive one accepted variable step
+ * of 2^k ticks of dt (engine/sim_adaptive.c). Returns as nms_sim_step. */
+int nms_sim_step_to(nms_sim *s, int64_t limit);
+/* The steps of dt the last step advanced (1 for the fixed step) and the
+ * step size h of the physics steps it was made of, s. */
+int nms_sim_last_ticks(const nms_sim *s);
+double nms_sim_step_size(const nms_sim *s);
+/* The variable step's counters since the sim was built (state.h's
+ * nms_adapt_stats: a diagnostic, not state; numerics.adaptive). */
+const nms_adapt_stats *nms_sim_adapt_stats(const nms_sim *s);
 /* Steps so far that touch-down refinement (numerics.refine) split into
  * sub-steps: a diagnostic, not part of the state. */
 long nms_sim_refined_steps(const nms_sim *s);

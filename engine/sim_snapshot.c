@@ -15,6 +15,7 @@ void nms_sim_save(const nms_sim *s, nms_snapshot *out, double *tail) {
   out->state = s->st;
   nms_sim_save_bodies(s, out->body);
   out->perturb = s->pt;
+  out->adapt = s->adapt;
   if (s->ntail) memcpy(tail, s->tail, (size_t)s->ntail * sizeof *tail);
 }
 
@@ -22,6 +23,7 @@ int nms_sim_restore(nms_sim *s, const nms_snapshot *in, const double *tail, int 
   if (ntail != s->ntail) return -1;
   s->st = in->state;
   s->pt = in->perturb;
+  s->adapt = in->adapt;
   if (ntail) memcpy(s->tail, tail, (size_t)ntail * sizeof *tail);
   s->ground = s->pt.ground_changed ? s->pt.ground : s->m.ground;
   s->ground.belt_speed = s->pt.belt_changed ? s->pt.belt_speed : s->m.ground.belt_speed;
@@ -45,6 +47,7 @@ int nms_sim_restore(nms_sim *s, const nms_snapshot *in, const double *tail, int 
 /* the perturbation block only once used: unperturbed runs hash as if it
  * did not exist */
 static int hashed(const nms_sim *s, const nms_state_field *f) {
+  if (f->offset == offsetof(nms_snapshot, adapt)) return s->m.numerics.adaptive.on;
   return s->pt.used || f->offset != offsetof(nms_snapshot, perturb);
 }
 
@@ -63,6 +66,7 @@ uint64_t nms_sim_hash(const nms_sim *s) {
   snap.state = s->st;
   nms_sim_save_bodies(s, snap.body);
   snap.perturb = s->pt;
+  snap.adapt = s->adapt;
   const unsigned char *p = (const unsigned char *)&snap;
   uint64_t h = 1469598103934665603ull;
   for (const nms_state_field *f = nms_state_fields; f->name; f++)

@@ -18,6 +18,18 @@
 
 typedef struct nms_sim nms_sim; /* as sim.h has it (C11 allows the repeat) */
 
+/* The variable step's scratch (sim_adaptive.c): y0 to put back, the
+ * delay samples a step of 2h overwrites (win: as long as the tail,
+ * allocated with it in sim.c), the components of y0, y1, y2 the error is
+ * measured on, and y1's contact modes */
+enum { NMS_ADAPT_MAX_Y = NMS_MAX_SEGMENTS * 6 + 2 * NMM_MUSCLE_COUNT * 2 + 2 };
+typedef struct nms_adapt_work {
+  nms_snapshot start;
+  double *win;
+  double y0[NMS_ADAPT_MAX_Y], y1[NMS_ADAPT_MAX_Y], y2[NMS_ADAPT_MAX_Y];
+  int mode1[NMS_MAX_CONTACTS];
+} nms_adapt_work;
+
 struct nms_sim {
   nms_model m;
   nms_state st;
@@ -45,6 +57,9 @@ struct nms_sim {
   nms_act_work act_work;          /* the layer's counter and scratch (not state) */
   int broken; /* ODE raised an error inside a guard: the world is never stepped again */
   nms_perturb_state pt;           /* pushes, belt and ground changes (perturb.h) */
+  nms_adapt_state adapt;          /* the variable step's controller (state, sim_adaptive.c) */
+  nms_adapt_stats adapt_stats;    /* its counters (a diagnostic, not state) */
+  nms_adapt_work adapt_work;      /* its scratch (sim_adaptive.c) */
   /* the ground in use: the model's, or the belt speed and profile a script
    * set (state: s->pt, which restore puts back); the model is never written */
   nms_ground_def ground;
@@ -96,5 +111,9 @@ int nms_sim_physics(nms_sim *s, const double tau[NMS_MAX_JOINTS], double h, doub
 /* the physics of a (sub-)step h with its contact switches located;
  * arrived: += contacts that touched down. 1, or 0 when ODE failed */
 int nms_sim_step_located(nms_sim *s, const double tau[NMS_MAX_JOINTS], double h, int *arrived);
+
+/* sim.c: one step of ticks steps of dt (1: the fixed step), as nms_sim_step;
+ * the public steps above it are in sim_adaptive.c */
+int nms_sim_step_ticks(nms_sim *s, int ticks);
 
 #endif

@@ -45,5 +45,6 @@ const nms_state_field nms_state_fields[] = {
     A(PHYSICS, cpg),
     P(PHYSICS, body),
     P(INPUTS, perturb),
+    P(PHYSICS, adapt),
     {NULL, 0, 0, 0},
 };

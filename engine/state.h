@@ -62,6 +62,29 @@ typedef struct nms_body_state {
 
 enum { NMS_RUNNING = 0, NMS_FELL = 1, NMS_DIVERGED = 2 };
 
+/* The controller of a variable step (numerics.adaptive), in steps of dt
+ * ("ticks"). [physics] */
+typedef struct nms_adapt_state {
+  int32_t h_ticks;    /* the step it will try next (a power of 2) */
+  int32_t last_ticks; /* ticks the last step advanced (recording, callbacks) */
+  int32_t no_grow;    /* 1 after a rejected step: the next one does not grow */
+  int32_t unused_;    /* 0: no padding bytes */
+} nms_adapt_state;
+
+/* The variable step's counters since the sim was built: a diagnostic kept
+ * in the sim, NOT state (not in the snapshot, not hashed); here beside the
+ * controller so that the sim's private header (sim_world.h) sees it. */
+typedef struct nms_adapt_stats {
+  long accepted, rejected;
+  long forced;             /* accepted at h_min with an error above 1 */
+  long rejected_touchdown; /* rejected steps in which a contact point touched down */
+  long rejected_switch;    /* ... and those whose two solutions ended in other contact modes */
+  long single;             /* unchecked steps of one tick (the end of a run, a prefill) */
+  long physics;            /* steps of the physics, trials included */
+  long accepted_at[17];    /* accepted steps by k: h = dt 2^k */
+  double max_err;          /* the largest error of an accepted step (forced ones too) */
+} nms_adapt_stats;
+
 typedef struct nms_state {
   int64_t step;                                 /* [time] steps taken: t = step dt, s */
   nms_contact_state contact[NMS_MAX_CONTACTS];  /* [physics] (ncontact): stick/slide mode, anchor, m,
@@ -93,6 +116,9 @@ typedef struct nms_snapshot {
   /* [inputs] last, so that the hash can leave it out while unused
    * (engine/perturb.h) */
   nms_perturb_state perturb;
+  /* [physics] the variable step's controller (numerics.adaptive, engine/
+   * sim_adaptive.c), hashed only when the scene has one */
+  nms_adapt_state adapt;
 } nms_snapshot;
 
 /* The parts, in the order of the tags above. */

@@ -27,12 +27,16 @@ static int count(void) {
 
 NMT_TEST(state_fields_cover_the_snapshot) {
   int n = count();
-  CHECK(n == 32); /* 12 of nms_state, 18 of its act, the bodies, the perturbation block */
+  /* 12 of nms_state, 18 of its act, the bodies, the perturbation block, the
+   * variable step's controller */
+  CHECK(n == 33);
   CHECK(tiles(nms_state_fields, n, sizeof(nms_snapshot)) == 0);
   CHECK(nms_state_fields[0].offset == 0 && !strcmp(nms_state_fields[0].name, "state.step"));
-  CHECK(!strcmp(nms_state_fields[n - 1].name, "perturb"));
-  /* the hash reads the snapshot up to the perturbation block while it is unused */
-  CHECK(nms_state_fields[n - 1].offset == offsetof(nms_snapshot, perturb));
+  CHECK(!strcmp(nms_state_fields[n - 2].name, "perturb") && !strcmp(nms_state_fields[n - 1].name, "adapt"));
+  /* the hash reads the snapshot up to the perturbation block while it is
+   * unused, and the controller only under numerics.adaptive */
+  CHECK(nms_state_fields[n - 2].offset == offsetof(nms_snapshot, perturb));
+  CHECK(nms_state_fields[n - 1].offset == offsetof(nms_snapshot, adapt));
   for (int i = 0; i < n; i++) CHECK(nms_state_fields[i].part >= 0 && nms_state_fields[i].part < NMS_PART_COUNT);
 }
 

@@ -20,6 +20,7 @@ static const nms_field_group groups[] = {
     {"fall", nms_fall_fields},
     {"initial", nms_initial_fields},
     {"numerics", nms_numerics_fields},
+    {"numerics.adaptive", nms_adaptive_fields},
     {"actuation", nms_actuation_fields},
     {"actuation.muscles.NAME", nms_muscle_cfg_fields},
     {"actuation.muscles.NAME.scale", nms_muscle_scale_fields},
