@@ -5,7 +5,8 @@
  * projection -> kinematics -> contact latches -> fall and NaN checks.
  * This file builds the world and runs the step; the physics of a step (and
  * its located switches) is in sim_step.c, the kinematics in sim_kin.c, the
- * contact stage in contact_stage.c, the snapshot in sim_snapshot.c, the ODE
+ * contact stage in contact_stage.c, the snapshot in sim_snapshot.c, the
+ * variable step (numerics.adaptive) in sim_adaptive.c, the ODE
  * guard and the end of a run in sim_guard.c (what they share:
  * sim_world.h); each uses only files below it. */
 #include "sim.h"

@@ -1,5 +1,5 @@
 /* What the sim's own files share (sim.c, sim_step.c, sim_kin.c,
- * contact_stage.c, sim_snapshot.c, sim_guard.c) and nothing outside them
+ * contact_stage.c, sim_snapshot.c, sim_guard.c, sim_adaptive.c) and nothing outside them
  * includes: the sim struct, the ODE error guard, and the helpers that cross
  * between them. It sits below sim.h (it does not include it), so the files
  * below sim.c need not see the public face they sit under. */

@@ -29,6 +29,8 @@ local RUNS = {
   { name = "explicit 1.95 us", dt = 1.953125e-6, over = EXPLICIT },
   { name = "adaptive 1e-3/1e-4", dt = TICK, over = adaptive(1e-3, 1e-4), adaptive = true },
   { name = "adaptive 1e-4/1e-5", dt = TICK, over = adaptive(1e-4, 1e-5), adaptive = true },
+  { name = "implicit 15.6 us", dt = 1.5625e-5, over = {} },
+  { name = "implicit 3.9 us", dt = 3.90625e-6, over = {} },
 }
 local KEYS = { "v_hat_mps", "stride_time_s", "duty_factor", "metabolic_w_per_kg", "ankle_e_pos_J",
   "ankle_e_neg_J", "ankle_p_max_W", "ankle_p_min_W", "ankle_ppa" }
@@ -61,6 +63,24 @@ local function step_places(log_t, log_h, tds)
   inw.mean = inw.n > 0 and inw.time / (2 * inw.n) or 0
   out.mean = out.n > 0 and out.time / (2 * out.n) or 0
   return { touchdown = inw, elsewhere = out }
+end
+
+-- the accepted steps by how many of the four foot points touch the ground
+-- (at the recorded row at or after the step's end): n, mean and smallest h
+local function by_points(log_t, log_h, s)
+  local cols = { s.contact_heel_l, s.contact_ball_l, s.contact_heel_r, s.contact_ball_r }
+  local out = {}
+  for k = 0, 4 do out[k + 1] = { points = k, n = 0, time = 0, min = math.huge } end
+  local j = 1
+  for i = 1, #log_t do
+    while j < #s.t_s and s.t_s[j] < log_t[i] - 1e-12 do j = j + 1 end
+    local k = 0
+    for _, c in ipairs(cols) do if c[j] > 0.5 then k = k + 1 end end
+    local b = out[k + 1]
+    b.n, b.time, b.min = b.n + 1, b.time + 2 * log_h[i], math.min(b.min, log_h[i])
+  end
+  for _, b in ipairs(out) do b.mean = b.n > 0 and b.time / (2 * b.n) or 0 end
+  return out
 end
 
 local function run(i)
@@ -100,7 +120,8 @@ local function run(i)
       rejected_touchdown = st.rejected_touchdown, rejected_switch = st.rejected_switch,
       single = st.single, physics_steps = st.physics_steps, max_err = st.max_err,
       h_min_used = hmin, h_max_used = hmax, mean_h = duration / (2 * st.accepted), histogram = hist,
-      places = step_places(log_t, log_h, touchdowns(sim:series())) }
+      places = step_places(log_t, log_h, touchdowns(sim:series())),
+      by_points = by_points(log_t, log_h, sim:series()) }
   end
   nms.write_json(("%s/run_%d.json"):format(nms.out_dir, i), out)
   print(("%-20s %s at %.2f s, %.1f s CPU"):format(r.name, out.status, out.time, cpu))
@@ -159,6 +180,13 @@ local function table_md()
           w == "touchdown" and "from 2 ms before to 10 ms after a touch-down" or "elsewhere", p.n, p.time,
           p.mean * 1e6, p.min * 1e6, p.shrinks)
       end
+      local parts = {}
+      for _, b in ipairs(a.by_points or {}) do
+        if b.n > 0 then
+          parts[#parts + 1] = ("%d: %.3f s, mean h %.3g us, smallest %.3g us"):format(b.points, b.time, b.mean * 1e6, b.min * 1e6)
+        end
+      end
+      if #parts > 0 then L[#L + 1] = "  by foot points on the ground: " .. table.concat(parts, "; ") end
     end
   end
   return table.concat(L, "\n")
