@@ -315,9 +315,11 @@ static int muscle_torques(const nms_actuation *a, const nms_model *m, const nms_
 /* the robot: a position servo per actuated joint (rate-limited P loop into
  * a torque-limited rate loop, like a hobby servo), and cable springs */
 static void robot_torques(const nms_actuation *a, const nms_model *m, const nms_kin *k,
-                          nms_act_state *as, double tau[NMS_MAX_JOINTS]) {
-  double out[NMN_CPG_MAX] = {0};
-  if (a->cpg) nmn_cpg_step(&as->cpg, &a->cpg_params, m->dt, out);
+                          nms_act_state *as, double tau[NMS_MAX_JOINTS], int ticks) {
+  double out[NMN_CPG_MAX] = {0}, early[NMN_CPG_MAX];
+  /* a variable step of ticks steps of dt: the CPG takes them all, and its
+   * output after the last is the step's (as the fixed step's, after dt) */
+  for (int i = 0; a->cpg && i < ticks; i++) nmn_cpg_step(&as->cpg, &a->cpg_params, m->dt, i + 1 == ticks ? out : early);
   for (int i = 0; i < a->nservo; i++) {
     const nms_servo_def *sv = &a->servo[i];
     double target = sv->cpg_output >= 0 ? out[sv->cpg_output] : sv->target;
@@ -347,7 +349,7 @@ int nms_actuation_torques(const nms_actuation *a, const nms_model *m, const nms_
                           nms_state *st, double *tail, nms_act_work *w, double tau[NMS_MAX_JOINTS],
                           char *why, int whylen) {
   if (a->muscles && muscle_torques(a, m, ground, k, st, tail, w, tau, m->dt, 1, why, whylen)) return -1;
-  if (a->nservo || a->ncable) robot_torques(a, m, k, &st->act, tau);
+  if (a->nservo || a->ncable) robot_torques(a, m, k, &st->act, tau, 1);
   return 0;
 }
 
@@ -360,7 +362,7 @@ int nms_actuation_torques_sub(const nms_actuation *a, const nms_model *m,
     /* the robot's CPG and servos run once per step; later sub-steps hold them */
     if (first) {
       memset(w->robot_tau, 0, sizeof w->robot_tau);
-      robot_torques(a, m, k, &st->act, w->robot_tau);
+      robot_torques(a, m, k, &st->act, w->robot_tau, 1);
     }
     for (int j = 0; j < NMS_MAX_JOINTS; j++) tau[j] += w->robot_tau[j];
   }
@@ -372,7 +374,7 @@ int nms_actuation_torques_ticks(const nms_actuation *a, const nms_model *m, cons
                                 double tau[NMS_MAX_JOINTS], int ticks, char *why, int whylen) {
   double h = ticks == 1 ? m->dt : ticks * m->dt;
   if (a->muscles && muscle_torques(a, m, ground, k, st, tail, w, tau, h, ticks, why, whylen)) return -1;
-  if (a->nservo || a->ncable) robot_torques(a, m, k, &st->act, tau);
+  if (a->nservo || a->ncable) robot_torques(a, m, k, &st->act, tau, ticks);
   return 0;
 }
 

@@ -135,8 +135,9 @@ int nms_actuation_torques_sub(const nms_actuation *a, const nms_model *m,
 /* A variable step (numerics.adaptive) of ticks steps of dt, h = ticks dt:
  * the reflexes take `ticks` steps of dt on the sensors of the step's start
  * (their delay lines stay on the dt grid), the MTUs one step of h under the
- * first stimulation. ticks = 1 is nms_actuation_torques. The robot's CPG
- * steps once, by dt (the robot is not run with a variable step). */
+ * first stimulation; the robot's CPG likewise takes its ticks steps of dt,
+ * the servos follow its output after the last (the fixed step's after its
+ * dt). ticks = 1 is nms_actuation_torques. */
 int nms_actuation_torques_ticks(const nms_actuation *a, const nms_model *m, const nms_ground_def *ground,
                                 const nms_kin *k, nms_state *st, double *tail, nms_act_work *w,
                                 double tau[NMS_MAX_JOINTS], int ticks, char *why, int whylen);

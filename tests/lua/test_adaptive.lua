@@ -80,6 +80,21 @@ do
   T.check("... with it (20 ms): the same to rounding over 20 ms (1e-9 of every value)", df < 1e-9, ("%.3g"):format(df))
 end
 
+-- the robot: its CPG on the dt grid too, the servos on its output after the
+-- step's last step of dt (as the fixed step's after its one)
+do
+  local function robot(dt, ad)
+    local sim = nms.load("robot", { dt = dt, numerics = ad and { adaptive = ad } or nil })
+    nms.muscles.attach(sim, { muscles = false })
+    sim:run(1)
+    return sim:segment(sim:model().segments[1])
+  end
+  local dt = nms.load("robot"):dt()
+  local a, b = robot(dt), robot(dt / 8, { rtol = 1, atol = 1000, h_max = dt })
+  T.check("robot, h_max = 8 dt, loose tolerances: the fixed-step run at 8 dt to rounding after 1 s",
+    math.abs(a.x - b.x) < 1e-9 and math.abs(a.vx - b.vx) < 1e-9, ("%.17g %.17g"):format(a.x, b.x))
+end
+
 -- 3. a puck under Geyer's explicit law, on the human's ground constants
 -- (k_y = 80 kg g / 1 cm, k_x a tenth) with 1 kg: dropped from 2 mm at
 -- 1.5 m/s it lands, sticks, slips, slides 14 cm and sticks again
