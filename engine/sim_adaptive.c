@@ -22,10 +22,13 @@
  * the dt grid: a step of h = 2^k dt runs their 2^k steps of dt on the
  * sensors of its start (the delay lines and filters of the fixed step at
  * dt, sensors held over the step) and its MTUs and physics once under the
- * first stimulation; the located contact switches work inside every
- * physics step as in the fixed step. A controller that never changes h (h_min = h_max)
- * gives, step for step, the fixed-step run at dt: the same calls in the
- * same order (tests/lua/test_adaptive.lua).
+ * first stimulation (the robot's CPG likewise, actuation.c); the located
+ * contact switches work inside every physics step as in the fixed step.
+ * The delayed values a step pops are those of the fixed step at its h, so a
+ * controller that cannot change h (h_max = dt) gives the fixed-step run at
+ * dt bit for bit (the same calls in the same order), and one that never
+ * does the fixed-step run at its h but for the rounding of the leg-load
+ * filter's 2^k steps (tests/lua/test_adaptive.lua, tests/test_adaptive.c).
  *
  * Putting y0 back: the snapshot (state, bodies, perturbation block, this
  * controller) and, of the reflexes' delay samples, only those a step of 2h

@@ -16,9 +16,9 @@ local duration = nms.param("duration", 10)
 local TICK = 0.000125 / 1024 -- the adaptive grid: h = TICK 2^k, k = 0 ... 9
 local EXPLICIT = { ground = { integration = "explicit" } }
 
-local function adaptive(rtol, atol)
-  return { ground = { integration = "explicit" },
-    numerics = { adaptive = { rtol = rtol, atol = atol, h_max = TICK * 512 } } }
+local function adaptive(rtol, atol, integration, h_max)
+  return { ground = { integration = integration or "explicit" },
+    numerics = { adaptive = { rtol = rtol, atol = atol, h_max = h_max or TICK * 512 } } }
 end
 
 local RUNS = {
@@ -31,6 +31,7 @@ local RUNS = {
   { name = "adaptive 1e-4/1e-5", dt = TICK, over = adaptive(1e-4, 1e-5), adaptive = true },
   { name = "implicit 15.6 us", dt = 1.5625e-5, over = {} },
   { name = "implicit 3.9 us", dt = 3.90625e-6, over = {} },
+  { name = "adaptive implicit 1e-3/1e-4", dt = TICK, over = adaptive(1e-3, 1e-4, "implicit", TICK * 1024), adaptive = true },
 }
 local KEYS = { "v_hat_mps", "stride_time_s", "duty_factor", "metabolic_w_per_kg", "ankle_e_pos_J",
   "ankle_e_neg_J", "ankle_p_max_W", "ankle_p_min_W", "ankle_ppa" }
