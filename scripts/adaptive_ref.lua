@@ -104,6 +104,12 @@ local function run(i)
   local out = { name = r.name, dt = r.dt, status = (sim:status()), time = sim:time(), cpu_s = cpu,
     steps = sim:steps(), step6 = {} }
   for _, k in ipairs(KEYS) do out.step6[k] = m and m[k] end
+  -- the other strides of the 10 s: is the run on the same gait before and after step 6?
+  out.by_step = {}
+  for k = 3, 9 do
+    local mk = W.measure(sim, { step = k })
+    out.by_step[k - 2] = { step = k, e_pos = mk and mk.ankle_e_pos_J, stride = mk and mk.stride_time_s }
+  end
   if r.adaptive then
     local st = sim:stats().adaptive
     table.remove(log_t, 1)
@@ -163,6 +169,17 @@ local function table_md()
   end
   L[#L + 1] = "| " .. table.concat(row, " | ") .. " |"
   L[#L + 1] = "| " .. table.concat(srow, " | ") .. " |"
+  L[#L + 1] = ""
+  L[#L + 1] = "| dE+ J (stride s) of step | " .. table.concat(head, " | ", 2) .. " |"
+  L[#L + 1] = "|" .. table.concat(rule, "|") .. "|"
+  for k = 3, 9 do
+    local r = { tostring(k) }
+    for _, run in ipairs(have) do
+      local b = run.by_step and run.by_step[k - 2]
+      r[#r + 1] = (b and b.e_pos) and ("%.2f (%.3f)"):format(b.e_pos, b.stride) or "-"
+    end
+    L[#L + 1] = "| " .. table.concat(r, " | ") .. " |"
+  end
   for _, r in ipairs(have) do
     local a = r.adaptive
     if a then
