@@ -28,7 +28,7 @@
  * controller that cannot change h (h_max = dt) gives the fixed-step run at
  * dt bit for bit (the same calls in the same order), and one that never
  * does the fixed-step run at its h but for the rounding of the leg-load
- * filter's 2^k steps (tests/lua/test_adaptive.lua, tests/test_adaptive.c).
+ * filter's 2^k steps (tests/lua/api/test_adaptive.lua, tests/test_adaptive.c).
  *
  * Putting y0 back: the snapshot (state, bodies, perturbation block, this
  * controller) and, of the reflexes' delay samples, only those a step of 2h

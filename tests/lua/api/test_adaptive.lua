@@ -98,7 +98,7 @@ end
 -- 3. a puck under Geyer's explicit law, on the human's ground constants
 -- (k_y = 80 kg g / 1 cm, k_x a tenth) with 1 kg: dropped from 2 mm at
 -- 1.5 m/s it lands, sticks, slips, slides 14 cm and sticks again
--- (tests/lua/test_friction_law.lua)
+-- (tests/lua/api/test_friction_law.lua)
 local function puck(dt, adaptive, y0, vy0)
   local scene = {
     name = "puck", dt = dt,
