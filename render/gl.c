@@ -268,6 +268,14 @@ static int emit_text(nmr_context *c, const nmv_prim *p) {
   return 0;
 }
 
+/* the vertices of a primitive, by its type (drawlist.h nmv_prim_type) */
+static int (*const EMIT[])(nmr_context *, const nmv_prim *) = {
+    [NMV_PRIM_LINE] = emit_line,
+    [NMV_PRIM_CIRCLE] = emit_circle,
+    [NMV_PRIM_TRI] = emit_tri,
+    [NMV_PRIM_TEXT] = emit_text,
+};
+
 /* ---- drawing ---- */
 
 static void set_scissor(const nmr_context *c, const nmv_rect *r) {
@@ -291,21 +299,7 @@ int nmr_draw(nmr_context *c, const nmv_drawlist *dl, char *err, size_t errlen) {
       start[nb] = c->nverts;
       clip[nb++] = cur = p->clip;
     }
-    int rc = 0;
-    switch (p->type) {
-      case NMV_PRIM_LINE:
-        rc = emit_line(c, p);
-        break;
-      case NMV_PRIM_CIRCLE:
-        rc = emit_circle(c, p);
-        break;
-      case NMV_PRIM_TRI:
-        rc = emit_tri(c, p);
-        break;
-      case NMV_PRIM_TEXT:
-        rc = emit_text(c, p);
-        break;
-    }
+    int rc = (unsigned)p->type < sizeof EMIT / sizeof EMIT[0] ? EMIT[p->type](c, p) : 0;
     if (rc) {
       if (err) snprintf(err, errlen, "render: out of memory for %zu vertices", c->nverts);
       return -1;
