@@ -25,7 +25,7 @@ local now = R.now
 --     script = "x.lua",                -- runner script: run as a child nms process
 --                                      --   (relative to the scene's folder, else to
 --                                      --   the nms home); its summary.json is the result
---     run = { gains =, springs =, duration =, dt =, ... },   -- options (-D for scripts)
+--     run = { gains =, springs =, duration =, dt =, integration =, ... },   -- options (-D for scripts)
 --     tolerances = { default = 0.02, own_a = 0.05 },          -- optional: tol_rel by metric
 --     timeout_s = 600,                 -- optional: the run's wall-clock limit
 --     expected = { walked = bool, state_hash = "...",
@@ -143,6 +143,10 @@ local function check_run(sc, bad)
       if type(v) ~= "string" and type(v) ~= "boolean" and not finite(v) then
         return bad("run." .. k, "must be a string, a finite number or a boolean (got " .. show(v) .. ")")
       end
+    end
+    local integ = sc.run.integration
+    if integ ~= nil and integ ~= "implicit" and integ ~= "explicit" then
+      return bad("run.integration", 'must be "implicit" or "explicit" (got ' .. show(integ) .. ")")
     end
   end
   if sc.timeout_s ~= nil and not (finite(sc.timeout_s) and sc.timeout_s > 0) then

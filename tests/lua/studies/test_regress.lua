@@ -53,6 +53,15 @@ do
     and back.run.gains == "seed_ref" and back.expected.walked == false)
 end
 
+-- a run's integration is "implicit" or "explicit", checked when the scene loads
+do
+  local why = G.check({ name = "bad", config = "ref", run = { integration = "bogus" } }, "bad.lua")
+  T.check("run.integration = \"bogus\" is refused, naming the field", why and why:find("run.integration", 1, true)
+    and why:find('must be "implicit" or "explicit"', 1, true), why)
+  T.check("run.integration = \"explicit\" loads", G.check({ name = "ok", config = "ref",
+    run = { integration = "explicit" } }, "ok.lua") == nil)
+end
+
 -- the scenes
 local scenes = G.scenes()
 -- each file is byte for byte what the writer (nms.serialize's readable
