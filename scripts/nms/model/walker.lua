@@ -14,29 +14,33 @@ W.DEFAULT_GAINS = (nms.muscles or require("nms.model.muscles")).DEFAULT_GAINS
 -- force load; docs/RESULTS.md "Model variants"), else "human".
 function W.scene() return nms.params.model or "human" end
 
--- The ground law's integration every walker run builds unless its scene
--- overrides say otherwise: -D integration=implicit|explicit, else the
--- scene's ("implicit"). The explicit one converges at a 3.9 us step, where
--- the two agree (docs/NUMERICS.md "Step size").
-function W.integration()
-  local v = nms.params.integration
-  if v ~= nil and v ~= "implicit" and v ~= "explicit" then
-    error(("-D integration=%s: must be implicit or explicit"):format(tostring(v)), 0)
-  end
+-- The ground law's integrations a build can ask for (ground.integration)
+W.INTEGRATIONS = { implicit = true, explicit = true }
+
+local function check_integration(v, fmt)
+  if v ~= nil and not W.INTEGRATIONS[v] then error(fmt:format(tostring(v)), 0) end
   return v
 end
 
--- W.build{gains =, muscles =, dt =, scene_overrides =} -> sim
+-- The ground law's integration every walker run builds unless its options
+-- or scene overrides say otherwise: -D integration=implicit|explicit, else
+-- the scene's ("implicit"). The explicit one converges at a 7.8 us step
+-- (docs/NUMERICS.md "Step size").
+function W.integration()
+  return check_integration(nms.params.integration, "-D integration=%s: must be implicit or explicit")
+end
+
+-- W.build{gains =, muscles =, dt =, integration =, scene_overrides =} -> sim
+-- integration: this build's ground integration, before the scene overrides'
+-- and -D integration
 function W.build(opts)
   opts = opts or {}
   local over = opts.scene_overrides or {}
   if opts.dt then over.dt = opts.dt end
-  local integ = W.integration()
-  if integ and not (over.ground and over.ground.integration) then
-    over = nms.merge({}, over)
-    over.ground = nms.merge({}, over.ground or {})
-    over.ground.integration = integ
-  end
+  local integ = check_integration(opts.integration, 'integration = %s: must be "implicit" or "explicit"')
+  local given = W.integration() -- read (and checked) on every build, as any -D a run is given
+  if integ == nil and not (over.ground and over.ground.integration) then integ = given end
+  if integ then over = nms.merge(over, { ground = { integration = integ } }) end
   local sim = nms.load(opts.scene or W.scene(), over)
   nms.muscles.attach(sim, { gains = opts.gains or W.DEFAULT_GAINS, muscles = opts.muscles })
   return sim
@@ -60,23 +64,29 @@ function W.measure(sim, opts)
   return m, stride, s
 end
 
+-- the mean of each numeric metric over a list of metric tables (nil for none)
+local function mean_metrics(list)
+  if #list == 0 then return nil end
+  local out = {}
+  for _, m in ipairs(list) do
+    for key, v in pairs(m) do if type(v) == "number" then out[key] = (out[key] or 0) + v end end
+  end
+  for key, v in pairs(out) do out[key] = v / #list end
+  return out
+end
+
 -- The steady gait: the mean of each numeric metric over `average` strides of
 -- one leg from step `from` on (steps from, from + 2, ...). Returns the mean
 -- (nil when no stride was found) and how many strides went into it.
 function W.measure_steady(sim, opts)
   opts = opts or {}
   local from, navg = opts.from or 14, opts.average or 10
-  local mean, n = {}, 0
+  local found = {}
   for k = 0, navg - 1 do
     local m = W.measure(sim, { step = from + 2 * k })
-    if m then
-      n = n + 1
-      for key, v in pairs(m) do if type(v) == "number" then mean[key] = (mean[key] or 0) + v end end
-    end
+    if m then found[#found + 1] = m end
   end
-  if n == 0 then return nil, 0 end
-  for key, v in pairs(mean) do mean[key] = v / n end
-  return mean, n
+  return mean_metrics(found), #found
 end
 
 -- The steady gait as a cycle: the metrics of every step from `from` on
@@ -101,19 +111,7 @@ function W.steady_cycle(sim, opts)
     per[#per + 1], side[#side + 1] = m, stride.side
   end
   local n = #per
-  local function mean_of(idx)
-    local out, c = {}, 0
-    for _, i in ipairs(idx) do
-      c = c + 1
-      for key, v in pairs(per[i]) do if type(v) == "number" then out[key] = (out[key] or 0) + v end end
-    end
-    if c == 0 then return nil end
-    for key, v in pairs(out) do out[key] = v / c end
-    return out
-  end
-  local all = {}
-  for i = 1, n do all[i] = i end
-  local overall = mean_of(all)
+  local overall = mean_metrics(per)
   local period
   for p = 1, math.min(maxp, n // 2) do
     local ok = true
@@ -125,12 +123,13 @@ function W.steady_cycle(sim, opts)
     end
     if ok then period = p; break end
   end
-  local whole = {}
-  for i = 1, period and (n // period) * period or n do whole[i] = i end
-  local legs, idx = {}, { l = {}, r = {} }
-  for i = 1, #whole do table.insert(idx[side[i]], i) end
-  legs.l, legs.r = mean_of(idx.l), mean_of(idx.r)
-  local mean = mean_of(whole)
+  local whole, by_leg = {}, { l = {}, r = {} }
+  for i = 1, period and (n // period) * period or n do
+    whole[i] = per[i]
+    table.insert(by_leg[side[i]], per[i])
+  end
+  local legs = { l = mean_metrics(by_leg.l), r = mean_metrics(by_leg.r) }
+  local mean = mean_metrics(whole)
   local asym = {}
   if legs.l and legs.r then
     for _, key in ipairs(keys) do

@@ -114,8 +114,8 @@ function E.filmstrip(key, opts, stride, path)
   if not stride then return nil, "no analysed stride" end
   local cfg = P.config(key)
   local springs = opts.springs_table or SF.springs(opts)
-  local sim = W.build({ gains = opts.gains, dt = opts.dt, muscles = SF.muscles(cfg, springs, opts),
-    scene_overrides = E.integration_overrides(opts) })
+  local sim = W.build({ gains = opts.gains, dt = opts.dt, integration = opts.integration,
+    muscles = SF.muscles(cfg, springs, opts) })
   local count = opts.filmstrip_count or 10
   local figs = {}
   local T = stride.t_end_s - stride.t_start_s
@@ -164,17 +164,6 @@ function E.filmstrip_rows(root, keys, path)
   return p
 end
 
--- the scene overrides of opts.integration ("implicit" | "explicit": the
--- ground law's integration of this run; nil: -D integration or the scene's)
-function E.integration_overrides(opts)
-  local v = opts.integration
-  if v == nil then return nil end
-  if v ~= "implicit" and v ~= "explicit" then
-    error(("integration = %s: must be \"implicit\" or \"explicit\""):format(tostring(v)), 0)
-  end
-  return { ground = { integration = v } }
-end
-
 -- ---------------------------------------------------------------- run one
 -- E.run(key, opts) -> plain summary table (never raises because the walker
 -- falls; a Lua error in the engine comes back as r.error with walked = false).
@@ -198,15 +187,13 @@ function E.run(key, opts)
   if frames and not E.renderer() then
     frames, frames_skipped = false, "frames: this build has no renderer (video skipped)"
   end
-  local okover, over = pcall(E.integration_overrides, opts)
-  if not okover then return { config = key, name = cfg.name, walked = false, error = tostring(over), metrics = {} } end
   local ok, summary, wsim, series, stride = pcall(W.run, {
     scene = opts.scene,
     gains = opts.gains or E.DEFAULT_GAINS,
     muscles = SF.muscles(cfg, springs, opts),
     duration = opts.duration or 10,
     dt = opts.dt,
-    scene_overrides = over,
+    integration = opts.integration,
     frames = frames,
     step = opts.step or P.STEP,
     out = dir,

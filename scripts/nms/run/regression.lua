@@ -13,6 +13,7 @@
 --   G.expected(r, sc.expected, sc)                   -- re-measured, tolerances kept
 local P = require("nms.paper.data")
 local R = require("nms.paper.run_config")
+local W = require("nms.model.walker")
 local ser = require("nms.output.serialize")
 
 local G = {}
@@ -145,7 +146,7 @@ local function check_run(sc, bad)
       end
     end
     local integ = sc.run.integration
-    if integ ~= nil and integ ~= "implicit" and integ ~= "explicit" then
+    if integ ~= nil and not W.INTEGRATIONS[integ] then
       return bad("run.integration", 'must be "implicit" or "explicit" (got ' .. show(integ) .. ")")
     end
   end
