@@ -28,6 +28,21 @@ local function table_rows(head)
   return rows
 end
 
+-- the command make demo runs (tools/demo.sh) is the one README.md names,
+-- and its step is the converged one this page's first column is measured at
+local function read(path)
+  local h = assert(io.open(nms.home .. "/" .. path))
+  local all = h:read("a")
+  h:close()
+  return all
+end
+local demo_args = read("tools/demo.sh"):match('"%$B/nms" run (scripts/nms_ref%.lua[^|\n]-) ||')
+local readme = read("README.md"):gsub("%s+", " ")
+T.check("README.md names make demo's command: " .. tostring(demo_args),
+  demo_args and readme:find("`build/nms run " .. demo_args .. "`", 1, true), demo_args)
+T.check("make demo runs the converged step (explicit, 7.8125 us)",
+  demo_args and demo_args:find("-D integration=explicit -D dt=0.0000078125", 1, true), demo_args)
+
 local function run(opts, seconds, name)
   local sim = W.build(opts)
   W.record(sim, nms.out_dir .. "/" .. name .. ".csv") -- the series W.measure reads
