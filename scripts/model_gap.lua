@@ -4,7 +4,9 @@
 -- the paper's sixth step and on the steady gait (mean of -D average=6
 -- strides from -D steady=14). Every number is a measurement; none is tuned.
 --   build/nms run scripts/model_gap.lua [-D duration=30] [-D gains=seed_ref]
---     [-D only=default,latch,...] [-D workers=2]
+--     [-D only=default,latch,...] [-D workers=2] [-D integration=implicit|explicit] [-D dt=S]
+-- (-D integration=explicit -D dt=0.0000078125: the converged step; a variant
+-- that sets its own ground integration keeps it)
 -- Writes gap.json and gap.md to the output folder.
 local W = nms.walker
 local gait = nms.gait
@@ -55,7 +57,7 @@ local function one(job)
   local v = job.variant
   local over = {}
   for k, x in pairs(v.over or {}) do over[k] = x end
-  local sim = nms.load(v.scene or W.scene(), over)
+  local sim = nms.load(v.scene or W.scene(), W.overrides({ scene_overrides = over, dt = nms.params.dt }))
   local cfg = { gains = v.gains or gains, muscles = W.config_muscles(job.config) }
   if v.all_muscles then
     -- the variant's Hill options on every muscle the configuration keeps

@@ -2,9 +2,9 @@
 -- analyse the paper's sixth step with nms.gait and print ours beside the
 -- paper's NMS-ref values.
 --   build/nms run scripts/walk_metrics.lua [-D duration=10] [-D step=6] [-D side=l|r]
---     [-D dt=0.000125] [-D every=8] [-D cycle=1 (writes cycle.csv to the output folder)]
+--     [-D dt=0.000125] [-D integration=implicit|explicit] [-D every=8] [-D cycle=1 (writes cycle.csv to the output folder)]
 local gait = nms.gait or require("nms.analysis.gait")
-local sim = nms.load(nms.walker.scene(), { dt = nms.params.dt })
+local sim = nms.load(nms.walker.scene(), nms.walker.overrides({ dt = nms.params.dt }))
 nms.muscles.attach(sim, { gains = nms.param("gains", nms.walker.DEFAULT_GAINS) })
 sim:record({ every = nms.param("every", math.max(1, math.floor(0.001 / sim:dt() + 0.5))) })
 sim:run(nms.param("duration", 10))

@@ -30,10 +30,12 @@ function W.integration()
   return check_integration(nms.params.integration, "-D integration=%s: must be implicit or explicit")
 end
 
--- W.build{gains =, muscles =, dt =, integration =, scene_overrides =} -> sim
--- integration: this build's ground integration, before the scene overrides'
--- and -D integration
-function W.build(opts)
+-- W.overrides{dt =, integration =, scene_overrides =} -> the scene overrides
+-- a walker build loads with: scene_overrides, with dt and the ground's
+-- integration (this build's, else the overrides' own, else -D integration)
+-- set. For scripts that load a scene themselves (nms.load(scene, over)) and
+-- should still follow -D integration and a dt option as every walker does.
+function W.overrides(opts)
   opts = opts or {}
   local over = opts.scene_overrides or {}
   if opts.dt then over.dt = opts.dt end
@@ -41,7 +43,15 @@ function W.build(opts)
   local given = W.integration() -- read (and checked) on every build, as any -D a run is given
   if integ == nil and not (over.ground and over.ground.integration) then integ = given end
   if integ then over = nms.merge(over, { ground = { integration = integ } }) end
-  local sim = nms.load(opts.scene or W.scene(), over)
+  return over
+end
+
+-- W.build{gains =, muscles =, dt =, integration =, scene_overrides =} -> sim
+-- integration: this build's ground integration, before the scene overrides'
+-- and -D integration
+function W.build(opts)
+  opts = opts or {}
+  local sim = nms.load(opts.scene or W.scene(), W.overrides(opts))
   nms.muscles.attach(sim, { gains = opts.gains or W.DEFAULT_GAINS, muscles = opts.muscles })
   return sim
 end
