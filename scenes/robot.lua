@@ -15,26 +15,30 @@
 local D2R = math.pi / 180
 
 -- ---------------------------------------------------------------- geometry
-local R_C = 0.028          -- m, contact sphere radius at heel and ball: rounded rubber heel and ball pads (rockers,
-                           --    56 mm across), their centres 2 mm below the ankle axis. The foot rolls over them
-                           --    instead of pivoting on a 5 mm pad (the engine's default, used until the ankle was
-                           --    re-fitted): the springs unload into the roll-off, not into a free flick of the
-                           --    light foot, which lowers Pmax (by ~0.08 W/kg per mm here) and leaves Pmin alone
-                           --    (scripts/robot_sweep.lua sensitivities: docs/RESULTS.md "The robot")
+local R_C = 0.055          -- m, radius of curvature of the heel and ball pads: rounded rubber rockers whose centres
+                           --    sit 25 mm above the ankle axis (the soles ANKLE_H below it). The foot rolls over
+                           --    them instead of pivoting on a 5 mm pad (the engine's default, used until the ankle
+                           --    was re-fitted): the springs unload into the roll-off, not into a free flick of the
+                           --    light foot, which lowers Pmax (by ~0.015 W/kg per mm here) and leaves Pmin alone
+                           --    (scripts/robot_sweep.lua sensitivities: docs/RESULTS.md "The robot"). 55 mm with
+                           --    the 28 mm toe lever (was 28 mm with 25 mm at the 0.5 ms step): the re-fit at the
+                           --    converged step (62.5 us)
 local ANKLE_H = 0.030      -- m, ankle axis above the sole: room for the 13 mm pulley (26 mm diameter) + 2 mm
 local L_SHANK = (0.35 - ANKLE_H) / 2 -- m, ankle -> knee (0.16 m): thigh = shank as in Geyer's model (0.5/0.5 m)
 local L_THIGH = L_SHANK    -- m, knee -> hip: same reason
 local L_TRUNK = 0.140      -- m, hip -> top of the trunk: 0.49 m height - 0.35 m leg length
 local FOOT_L = 0.100       -- m, heel -> ball contact centres: 0.29 leg lengths (human 0.20 / 0.9 = 0.22);
                            --    a longer foot widens the support under a passive ankle
-local ANKLE_X = 0.025      -- m, ankle behind the ball: the toe lever, a quarter of the foot (human 0.16 / 0.20 =
+local ANKLE_X = 0.028      -- m, ankle behind the ball: the toe lever, 28 % of the foot (human 0.16 / 0.20 =
                            --    80 %). It sets how much ankle moment the ball can ask of the springs: with the
                            --    heel up, the body's weight on the ball (~22-28 N) needs 22-28 N x ANKLE_X from
                            --    SOL + GAS (~1 N m/rad): at 50 mm that is beyond them, and the ankle went onto
                            --    its 60 deg dorsiflexion stop in every stride (55.8 deg, 4.7 % of the time, up
-                           --    to 5.6 N m); at 25 mm it stays above 66 deg. Shorter levers also lower |Pmin| and
-                           --    raise Pmax (the heel lifts early, the release is quicker): 23 mm gives PPA 2.0,
-                           --    27 mm 3.6, 25 mm 2.6 (the seed's 2.7)
+                           --    to 5.6 N m); at 28 mm it stays above 62 deg. A longer lever loads the springs
+                           --    harder in late stance: Pmax and |Pmin| both rise (27 / 29 mm: Pmax 2.91 / 3.06,
+                           --    Pmin -1.06 / -1.10 W/kg, PPA 2.76 / 2.77, ankle down to 63.5 / 61.7 deg; at
+                           --    27 mm Pmin moves to the heel's second touch-down at 27 % of the stride); at
+                           --    30 mm the ankle comes within 0.6 deg of the stop
 local LEG = L_THIGH + L_SHANK + ANKLE_H -- 0.35 m, hip to sole (checked by tests/lua/studies/test_robot.lua)
 
 -- ---------------------------------------------------------------- masses
@@ -81,20 +85,21 @@ end
 -- ---------------------------------------------------------------- joints
 -- Mechanical stops (limits_deg, soft stops of stiffness limits.k):
 --   hip   {90, 220}: 90 deg flexion .. 40 deg extension; the CPG's targets
---         (124 .. 221 deg) touch it, the servo reaches 125 .. 193: silent in walking
---   knee  {false, 180}: a stop at full extension (no hyperextension); targets 85 .. 167 deg
---         (reached 94 .. 170), silent in walking
+--         (123 .. 223 deg) touch it, the servo reaches 125 .. 192: silent in walking
+--   knee  {false, 180}: a stop at full extension (no hyperextension); targets 81 .. 169 deg
+--         (reached 90 .. 172), silent in walking
 --   ankle {60, 135}: 30 deg dorsiflexion .. 45 deg plantar flexion, the
 --         travel of a cable-driven ankle with its pulley. In stance the ankle
---         stays above 66 deg (ANKLE_X): the dorsiflexion stop is silent, so
+--         stays above 62 deg (ANKLE_X): the dorsiflexion stop is silent, so
 --         the seed's spring formula sees all of the stance ankle torque. In
 --         swing both cables are slack (ankle > 112 deg) and nothing holds the
 --         light foot: the springs' release throws it onto the plantar flexion
---         stop, where it rests ~13 % of the time (the seed's robot lacks swing
---         dorsiflexion too). Moving that stop out does not free the foot, it
+--         stop, where it rests through the swing (29 % of the time; 13 % at
+--         the 0.5 ms point before) and the foot lands ball first (the seed's
+--         robot lacks swing dorsiflexion too). Moving that stop out does not free the foot, it
 --         only lets the toe hang lower: at 145/155/165 deg the foot reaches
 --         146/157/168 deg and the robot no longer keeps up with the belt
---         (measured with KNEE_AMP 1.15)
+--         (measured at the 0.5 ms point before, with KNEE_AMP 1.15)
 -- range_deg: leaving it ends the run as a fall (a broken pose).
 local ANKLE_STOP_LO = 60  -- deg
 local ANKLE_STOP_HI = 135 -- deg
@@ -162,30 +167,29 @@ local NMS_HIP = { offset_deg = 161.513, a = { -19.312, 8.122, 1.232, -0.461, 0.4
                   b = { 2.284, 4.718, -2.133, 0.860, -0.134, -0.458 } }
 local NMS_KNEE = { offset_deg = 159.479, a = { -3.204, 18.215, 2.621, 0.454, 1.061, -0.243 },
                    b = { 26.423, 2.106, -5.935, -0.356, -0.783, -0.927 } }
-local HIP_AMP = 2.00    -- x the NMS-3 hip excursion (141 .. 196 deg): the robot's stride (0.55 m = 1.57 leg
+local HIP_AMP = 2.05    -- x the NMS-3 hip excursion (141 .. 196 deg): the robot's stride (0.55 m = 1.57 leg
                         --    lengths) is relatively longer than the human model's, and more swing hip
-                        --    flexion lifts the plantar-flexed swing foot (targets 124 .. 221 deg)
-local KNEE_AMP = 1.20   -- x the NMS-3 knee excursion (115 .. 180 deg): swing flexion to ~93 deg for toe
-                        --    clearance (targets 85 .. 167 deg)
+                        --    flexion lifts the plantar-flexed swing foot (targets 123 .. 223 deg)
+local KNEE_AMP = 1.30   -- x the NMS-3 knee excursion (115 .. 180 deg): swing flexion to ~90 deg for toe
+                        --    clearance (targets 81 .. 169 deg)
 local HIP_SHIFT = 2.75  -- deg added to the NMS-3 hip offset (164 deg)
 local KNEE_SHIFT = -15.0 -- deg added to the NMS-3 knee offset (161 deg, straighter than NMS-ref's 154): a
                         --    flexed-knee gait clears the toe.
-                        -- Re-fitted with the foot (ANKLE_X, R_C) for the seed's ankle power
-                        -- (scripts/robot_sweep.lua, speed matching on, the start hold; docs/RESULTS.md
-                        -- "The robot" has the sensitivities): 200 + 150 Latin-hypercube points (25 s) over
-                        -- the CPG scaling, ANKLE_X, R_C, KNEE_LAG, OMEGA_MAX, TAU_MAX, M_FOOT, PHI_K0 and
-                        -- FOOT_L, the 73 that walked re-run for 60 s, then one lever at a time around the
-                        -- best. This point changes only the CPG scaling and the foot (ANKLE_X, R_C); all 24
-                        -- of its one-step neighbours (60 s) walk, the 8 CPG neighbours (HIP_AMP +-0.05,
-                        -- KNEE_AMP +-0.05, HIP_SHIFT +-1, KNEE_SHIFT +-1) keep Pmax 2.85 .. 3.04 W/kg,
-                        -- Pmin -1.03 .. -1.21, PPA 2.34 .. 2.96, peak 55.5 .. 56.0 %. KNEE_AMP 1.20 rather
-                        -- than 1.15 (equally close to the seed at 0.5 ms): it also walks at half the step.
-                        -- Before (5 mm pads, 50 mm toe lever) the scaling was x1.90, x1.25, +2, -14.5 deg
-                        -- (3 of 129 sweep points walked, all at HIP_AMP 1.9): 0.537 m/s, Pmax 4.30,
-                        -- Pmin -1.72 W/kg, PPA 2.49, peak 53.4 %, the ankle on both stops (56 .. 136 deg).
+                        -- Re-fitted at the converged step (dt 62.5 us, below) with the foot (ANKLE_X, R_C)
+                        -- and the pads' damping (ground.damping) for the seed's ankle power; see
+                        -- docs/RESULTS.md "The robot" for the numbers at dt, dt/2 and dt/4 and the
+                        -- one-step neighbours. The point before (x2.00, x1.20, +2.75, -15 deg, 25 mm toe
+                        -- lever, 28 mm pads, 300 N s/m) matched the seed only at its 0.5 ms step: at
+                        -- 0.125 ms and below it trailed the belt (0.457 m/s) with Pmax 3.44, Pmin -0.88,
+                        -- PPA 3.93. It had been found by 200 + 150 Latin-hypercube points (25 s, 0.5 ms)
+                        -- over the CPG scaling, ANKLE_X, R_C, KNEE_LAG, OMEGA_MAX, TAU_MAX, M_FOOT, PHI_K0
+                        -- and FOOT_L; before it (5 mm pads, 50 mm toe lever) the scaling was x1.90,
+                        -- x1.25, +2, -14.5 deg: 0.537 m/s, Pmax 4.30, Pmin -1.72 W/kg, PPA 2.49, peak
+                        -- 53.4 %, the ankle on both stops (56 .. 136 deg).
 local CPG_FREQ = 1.0    -- Hz (seed)
 local KNEE_LAG = 0      -- deg, the knees' phase lag behind the hips on top of the lag inside the knee pattern
-                        --    (+2 / -2 deg: Pmin -1.23 / -0.91 W/kg, PPA 2.35 / 3.44; the fit's own lag is kept)
+                        --    (+2 / -2 deg: Pmin -1.07 / -1.08 W/kg, PPA 2.86 / 2.88, peak 61.4 / 55.8 %; the fit's
+                        --    own lag is kept)
 
 local function pattern(p, amp, shift)
   return { amp = amp, offset_deg = p.offset_deg + shift, a = p.a, b = p.b }
@@ -269,14 +273,15 @@ local ROOT = low.l.y <= low.r.y and "l" or "r"
 
 return {
   name = "robot",
-  dt = 0.0005,          -- s: servo loop (sqrt(kp kv / I) ~ 90 rad/s) and contact (sqrt(k / m) ~ 180 rad/s)
-                        --    get > 30 steps per period (the human scene now steps 0.125 ms). At half the
-                        --    step (0.25 ms) the robot walks 60 s too: 0.546 m/s, Pmax 2.70 W/kg, Pmin
-                        --    -0.86 (at 43 % of the stride: the springs' loading; at 0.5 ms Pmin is a heel
-                        --    slap at 19 %, -1.13, and the loading reaches -0.85), PPA 3.13, peak 54.6 %,
-                        --    ankle 66.7 .. 135.5 deg, drift 0.071 m per 10 s. Of the 8 CPG neighbours at
-                        --    0.25 ms only KNEE_AMP 1.25 walks as well (the others trail the belt, 0.45 ..
-                        --    0.54 m/s, with KNEE_AMP 1.15 as the centre): the gait is not step-converged
+  dt = 0.0000625,       -- s: the converged step. The gait at dt, dt/2 and dt/4 (60 s each, the scene with only
+                        --    dt changed): 0.553 / 0.552 / 0.550 m/s, Pmax 2.99 / 2.98 / 3.04 W/kg, Pmin -1.07 /
+                        --    -1.07 / -1.07 (at 48 / 47 / 45 % of the stride: the springs' loading every time),
+                        --    PPA 2.79 / 2.79 / 2.85, peak 57.1 / 56.3 / 55.4 %. At 0.125 ms the same robot
+                        --    has Pmin -1.28 at 27 % (the heel's second touch-down), peak 61.7 %, and runs
+                        --    ahead of the belt (drift 0.14 m per 10 s); at 0.5 ms Pmax 3.28, peak 65.9 %.
+                        --    Cost: 8x the 0.5 ms step (a 60 s run ~18 s, real-time factor ~3.4).
+                        --    The servo loop (sqrt(kp kv / I) ~ 90 rad/s) and the pads (sqrt(k / m) ~ 700
+                        --    rad/s for the foot on one pad) get > 100 steps per period
   gravity = 9.81,
   segments = segments,
   joints = joints,
@@ -288,11 +293,17 @@ return {
   },
   -- ODE contact rows with softness in physical units: stiffness 3e4 N/m per
   -- contact point (0.7 mm static sink in single support on two points: a
-  -- rubber pad on a belt); damping 300 N s/m, near critical 2 sqrt(k m) =
-  -- 2 sqrt(3e4 * 1.1 kg) = 360 N s/m for half the robot on one point; mu 0.8,
-  -- rubber on a belt. (The Geyer ground, scaled to 2.22 kg by the engine's
-  -- defaults, would do as well; the ODE rows are the hardware-like contact.)
-  ground = { model = "ode", belt_speed = 0.55, stiffness = 3e4, damping = 300, mu = 0.8, radius = R_C },
+  -- rubber pad on a belt); damping 600 N s/m, 1.7x critical 2 sqrt(k m) =
+  -- 2 sqrt(3e4 * 1.1 kg) = 360 N s/m for half the robot on one point (7x for
+  -- the 0.06 kg foot alone): a well-damped (lossy) rubber pad on which the
+  -- landing foot does not rebound. At 300 N s/m (near critical, the value
+  -- before the re-fit) the gait is not converged: at dt and dt/2 it walks
+  -- as this one does, at dt/4 it trails the belt (0.519 m/s, drift 0.34 m
+  -- per 10 s); 450 .. 800 N s/m change Pmax and Pmin by < 1 % at dt.
+  -- mu 0.8, rubber on a belt. (The Geyer ground, scaled to 2.22 kg by the
+  -- engine's defaults, would do as well; the ODE rows are the hardware-like
+  -- contact.)
+  ground = { model = "ode", belt_speed = 0.55, stiffness = 3e4, damping = 600, mu = 0.8, radius = R_C },
   -- soft stops: 10 N m/rad, a stiff plastic stop on a 2 kg robot (the human's
   -- 17 N m/rad carries 80 kg); damping scale 1 deg/s as the human's
   limits = { k = 10, w_max = math.pi / 180 },
