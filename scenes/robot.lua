@@ -35,9 +35,9 @@ local ANKLE_X = 0.028      -- m, ankle behind the ball: the toe lever, 28 % of t
                            --    SOL + GAS (~1 N m/rad): at 50 mm that is beyond them, and the ankle went onto
                            --    its 60 deg dorsiflexion stop in every stride (55.8 deg, 4.7 % of the time, up
                            --    to 5.6 N m); at 28 mm it stays above 62 deg. A longer lever loads the springs
-                           --    harder in late stance: Pmax and |Pmin| both rise (27 / 29 mm: Pmax 2.91 / 3.06,
-                           --    Pmin -1.06 / -1.10 W/kg, PPA 2.76 / 2.77, ankle down to 63.5 / 61.7 deg; at
-                           --    27 mm Pmin moves to the heel's second touch-down at 27 % of the stride); at
+                           --    harder in late stance: Pmax and |Pmin| both rise (27 / 29 mm: Pmax 2.90 / 3.05,
+                           --    Pmin -1.06 / -1.10 W/kg, PPA 2.73 / 2.76, ankle down to 63.5 / 61.7 deg; at
+                           --    27 mm Pmin moves to the heel's second touch-down at 23 % of the stride); at
                            --    30 mm the ankle comes within 0.6 deg of the stop
 local LEG = L_THIGH + L_SHANK + ANKLE_H -- 0.35 m, hip to sole (checked by tests/lua/studies/test_robot.lua)
 
@@ -172,7 +172,9 @@ local HIP_AMP = 2.05    -- x the NMS-3 hip excursion (141 .. 196 deg): the robot
                         --    flexion lifts the plantar-flexed swing foot (targets 123 .. 223 deg)
 local KNEE_AMP = 1.30   -- x the NMS-3 knee excursion (115 .. 180 deg): swing flexion to ~90 deg for toe
                         --    clearance (targets 81 .. 169 deg)
-local HIP_SHIFT = 2.75  -- deg added to the NMS-3 hip offset (164 deg)
+local HIP_SHIFT = 3.25  -- deg added to the NMS-3 hip offset (164 deg); 2.75 (the value before) walks as well
+                        --    but faster than the belt: the speed-matching rule needs 0.9 deg of boom tilt
+                        --    to hold it (0.4 deg here)
 local KNEE_SHIFT = -15.0 -- deg added to the NMS-3 knee offset (161 deg, straighter than NMS-ref's 154): a
                         --    flexed-knee gait clears the toe.
                         -- Re-fitted at the converged step (dt 62.5 us, below) with the foot (ANKLE_X, R_C)
@@ -188,7 +190,7 @@ local KNEE_SHIFT = -15.0 -- deg added to the NMS-3 knee offset (161 deg, straigh
                         -- 53.4 %, the ankle on both stops (56 .. 136 deg).
 local CPG_FREQ = 1.0    -- Hz (seed)
 local KNEE_LAG = 0      -- deg, the knees' phase lag behind the hips on top of the lag inside the knee pattern
-                        --    (+2 / -2 deg: Pmin -1.07 / -1.08 W/kg, PPA 2.86 / 2.88, peak 61.4 / 55.8 %; the fit's
+                        --    (+2 / -2 deg: Pmin -1.07 / -1.08 W/kg, PPA 2.86 / 2.84, peak 61.8 / 55.8 %; the fit's
                         --    own lag is kept)
 
 local function pattern(p, amp, shift)
@@ -274,11 +276,11 @@ local ROOT = low.l.y <= low.r.y and "l" or "r"
 return {
   name = "robot",
   dt = 0.0000625,       -- s: the converged step. The gait at dt, dt/2 and dt/4 (60 s each, the scene with only
-                        --    dt changed): 0.553 / 0.552 / 0.550 m/s, Pmax 2.99 / 2.98 / 3.04 W/kg, Pmin -1.07 /
-                        --    -1.07 / -1.07 (at 48 / 47 / 45 % of the stride: the springs' loading every time),
-                        --    PPA 2.79 / 2.79 / 2.85, peak 57.1 / 56.3 / 55.4 %. At 0.125 ms the same robot
-                        --    has Pmin -1.28 at 27 % (the heel's second touch-down), peak 61.7 %, and runs
-                        --    ahead of the belt (drift 0.14 m per 10 s); at 0.5 ms Pmax 3.28, peak 65.9 %.
+                        --    dt changed): 0.551 / 0.551 / 0.548 m/s, Pmax 2.98 / 2.97 / 3.00 W/kg, Pmin -1.07 /
+                        --    -1.07 / -1.07 (at 48 / 47 / 46 % of the stride: the springs' loading every time),
+                        --    PPA 2.78 / 2.77 / 2.82, peak 57.3 / 56.5 / 55.6 %. At 0.125 ms the same robot
+                        --    has Pmin -1.32 at 24 % (the heel's second touch-down), PPA 2.31, peak 62.6 %, and
+                        --    runs ahead of the belt (drift 0.11 m per 10 s); at 0.25 ms peak 65.8 %.
                         --    Cost: 8x the 0.5 ms step (a 60 s run ~18 s, real-time factor ~3.4).
                         --    The servo loop (sqrt(kp kv / I) ~ 90 rad/s) and the pads (sqrt(k / m) ~ 700
                         --    rad/s for the foot on one pad) get > 100 steps per period
@@ -299,7 +301,8 @@ return {
   -- landing foot does not rebound. At 300 N s/m (near critical, the value
   -- before the re-fit) the gait is not converged: at dt and dt/2 it walks
   -- as this one does, at dt/4 it trails the belt (0.519 m/s, drift 0.34 m
-  -- per 10 s); 450 .. 800 N s/m change Pmax and Pmin by < 1 % at dt.
+  -- per 10 s; measured with HIP_SHIFT 2.75); 450 .. 800 N s/m change Pmax
+  -- and Pmin by < 1 % at dt.
   -- mu 0.8, rubber on a belt. (The Geyer ground, scaled to 2.22 kg by the
   -- engine's defaults, would do as well; the ODE rows are the hardware-like
   -- contact.)

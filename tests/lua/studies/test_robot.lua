@@ -95,11 +95,13 @@ if ok then
   T.check("speed within 0.05 m/s of the belt", math.abs((mt.speed_mps or 0) - 0.55) < 0.05, tostring(mt.speed_mps))
   -- the paper's robot (seed): Pmax 3.0 W/kg, Pmin -1.1 W/kg, PPA 2.7, peak at
   -- 55 % of the stride, Fr 0.09; the bands are the seed's +-10 %. Measured
-  -- (scenes/robot.lua, 10 s run, 4 strides after the 5 s start-up): Pmax
-  -- 2.97, Pmin -1.12, PPA 2.64, peak 55.8 %, Froude 0.088, 0.550 m/s, ankle
-  -- 66.0 .. 136.0 deg (60 s: 2.95, -1.13, 2.62, 55.8 %, 0.551 m/s). The scaling
-  -- before the ankle re-fit (Pmax 4.15, Pmin -1.73, PPA 2.40, ankle down to
-  -- 55.8 deg on its stop) fails four of them.
+  -- (scenes/robot.lua at its 62.5 us step, 10 s run, 4 strides after the 5 s
+  -- start-up): Pmax 3.00, Pmin -1.07, PPA 2.80, peak 56.9 %, Froude 0.090,
+  -- 0.554 m/s, ankle 62.6 .. 135.1 deg (60 s: 2.98, -1.07, 2.78, 57.3 %,
+  -- 0.551 m/s). The point before (fitted at 0.5 ms), run at this step, trails
+  -- the belt at 0.457 m/s with Pmax 3.44, Pmin -0.88, PPA 3.9 and fails
+  -- three of them; the scaling before the ankle re-fit (Pmax 4.15, Pmin
+  -- -1.73, PPA 2.40, ankle down to 55.8 deg on its stop) fails four.
   T.check("ankle Pmax 2.7 .. 3.3 W/kg (paper 3.0)",
     mt.ankle_p_max_W_per_kg > 2.7 and mt.ankle_p_max_W_per_kg < 3.3, tostring(mt.ankle_p_max_W_per_kg))
   T.check("ankle Pmin -1.21 .. -0.99 W/kg (paper -1.1)",
@@ -121,5 +123,36 @@ if ok then
     tostring(summary.nms3))
   local okc, cyc = pcall(nms.plot.read_csv, dir .. "/cycle.csv")
   T.check("cycle.csv has NMS-3 columns", okc and cyc.index.nms3_knee_flex_deg ~= nil and cyc.index.nms3_ankle_power_W_per_kg ~= nil)
+end
+
+-- 6. step convergence: the same 10 s run with the scene's dt halved (a copy of
+-- scenes/robot.lua with only its dt line changed) gives the same gait, the
+-- ankle-power numbers within 3 % (measured 10 s: Pmax 3.00 / 2.98, Pmin
+-- -1.070 / -1.069, PPA 2.80 / 2.79, peak 56.9 / 56.3 %, 0.554 / 0.554 m/s;
+-- the point fitted at 0.5 ms, before: PPA 2.64 / 3.1, Pmin -1.12 / -0.86)
+if ok then
+  local f = assert(io.open(nms.home .. "/scenes/robot.lua"))
+  local text = f:read("a")
+  f:close()
+  local half, n = text:gsub("\n  dt = [%d%.e%-]+,", ("\n  dt = %.10g,"):format(scene.dt / 2), 1)
+  T.check("scenes/robot.lua has one `  dt = <number>,` line", n == 1)
+  local hpath = nms.out_dir .. "/robot_half_dt.lua"
+  local hf = assert(io.open(hpath, "w"))
+  hf:write(half)
+  hf:close()
+  local hdir = nms.out_dir .. "/robot_run_half_dt"
+  local hrc, hout = T.sh(("%s run %s/scripts/robot.lua -o %s -D scene=%s -D duration=10 -D settle=5 -D plots=0 -D compare=0")
+    :format(bin, nms.home, hdir, hpath))
+  T.check("scripts/robot.lua at dt/2 exits 0", hrc == 0, hout)
+  local hok, hs = pcall(nms.read_json, hdir .. "/summary.json")
+  T.check("dt/2 summary.json", hok, tostring(hs))
+  if hok then
+    T.near("dt/2 run steps half the scene's dt", hs.dt_s, scene.dt / 2, 1e-12)
+    T.check("walks 10 s at dt/2", hs.walked == true, tostring(hs.fall_reason))
+    local mt, mh = summary.metrics, hs.metrics
+    for _, k in ipairs({ "ankle_p_max_W_per_kg", "ankle_p_min_W_per_kg", "ankle_ppa", "ankle_peak_pct", "speed_mps" }) do
+      T.rel(k .. " at dt/2 = at dt within 3 %", mh[k], mt[k] or 0, 0.03)
+    end
+  end
 end
 T.finish()
