@@ -96,7 +96,7 @@ if ok then
   -- the paper's robot (seed): Pmax 3.0 W/kg, Pmin -1.1 W/kg, PPA 2.7, peak at
   -- 55 % of the stride, Fr 0.09; the bands are the seed's +-10 %. Measured
   -- (scenes/robot.lua at its 62.5 us step, 10 s run, 4 strides after the 5 s
-  -- start-up): Pmax 3.00, Pmin -1.07, PPA 2.80, peak 56.9 %, Froude 0.090,
+  -- start-up): Pmax 3.00, Pmin -1.07, PPA 2.80, peak 56.9 %, Froude 0.089,
   -- 0.554 m/s, ankle 62.6 .. 135.1 deg (60 s: 2.98, -1.07, 2.78, 57.3 %,
   -- 0.551 m/s). The point before (fitted at 0.5 ms), run at this step, trails
   -- the belt at 0.457 m/s with Pmax 3.44, Pmin -0.88, PPA 3.9 and fails
@@ -128,8 +128,9 @@ end
 -- 6. step convergence: the same 10 s run with the scene's dt halved (a copy of
 -- scenes/robot.lua with only its dt line changed) gives the same gait, the
 -- ankle-power numbers within 3 % (measured 10 s: Pmax 3.00 / 2.98, Pmin
--- -1.070 / -1.069, PPA 2.80 / 2.79, peak 56.9 / 56.3 %, 0.554 / 0.554 m/s;
--- the point fitted at 0.5 ms, before: PPA 2.64 / 3.1, Pmin -1.12 / -0.86)
+-- -1.070 / -1.069, PPA 2.80 / 2.79, peak 56.9 / 56.4 %, 0.554 / 0.552 m/s;
+-- the point fitted at 0.5 ms, before, 60 s at 0.5 / 0.25 ms: PPA 2.62 /
+-- 3.13, Pmin -1.13 / -0.86)
 if ok then
   local f = assert(io.open(nms.home .. "/scenes/robot.lua"))
   local text = f:read("a")
