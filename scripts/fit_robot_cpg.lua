@@ -2,7 +2,7 @@
 -- hip and knee angle over one stride of a human NMS run, phase 0 = left heel
 -- strike, averaged over the complete left strides after t_min.
 --   nms run scripts/fit_robot_cpg.lua [-D source=nms3|nms_ref] [-D gains=NAME]
---       [-D duration=S] [-D t_min=S] [-D harmonics=6]
+--       [-D duration=S] [-D t_min=S] [-D harmonics=6] [-D integration=implicit|explicit] [-D dt=S]
 -- Defaults: the run recorded in scenes/robot.lua (robot.cpg_fit: NMS-3, gains
 -- seed_ref, scenes/human.lua at its defaults, 30 s, strides after 10 s, 6
 -- harmonics), so a plain run
@@ -28,14 +28,17 @@ local duration = nms.param("duration", d.duration_s)
 local t_min = nms.param("t_min", d.t_min_s)
 local gains = nms.param("gains", d.gains)
 
-local sim = R.source_run({ source = source, gains = gains, duration_s = duration,
-  scene_overrides = d.scene_overrides })
+-- -D integration / -D dt: the human run at another step (the recorded
+-- run's own scene_overrides otherwise; -D integration=explicit -D
+-- dt=0.0000078125 is the converged step)
+local over = nms.walker.overrides({ scene_overrides = nms.merge(d.scene_overrides or {}, {}), dt = nms.params.dt })
+local sim = R.source_run({ source = source, gains = gains, duration_s = duration, scene_overrides = over })
 local s = sim:series()
 local cols = { "hip_angle_l_deg", "knee_angle_l_deg", "ankle_angle_l_deg" }
 local avg = R.phase_average(s, "l", cols, { n = 200, t_min = t_min })
 
 local fit = { source = ("%s (gains %s), %g s run, mean of %d left strides after %g s, stride %.3f s"):format(
-  source, gains, duration, avg.strides, t_min, avg.stride_s), harmonics = K }
+  source, gains, duration, avg.strides, t_min, avg.stride_s), harmonics = K, scene_overrides = over }
 local lines = { "-- " .. fit.source, "-- phase 0 = left heel strike; degrees of Geyer angles" }
 for _, c in ipairs({ "hip", "knee", "ankle" }) do
   local y = avg[c .. "_angle_l_deg"]
@@ -52,6 +55,7 @@ end
 -- how far the scene's stored patterns are from this fit (deg, max over coefficients)
 local rb = nms.scene("robot").robot
 local same = source == rec.source and gains == rec.gains and duration == rec.duration_s and t_min == rec.t_min_s
+  and nms.params.dt == nil and nms.params.integration == nil
 local dmax = 0
 for _, c in ipairs({ "hip", "knee" }) do
   dmax = math.max(dmax, math.abs(rb[c].offset_deg - fit[c].offset_deg))
