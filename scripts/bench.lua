@@ -1,6 +1,6 @@
 -- make bench: speed and memory figures as "name: value" lines. CPU time of
 -- this process (one core), so other load on the machine matters less.
--- -D what=passive|nms_ref|cost|pair|nms_ref_coarse|conv|converged|rss|lua_pd|render
+-- -D what=passive|nms_ref|cost|pair|nms_ref_coarse|conv|converged|robot|rss|lua_pd|render
 -- (one figure per process, for a clean RSS)
 local what = nms.param("what", "passive")
 local core = nms.core
@@ -220,6 +220,22 @@ elseif what == "converged" then
   end
   print(("converged_rtf: %.2f     # NMS-ref at make paper's step (explicit, 7.8 us)"):format(2 / best))
   print(("converged_us_per_step: %.2f"):format(1e6 * best / steps))
+elseif what == "robot" then
+  -- the robot scene at its own (converged) step, 5 s after the start, best of
+  -- 3: what scripts/robot.lua and its regression scene cost
+  local R = require("nms.model.biped_robot")
+  local best, steps, dt = math.huge, 0, 0
+  for _ = 1, 3 do
+    local scene = nms.scene("robot")
+    local sim = nms.load(scene)
+    nms.muscles.attach(sim, { muscles = false }) -- the CPG and servos, no muscles
+    R.speed_match(sim, { t_on = 5, bias_deg = 0 })
+    R.start_hold(sim, scene.robot.start_hold)
+    local _, c = rtf(sim, 5)
+    if c < best then best, steps, dt = c, sim:steps(), sim:dt() end
+  end
+  print(("robot_rtf: %.2f     # the robot scene at its step (%g us)"):format(5 / best, dt * 1e6))
+  print(("robot_us_per_step: %.2f"):format(1e6 * best / steps))
 elseif what == "render" then
   if nms.render and nms.render.bench_fps then
     print(("render_fps: %.1f"):format(nms.render.bench_fps(640, 480, 300)))

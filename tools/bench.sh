@@ -26,6 +26,7 @@ fi
 "$B/nms" run scripts/bench.lua -D what=nms_ref_coarse -o out/bench
 "$B/nms" run scripts/bench.lua -D what=conv -o out/bench
 "$B/nms" run scripts/bench.lua -D what=converged -o out/bench
+"$B/nms" run scripts/bench.lua -D what=robot -o out/bench
 "$B/nms" run scripts/bench.lua -D what=rss -o out/bench
 "$B/nms" run scripts/bench.lua -D what=lua_pd -o out/bench
 "$B/nms" run scripts/bench.lua -D what=render -o out/bench
