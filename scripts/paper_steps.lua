@@ -6,13 +6,14 @@
 -- Shows where the start-up transient ends (docs/RESULTS.md "NMS-ref").
 --   build/nms run scripts/paper_steps.lua [-D from=3] [-D to=13] [-D duration=16]
 --       [-D gains=NAME] [-D after_steps=3] [-D integration=implicit|explicit] [-D dt=S] [-D workers=2]
+--       [-D model=NAME|path] (the human scene, nms.walker.scene())
 -- (-D integration=explicit -D dt=0.0000078125: the converged step, as make paper)
 -- Writes steps.csv (step, cells, and per configuration v, Pmax, dE+) and prints it.
 local P = require("nms.paper.data")
 local SF = require("nms.paper.springs")
 local F = require("nms.paper.findings")
 local W = nms.walker
-nms.declare_params({ "from", "to", "duration", "gains", "after_steps", "integration", "dt", "workers" })
+nms.declare_params({ "from", "to", "duration", "gains", "after_steps", "integration", "dt", "workers", "model" })
 local from, to = nms.param("from", 3), nms.param("to", 13)
 local o = { gains = nms.param("gains", W.DEFAULT_GAINS), after_steps = nms.param("after_steps", P.AFTER_STEPS) }
 local duration = nms.param("duration", 16)
