@@ -97,9 +97,9 @@ end
 --         stop, where it rests through the swing (29 % of the time; 13 % at
 --         the 0.5 ms point before) and the foot lands ball first (the seed's
 --         robot lacks swing dorsiflexion too). Moving that stop out does not free the foot, it
---         only lets the toe hang lower: at 145/155/165 deg the foot reaches
---         146/157/168 deg and the robot no longer keeps up with the belt
---         (measured at the 0.5 ms point before, with KNEE_AMP 1.15)
+--         only lets the toe hang lower: at 145/155/165 deg the foot reaches that stop too
+--         (27/24/20 % of the time), the push-off peak comes late (64/67/67 % of the stride)
+--         and at 165 deg the robot falls behind the belt (0.524 m/s; 60 s runs)
 -- range_deg: leaving it ends the run as a fall (a broken pose).
 local ANKLE_STOP_LO = 60  -- deg
 local ANKLE_STOP_HI = 135 -- deg
