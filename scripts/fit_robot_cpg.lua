@@ -31,7 +31,7 @@ local gains = nms.param("gains", d.gains)
 -- -D integration / -D dt: the human run at another step (the recorded
 -- run's own scene_overrides otherwise; -D integration=explicit -D
 -- dt=0.0000078125 is the converged step)
-local over = nms.walker.overrides({ scene_overrides = nms.merge(d.scene_overrides or {}, {}), dt = nms.params.dt })
+local over = nms.walker.overrides({ scene_overrides = d.scene_overrides, dt = nms.params.dt })
 local sim = R.source_run({ source = source, gains = gains, duration_s = duration, scene_overrides = over })
 local s = sim:series()
 local cols = { "hip_angle_l_deg", "knee_angle_l_deg", "ankle_angle_l_deg" }

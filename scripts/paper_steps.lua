@@ -39,17 +39,12 @@ end
 local lines = { table.concat(head, ",") }
 print(("paper_steps: gains %s, springs on after step %d, %g s, ground integration %s, dt %s"):format(o.gains,
   o.after_steps, duration, W.integration() or "the scene's", tostring(nms.params.dt or "the scene's")))
-print("step  cells  " .. table.concat((function()
-  local t = {}
-  for _, c in ipairs(P.CONFIGS) do t[#t + 1] = ("%-8s"):format(c.name) end
-  return t
-end)(), " ") .. "  (stance Pmax, W)")
+local columns = {}
+for _, c in ipairs(P.CONFIGS) do columns[#columns + 1] = ("%-8s"):format(c.name) end
+print("step  cells  " .. table.concat(columns, " ") .. "  (stance Pmax, W)")
 for k = from, to do
   local res, row, pm = {}, { tostring(k) }, {}
-  for i, c in ipairs(P.CONFIGS) do
-    local m = runs[i].per[k] or nil
-    res[c.key] = { walked = runs[i].walked, metrics = m or {} }
-  end
+  for i, c in ipairs(P.CONFIGS) do res[c.key] = { walked = runs[i].walked, metrics = runs[i].per[k] or {} } end
   local n = F.cells(res, 0.10)
   row[2] = tostring(n)
   for _, c in ipairs(P.CONFIGS) do

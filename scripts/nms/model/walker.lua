@@ -37,8 +37,7 @@ end
 -- should still follow -D integration and a dt option as every walker does.
 function W.overrides(opts)
   opts = opts or {}
-  local over = opts.scene_overrides or {}
-  if opts.dt then over.dt = opts.dt end
+  local over = nms.merge(opts.scene_overrides or {}, { dt = opts.dt }) -- a new table: the caller's stays as it was
   local integ = check_integration(opts.integration, 'integration = %s: must be "implicit" or "explicit"')
   local given = W.integration() -- read (and checked) on every build, as any -D a run is given
   if integ == nil and not (over.ground and over.ground.integration) then integ = given end

@@ -10,6 +10,10 @@ T.check("dt and the integration are set", o.dt == 0.0000625 and o.ground and o.g
 local keep = W.overrides({ scene_overrides = { ground = { integration = "explicit", friction = "latch" } } })
 T.check("the overrides' own integration and other ground keys are kept",
   keep.ground.integration == "explicit" and keep.ground.friction == "latch")
+local mine = { ground = { friction = "latch" } }
+local merged = W.overrides({ scene_overrides = mine, dt = 0.0001 })
+T.check("the caller's overrides are not changed (a new table)", mine.dt == nil and merged ~= mine and merged.dt == 0.0001
+  and merged.ground.friction == "latch")
 local none = W.overrides({})
 T.check("without -D integration nothing is set (the scene's, implicit)",
   nms.params.integration == nil and (none.ground == nil or none.ground.integration == nil) and none.dt == nil)
