@@ -32,6 +32,14 @@ function T.sh(cmd)
   return rc, out:gsub("__rc=%d+%s*$", "")
 end
 
+-- the nms binary under test, for a child process: -D nms_bin= (tests/run.sh
+-- passes it; build/asan under check-asan), else the binary running this test
+function T.bin()
+  if nms.params.nms_bin then return nms.params.nms_bin end
+  local _, exe = T.sh("readlink /proc/$PPID/exe")
+  return (exe:gsub("%s+$", ""))
+end
+
 function T.finish()
   print(("%d passed, %d failed"):format(T.passed, T.failed))
   if T.failed > 0 then os.exit(1) end

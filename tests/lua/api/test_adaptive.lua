@@ -9,8 +9,7 @@
 -- the field.
 local T = require("nms.test")
 
-local _, exe = T.sh("readlink /proc/$PPID/exe")
-local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local bin = T.bin()
 local dir = nms.out_dir
 nms.mkdir(dir)
 

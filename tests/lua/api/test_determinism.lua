@@ -21,8 +21,7 @@ T.check("same hash twice in one process", a.state_hash == b.state_hash,
 T.near("same simulated time", a.sim_time_s, b.sim_time_s, 0)
 
 -- a separate process (the nms binary running this test)
-local _, exe = T.sh("readlink /proc/$PPID/exe")
-local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local bin = T.bin()
 local dir = nms.out_dir .. "/process"
 local rc, out = T.sh(("%s run scripts/drop.lua -o %s"):format(bin, dir))
 T.check("separate drop run exits 0", rc == 0, out)

@@ -2,8 +2,7 @@
 -- written to the output folder and run through the real nms binary.
 local T = require("nms.test")
 
-local _, exe = T.sh("readlink /proc/$PPID/exe")
-local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local bin = T.bin()
 local dir = nms.out_dir
 nms.mkdir(dir)
 

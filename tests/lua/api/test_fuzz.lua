@@ -4,8 +4,7 @@
 -- input kills the process.
 local T = require("nms.test")
 
-local _, exe = T.sh("readlink /proc/$PPID/exe")
-local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local bin = T.bin()
 local dir = nms.out_dir
 nms.mkdir(dir)
 local n = os.getenv("NMS_QUICK") and 300 or 1500

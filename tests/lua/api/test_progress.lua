@@ -2,8 +2,7 @@
 -- NMS_PROGRESS=1) nms.parallel.map{progress = label} writes "label: d/n (p %),
 -- elapsed, ETA" lines as results arrive; not on a terminal, nothing.
 local T = require("nms.test")
-local _, exe = T.sh("readlink /proc/$PPID/exe")
-local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local bin = T.bin()
 nms.mkdir(nms.out_dir)
 local script = nms.out_dir .. "/map.lua"
 nms.write_file(script, [[

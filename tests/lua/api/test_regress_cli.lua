@@ -3,8 +3,7 @@
 -- 2 error). On a copy of scripts/examples/regress_scenes/short_walk.lua (a
 -- user's scene of runner "script": a 1.5 s NMS-ref walk).
 local T = require("nms.test")
-local _, exe = T.sh("readlink /proc/$PPID/exe")
-local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local bin = T.bin()
 local dir = nms.out_dir .. "/scenes"
 nms.mkdir(dir)
 os.remove(dir .. "/broken.lua") -- left by an earlier version of this test

@@ -11,8 +11,7 @@
 -- shipped script scene (robot.lua, its script found in share/nms), help()
 -- and the examples.
 local T = require("nms.test")
-local _, exe = T.sh("readlink /proc/$PPID/exe")
-local built = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local built = T.bin()
 local function shq(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
 local function exists(p) return nms.core.file_type(p) ~= nil end
 local read = nms.read_file

@@ -3,8 +3,7 @@
 -- (nms.complete, what Tab offers), and Ctrl-C: it interrupts sim:run (and a
 -- Lua loop) and returns to the prompt with the sim intact.
 local T = require("nms.test")
-local _, exe = T.sh("readlink /proc/$PPID/exe")
-local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local bin = T.bin()
 local dir = nms.out_dir
 nms.mkdir(dir)
 

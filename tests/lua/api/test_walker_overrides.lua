@@ -38,8 +38,7 @@ T.check("and differs from the implicit integration", h1 ~= h4, h4)
 
 -- -D integration reaches the scripts that load the scene themselves: a bad
 -- value stops walk_metrics.lua, model_gap.lua and fit_robot_cpg.lua by the flag's name
-local _, exe = T.sh("readlink /proc/$PPID/exe")
-local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local bin = T.bin()
 for _, s in ipairs({ "walk_metrics.lua", "model_gap.lua", "fit_robot_cpg.lua" }) do
   local rc, out = T.sh(("%s run %s/scripts/%s -o %s/%s -D integration=rk4 -D duration=0.1 -D only=default"):format(
     bin, nms.home, s, nms.out_dir, s))

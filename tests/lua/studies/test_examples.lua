@@ -2,8 +2,7 @@
 -- scripts/push.lua), run through the real binary with a few simulated
 -- seconds each; each check reads what the script printed or wrote.
 local T = require("nms.test")
-local _, exe = T.sh("readlink /proc/$PPID/exe")
-local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local bin = T.bin()
 local out = nms.out_dir
 nms.mkdir(out)
 local function run(script, args, name)

@@ -3,8 +3,7 @@
 -- (docs/RESULTS.md "At the default step") and NMS-ref's stance Pmax 135.8 W
 -- (the make demo table's default column); steps 4 and 5 are 9 and 10.
 local T = require("nms.test")
-local _, exe = T.sh("readlink /proc/$PPID/exe")
-local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local bin = T.bin()
 local out = nms.out_dir .. "/steps"
 local rc, text = T.sh(("%s run %s/scripts/paper_steps.lua -o %s -D duration=10 -D from=4 -D to=6"):format(bin, nms.home, out))
 T.check("paper_steps.lua runs", rc == 0, text)

@@ -4,8 +4,7 @@
 local T = require("nms.test")
 
 -- the nms binary running this test (build/nms, or build/asan/nms)
-local _, exe = T.sh("readlink /proc/$PPID/exe")
-local bin = nms.param("nms_bin", nil) or exe:gsub("%s+$", "")
+local bin = T.bin()
 local dir = nms.out_dir .. "/run"
 local rc, out = T.sh(("%s run scripts/stand.lua -o %s"):format(bin, dir))
 T.check("stand.lua exits 0", rc == 0, out)
